@@ -1,0 +1,39 @@
+# One build for both targets: natively (g++) the core, its tests and the KDL benchmark peer; under emcmake the
+# WebAssembly module that the npm package ships.
+cmake_minimum_required(VERSION 3.21)
+project(ikplay LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Header-only dependencies. Under Emscripten /usr/include must never reach em++ (it shadows the wasm libc), so each
+# library is exposed through a folder in the build tree that holds only a symlink to it.
+function(ikplay_header_library target link_name link_target)
+  set(dir ${CMAKE_BINARY_DIR}/deps/${target})
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${link_target} ${dir}/${link_name} SYMBOLIC)
+  add_library(${target} INTERFACE)
+  target_include_directories(${target} SYSTEM INTERFACE ${dir})
+endfunction()
+ikplay_header_library(ikplay_glm glm /usr/include/glm)
+ikplay_header_library(ikplay_eigen Eigen /usr/include/eigen3/Eigen)
+ikplay_header_library(ikplay_json nlohmann /usr/include/nlohmann)
+target_compile_definitions(ikplay_glm INTERFACE GLM_ENABLE_EXPERIMENTAL)
+
+file(GLOB_RECURSE IKPLAY_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cpp/*.cpp)
+add_library(ikplay_core STATIC ${IKPLAY_CORE_SOURCES})
+target_include_directories(ikplay_core PUBLIC ${CMAKE_SOURCE_DIR}/cpp)
+target_link_libraries(ikplay_core PUBLIC ikplay_glm ikplay_eigen PRIVATE ikplay_json)
+target_compile_options(ikplay_core PRIVATE -Wall -Wextra -Wpedantic)
+
+if(EMSCRIPTEN)
+  add_subdirectory(wasm_bindings)
+else()
+  enable_testing()
+  add_subdirectory(tests/native)
+  add_subdirectory(bench)
+endif()

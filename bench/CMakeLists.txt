@@ -1,0 +1,1 @@
+# Native benchmark tools (added by the solvers work).

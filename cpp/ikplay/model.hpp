@@ -1,0 +1,95 @@
+// The kinematic tree: links hanging from their parents by arcs (attachment transform + joint articulation), and
+// named effectors. A Model is a description only; what algorithms compute lives in their own data structs.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ikplay/transform.hpp"
+
+namespace ikplay {
+
+// Invalid input anywhere in the library: the message starts with the path of the offending field,
+// e.g. "links[3].joint.axis: must be a non-zero 3-vector".
+class InvalidInput : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+enum class JointType { Revolute, Prismatic, Fixed };
+
+const char* jointTypeName(JointType type);
+
+struct JointLimits {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// The articulation of an arc: motion about (revolute) or along (prismatic) `axis`, in the link's frame after origin.
+struct Joint {
+  JointType type = JointType::Fixed;
+  glm::dvec3 axis{0.0, 0.0, 1.0};      // unit length (normalised when built)
+  std::optional<JointLimits> limits;  // a revolute joint without limits is continuous
+  double value = 0.0;                 // the joint's value in the scene's default pose
+};
+
+struct Link {
+  std::string name;
+  int parent = -1;   // index into Model::links, -1 for a link attached to the root
+  Transform origin;  // the fixed transform to the attachment point on the parent
+  Joint joint;
+  int poseIndex = -1;  // index of this joint's value in the pose vector, -1 for a fixed joint
+};
+
+// A named point on a link: where IK goals act and what FK reports.
+struct Effector {
+  std::string name;
+  int link = 0;
+  glm::dvec3 offset{0.0};  // in the link's frame
+};
+
+// Links are kept parent-before-child, so forward kinematics is one loop. The pose vector holds one value per
+// non-fixed joint, in the order the joints were added (the scene's order), independent of the link order.
+class Model {
+ public:
+  Transform root;  // pose of the root in world coordinates
+  std::vector<Link> links;
+  std::vector<Effector> effectors;
+
+  // Builders validate their arguments and throw InvalidInput naming `field` (e.g. "links[2]") on error.
+  // `parent` is a link index or -1; a child must be added after its parent.
+  int addLink(const std::string& name, int parent, const Transform& origin, const Joint& joint,
+              const std::string& field = "link");
+  // Multi-DOF joints as sequences of 1-DOF revolute joints with zero-length links between them (the lecture's
+  // "complex" joints). The last link created carries `name`; intermediate ones are "<name>.1", "<name>.2".
+  // Spherical: rotations about x, then y, then z of the attachment frame. Universal: about axis1, then axis2.
+  int addSphericalJoint(const std::string& name, int parent, const Transform& origin);
+  int addUniversalJoint(const std::string& name, int parent, const Transform& origin, const glm::dvec3& axis1,
+                        const glm::dvec3& axis2);
+  int addEffector(const std::string& name, int link, const glm::dvec3& offset,
+                  const std::string& field = "effector");
+
+  int dof() const { return static_cast<int>(poseLinks_.size()); }
+  int findLink(const std::string& name) const;      // -1 when absent
+  int findEffector(const std::string& name) const;  // -1 when absent
+  // Link index of the joint at each pose index.
+  const std::vector<int>& poseLinks() const { return poseLinks_; }
+  // The joints' `value`s as a pose.
+  std::vector<double> defaultPose() const;
+  // Renumbers the pose so joints come in the order of `links` (link indices, e.g. the scene's order when it listed
+  // children before parents); links not named keep their relative order after those named.
+  void orderPose(const std::vector<int>& links);
+  // Throws InvalidInput ("pose: ...") unless `pose` has dof() finite values.
+  void checkPose(const std::vector<double>& pose, const std::string& field = "pose") const;
+
+ private:
+  std::vector<int> poseLinks_;
+};
+
+// Largest magnitude accepted for any length or angle: bigger values are almost always unit mistakes and make
+// double arithmetic lose all precision in FK.
+constexpr double kMaxMagnitude = 1e9;
+
+}  // namespace ikplay

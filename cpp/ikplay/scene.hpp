@@ -1,0 +1,46 @@
+// Scene JSON, format "ikplay-scene" version 1: reading with validation errors that name the field path, and writing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ikplay/dh.hpp"
+#include "ikplay/model.hpp"
+
+namespace ikplay {
+
+// A scene as written: either `links` or a `dh` table, plus effectors. Later sections (targets, solver) join here.
+struct LinkSpec {
+  std::string name;
+  std::string parent;  // empty: attached to the root
+  glm::dvec3 xyz{0.0};
+  glm::dvec3 rpy{0.0};
+  JointType type = JointType::Fixed;
+  glm::dvec3 axis{0.0, 0.0, 1.0};  // as written (not normalised)
+  std::optional<JointLimits> limits;
+  std::optional<double> value;
+};
+
+struct EffectorSpec {
+  std::string name;
+  std::string link;
+  glm::dvec3 offset{0.0};
+};
+
+struct Scene {
+  std::string name;
+  glm::dvec3 rootPosition{0.0};
+  glm::dquat rootQuaternion{1.0, 0.0, 0.0, 0.0};
+  std::vector<LinkSpec> links;
+  std::optional<DhChain> dh;
+  std::vector<EffectorSpec> effectors;
+};
+
+// Throws InvalidInput: "scene: invalid JSON at line 1, column 7: ..." or "<field path>: <what is wrong>".
+Scene parseScene(const std::string& json);
+// Validates references (parents, cycles, duplicates, effector links) and builds the tree.
+Model buildModel(const Scene& scene);
+std::string writeScene(const Scene& scene);
+
+}  // namespace ikplay

@@ -29,6 +29,10 @@ add_library(ikplay_core STATIC ${IKPLAY_CORE_SOURCES})
 target_include_directories(ikplay_core PUBLIC ${CMAKE_SOURCE_DIR}/cpp)
 target_link_libraries(ikplay_core PUBLIC ikplay_glm ikplay_eigen PRIVATE ikplay_json)
 target_compile_options(ikplay_core PRIVATE -Wall -Wextra -Wpedantic)
+if(EMSCRIPTEN)
+  # C++ catch blocks only run with exceptions enabled; the binding turns InvalidInput into a JS Error.
+  target_compile_options(ikplay_core PUBLIC -fexceptions)
+endif()
 
 if(EMSCRIPTEN)
   add_subdirectory(wasm_bindings)

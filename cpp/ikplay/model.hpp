@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ikplay/transform.hpp"
@@ -30,7 +31,7 @@ struct JointLimits {
 // The articulation of an arc: motion about (revolute) or along (prismatic) `axis`, in the link's frame after origin.
 struct Joint {
   JointType type = JointType::Fixed;
-  glm::dvec3 axis{0.0, 0.0, 1.0};      // unit length (normalised when built)
+  glm::dvec3 axis{0.0, 0.0, 1.0};     // unit length (normalised when built)
   std::optional<JointLimits> limits;  // a revolute joint without limits is continuous
   double value = 0.0;                 // the joint's value in the scene's default pose
 };
@@ -50,8 +51,10 @@ struct Effector {
   glm::dvec3 offset{0.0};  // in the link's frame
 };
 
-// Links are kept parent-before-child, so forward kinematics is one loop. The pose vector holds one value per
-// non-fixed joint, in the order the joints were added (the scene's order), independent of the link order.
+// Links are kept parent-before-child, so forward kinematics is one loop. `links` and `effectors` are public for
+// reading; add to them only through the builders, which keep the name indices and the pose numbering. The pose vector
+// holds one value per non-fixed joint, in the order the joints were added (the scene's order), independent of the link
+// order.
 class Model {
  public:
   Transform root;  // pose of the root in world coordinates
@@ -64,12 +67,12 @@ class Model {
               const std::string& field = "link");
   // Multi-DOF joints as sequences of 1-DOF revolute joints with zero-length links between them (the lecture's
   // "complex" joints). The last link created carries `name`; intermediate ones are "<name>.1", "<name>.2".
-  // Spherical: rotations about x, then y, then z of the attachment frame. Universal: about axis1, then axis2.
+  // Spherical: R = Rx(q1) Ry(q2) Rz(q3), each about the frame the previous one left (intrinsic x-y-z, as
+  // glm::eulerAngleXYZ). Universal: about axis1, then about axis2 as carried by the first rotation.
   int addSphericalJoint(const std::string& name, int parent, const Transform& origin);
   int addUniversalJoint(const std::string& name, int parent, const Transform& origin, const glm::dvec3& axis1,
                         const glm::dvec3& axis2);
-  int addEffector(const std::string& name, int link, const glm::dvec3& offset,
-                  const std::string& field = "effector");
+  int addEffector(const std::string& name, int link, const glm::dvec3& offset, const std::string& field = "effector");
 
   int dof() const { return static_cast<int>(poseLinks_.size()); }
   int findLink(const std::string& name) const;      // -1 when absent
@@ -86,6 +89,9 @@ class Model {
 
  private:
   std::vector<int> poseLinks_;
+  // Name lookups, so building a 100,000-link chain stays linear.
+  std::unordered_map<std::string, int> linkNames_;
+  std::unordered_map<std::string, int> effectorNames_;
 };
 
 // Largest magnitude accepted for any length or angle: bigger values are almost always unit mistakes and make

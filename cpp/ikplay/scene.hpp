@@ -34,7 +34,10 @@ struct Scene {
   glm::dquat rootQuaternion{1.0, 0.0, 0.0, 0.0};
   std::vector<LinkSpec> links;
   std::optional<DhChain> dh;
-  std::vector<EffectorSpec> effectors;
+  std::vector<EffectorSpec> effectors;  // for a dh scene: those besides the automatic "tool"
+  // Sections a later format revision defines, kept as compact JSON text (empty when absent) so they round-trip.
+  std::string targetsJson;
+  std::string solverJson;
 };
 
 // Throws InvalidInput: "scene: invalid JSON at line 1, column 7: ..." or "<field path>: <what is wrong>".

@@ -1,0 +1,88 @@
+// Goal validation and the errors between effectors and their goals.
+#include "ikplay/goals.hpp"
+
+#include <cmath>
+
+namespace ikplay {
+namespace {
+
+bool finiteAndBounded(double value) { return std::isfinite(value) && std::abs(value) <= kMaxMagnitude; }
+
+}  // namespace
+
+int goalRows(const Goal& goal) {
+  if (!goal.enabled) return 0;
+  return (goal.position ? 3 : 0) + (goal.orientation ? 3 : 0);
+}
+
+int stackedRows(const std::vector<Goal>& goals) {
+  int rows = 0;
+  for (const Goal& goal : goals) rows += goalRows(goal);
+  return rows;
+}
+
+void checkGoals(const Model& model, std::vector<Goal>& goals, const std::string& field) {
+  for (size_t i = 0; i < goals.size(); ++i) {
+    Goal& goal = goals[i];
+    const std::string path = field + "[" + std::to_string(i) + "]";
+    if (goal.effector < 0 || goal.effector >= static_cast<int>(model.effectors.size())) {
+      throw InvalidInput(path + ".effector: no effector with index " + std::to_string(goal.effector));
+    }
+    if (!goal.position && !goal.orientation) throw InvalidInput(path + ": needs a position or a quaternion");
+    if (goal.position) {
+      for (int k = 0; k < 3; ++k) {
+        if (!finiteAndBounded((*goal.position)[k])) {
+          throw InvalidInput(path + ".position: must hold finite numbers of magnitude at most 1e9");
+        }
+      }
+    }
+    if (goal.orientation) {
+      glm::dquat& q = *goal.orientation;
+      for (int k = 0; k < 4; ++k) {
+        if (!finiteAndBounded(q[k])) throw InvalidInput(path + ".quaternion: must hold finite numbers");
+      }
+      const double length = glm::length(q);
+      if (!(length > 1e-12)) throw InvalidInput(path + ".quaternion: must have non-zero length");
+      q = q / length;
+    }
+    if (!std::isfinite(goal.weight) || goal.weight < 0.0 || goal.weight > kMaxMagnitude) {
+      throw InvalidInput(path + ".weight: must be a finite number >= 0");
+    }
+  }
+}
+
+glm::dvec3 orientationError(const glm::dmat3& current, const glm::dquat& target) {
+  glm::dquat difference = target * glm::conjugate(quaternionFromRotation(current));
+  if (difference.w < 0.0) difference = -difference;  // the short way round
+  const glm::dvec3 v(difference.x, difference.y, difference.z);
+  const double sine = glm::length(v);
+  if (sine < 1e-300) return glm::dvec3(0.0);
+  // atan2 keeps full precision for tiny angles, where acos(w) would not.
+  return v * (2.0 * std::atan2(sine, difference.w) / sine);
+}
+
+GoalError goalError(const KinematicsData& data, const Goal& goal) {
+  const Transform& frame = data.effectors[goal.effector];
+  GoalError error;
+  if (goal.position) error.position = glm::length(*goal.position - frame.translation);
+  if (goal.orientation) error.orientation = glm::length(orientationError(frame.rotation, *goal.orientation));
+  return error;
+}
+
+std::vector<GoalError> goalErrors(const KinematicsData& data, const std::vector<Goal>& goals) {
+  std::vector<GoalError> errors;
+  errors.reserve(goals.size());
+  for (const Goal& goal : goals) errors.push_back(goalError(data, goal));
+  return errors;
+}
+
+bool goalsReached(const std::vector<GoalError>& errors, const std::vector<Goal>& goals, double positionTolerance,
+                  double orientationTolerance) {
+  for (size_t i = 0; i < goals.size(); ++i) {
+    if (!goals[i].enabled) continue;
+    if (errors[i].position > positionTolerance || errors[i].orientation > orientationTolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace ikplay

@@ -1,0 +1,160 @@
+// Building and validating the kinematic tree, and the numbering of its pose vector.
+#include "ikplay/model.hpp"
+
+#include <cmath>
+
+namespace ikplay {
+namespace {
+
+[[noreturn]] void fail(const std::string& field, const std::string& problem) {
+  throw InvalidInput(field + ": " + problem);
+}
+
+bool inRange(double x) { return std::isfinite(x) && std::abs(x) <= kMaxMagnitude; }
+
+bool inRange(const glm::dvec3& v) { return inRange(v.x) && inRange(v.y) && inRange(v.z); }
+
+constexpr const char* kRangeProblem = "must be finite and at most 1e9 in magnitude";
+
+void checkOrigin(const Transform& origin, const std::string& field) {
+  if (!inRange(origin.translation) || !inRange(origin.rotation[0]) || !inRange(origin.rotation[1]) ||
+      !inRange(origin.rotation[2])) {
+    fail(field, kRangeProblem);
+  }
+  // A non-rigid origin would silently scale or shear everything below it.
+  const glm::dmat3 error = glm::transpose(origin.rotation) * origin.rotation - glm::dmat3(1.0);
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) {
+      if (std::abs(error[c][r]) > 1e-6) fail(field, "rotation must be orthonormal");
+    }
+  }
+}
+
+}  // namespace
+
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Fixed:
+      return "fixed";
+  }
+  return "unknown";
+}
+
+int Model::addLink(const std::string& name, int parent, const Transform& origin, const Joint& joint,
+                   const std::string& field) {
+  if (name.empty()) fail(field + ".name", "must be a non-empty string");
+  if (linkNames_.count(name)) fail(field + ".name", "duplicate link name \"" + name + "\"");
+  if (parent < -1 || parent >= static_cast<int>(links.size())) {
+    fail(field + ".parent", "must be -1 or the index of an earlier link, got " + std::to_string(parent));
+  }
+  checkOrigin(origin, field + ".origin");
+  Link link{name, parent, origin, joint, -1};
+  if (!inRange(joint.axis)) fail(field + ".joint.axis", kRangeProblem);
+  const double axisLength = glm::length(joint.axis);
+  if (axisLength > 0.0) {
+    link.joint.axis = joint.axis / axisLength;
+  } else if (joint.type != JointType::Fixed) {
+    fail(field + ".joint.axis", "must be a non-zero 3-vector");
+  }
+  if (joint.limits) {
+    if (!inRange(joint.limits->min) || !inRange(joint.limits->max)) fail(field + ".joint.limits", kRangeProblem);
+    if (joint.limits->min > joint.limits->max) fail(field + ".joint.limits", "min must not exceed max");
+  }
+  if (!inRange(joint.value)) fail(field + ".joint.value", kRangeProblem);
+
+  const int index = static_cast<int>(links.size());
+  if (joint.type != JointType::Fixed) {
+    link.poseIndex = dof();
+    poseLinks_.push_back(index);
+  }
+  links.push_back(link);
+  linkNames_.emplace(name, index);
+  return index;
+}
+
+int Model::addSphericalJoint(const std::string& name, int parent, const Transform& origin) {
+  Joint joint;
+  joint.type = JointType::Revolute;
+  joint.axis = {1.0, 0.0, 0.0};
+  const int first = addLink(name + ".1", parent, origin, joint);
+  joint.axis = {0.0, 1.0, 0.0};
+  const int second = addLink(name + ".2", first, Transform{}, joint);
+  joint.axis = {0.0, 0.0, 1.0};
+  return addLink(name, second, Transform{}, joint);
+}
+
+int Model::addUniversalJoint(const std::string& name, int parent, const Transform& origin, const glm::dvec3& axis1,
+                             const glm::dvec3& axis2) {
+  Joint joint;
+  joint.type = JointType::Revolute;
+  joint.axis = axis1;
+  const int first = addLink(name + ".1", parent, origin, joint);
+  joint.axis = axis2;
+  return addLink(name, first, Transform{}, joint);
+}
+
+int Model::addEffector(const std::string& name, int link, const glm::dvec3& offset, const std::string& field) {
+  if (name.empty()) fail(field + ".name", "must be a non-empty string");
+  if (effectorNames_.count(name)) fail(field + ".name", "duplicate effector name \"" + name + "\"");
+  if (link < 0 || link >= static_cast<int>(links.size())) {
+    fail(field + ".link", "must be the index of a link, got " + std::to_string(link));
+  }
+  if (!inRange(offset)) fail(field + ".offset", kRangeProblem);
+  const int index = static_cast<int>(effectors.size());
+  effectors.push_back({name, link, offset});
+  effectorNames_.emplace(name, index);
+  return index;
+}
+
+int Model::findLink(const std::string& name) const {
+  const auto found = linkNames_.find(name);
+  return found == linkNames_.end() ? -1 : found->second;
+}
+
+int Model::findEffector(const std::string& name) const {
+  const auto found = effectorNames_.find(name);
+  return found == effectorNames_.end() ? -1 : found->second;
+}
+
+std::vector<double> Model::defaultPose() const {
+  std::vector<double> pose;
+  pose.reserve(poseLinks_.size());
+  for (int link : poseLinks_) pose.push_back(links[link].joint.value);
+  return pose;
+}
+
+void Model::orderPose(const std::vector<int>& order) {
+  std::vector<bool> taken(links.size(), false);
+  std::vector<int> poseLinks;
+  poseLinks.reserve(poseLinks_.size());
+  for (int link : order) {
+    if (link < 0 || link >= static_cast<int>(links.size())) {
+      fail("orderPose", "link index " + std::to_string(link) + " out of range");
+    }
+    if (links[link].joint.type != JointType::Fixed && !taken[link]) {
+      taken[link] = true;
+      poseLinks.push_back(link);
+    }
+  }
+  for (int link : poseLinks_) {
+    if (!taken[link]) poseLinks.push_back(link);
+  }
+  poseLinks_ = std::move(poseLinks);
+  for (int i = 0; i < dof(); ++i) links[poseLinks_[i]].poseIndex = i;
+}
+
+void Model::checkPose(const std::vector<double>& pose, const std::string& field) const {
+  if (static_cast<int>(pose.size()) != dof()) {
+    fail(field,
+         "must have " + std::to_string(dof()) + " values (one per moving joint), got " + std::to_string(pose.size()));
+  }
+  for (size_t i = 0; i < pose.size(); ++i) {
+    if (!std::isfinite(pose[i])) fail(field + "[" + std::to_string(i) + "]", "must be finite");
+  }
+}
+
+}  // namespace ikplay

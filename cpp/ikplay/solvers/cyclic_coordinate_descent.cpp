@@ -1,0 +1,60 @@
+// Cyclic coordinate descent sweep.
+#include "ikplay/solvers/cyclic_coordinate_descent.hpp"
+
+#include <cmath>
+
+namespace ikplay {
+namespace {
+
+bool isAncestorOrSelf(const Model& model, int ancestor, int link) {
+  for (; link >= 0; link = model.links[link].parent) {
+    if (link == ancestor) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void AxisAlignment::add(const glm::dvec3& axis, const glm::dvec3& from, const glm::dvec3& to, double weight) {
+  // Only the components perpendicular to the axis turn.
+  cosine += weight * (glm::dot(from, to) - glm::dot(axis, from) * glm::dot(axis, to));
+  sine += weight * glm::dot(axis, glm::cross(from, to));
+}
+
+double AxisAlignment::angle() const { return std::atan2(sine, cosine); }
+
+void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
+                                  std::vector<double>& pose, KinematicsData& data) {
+  for (int link = static_cast<int>(model.links.size()) - 1; link >= 0; --link) {
+    const Link& arc = model.links[link];
+    if (arc.poseIndex < 0) continue;
+    const Transform& frame = data.links[link];
+    const glm::dvec3 axis = frame.rotation * arc.joint.axis;
+    AxisAlignment alignment;
+    double slide = 0.0;
+    double slideWeight = 0.0;
+    for (const Goal& goal : goals) {
+      if (!goal.enabled || !isAncestorOrSelf(model, link, model.effectors[goal.effector].link)) continue;
+      const Transform& effector = data.effectors[goal.effector];
+      if (goal.position) {
+        alignment.add(axis, effector.translation - frame.translation, *goal.position - frame.translation,
+                      goal.weight);
+        slide += goal.weight * glm::dot(*goal.position - effector.translation, axis);
+        slideWeight += goal.weight;
+      }
+      if (goal.orientation) {
+        const glm::dmat3 target = glm::mat3_cast(*goal.orientation);
+        for (int k = 0; k < 3; ++k) alignment.add(axis, effector.rotation[k], target[k], goal.weight);
+      }
+    }
+    double& q = pose[arc.poseIndex];
+    if (arc.joint.type == JointType::Revolute) {
+      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle());
+    } else if (slideWeight > 0.0) {
+      q = clampToBounds(bounds, arc.poseIndex, q + slide / slideWeight);
+    }
+    forwardKinematics(model, pose, data);
+  }
+}
+
+}  // namespace ikplay

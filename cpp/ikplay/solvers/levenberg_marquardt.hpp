@@ -1,0 +1,51 @@
+// Levenberg-Marquardt iterations for the stacked goal error, with Nielsen's damping update, projected onto the joint
+// limits; the workspace is allocated once so iterating does not allocate.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "ikplay/forward_kinematics.hpp"
+#include "ikplay/goals.hpp"
+#include "ikplay/model.hpp"
+#include "ikplay/solvers/joint_bounds.hpp"
+
+namespace ikplay {
+
+// Where an LM problem stands: the pose with its kinematics, stacked Jacobian and error, all kept in step.
+struct LmPoint {
+  std::vector<double> pose;
+  KinematicsData data;
+  Eigen::MatrixXd jacobian;
+  Eigen::VectorXd error;
+};
+
+class LevenbergMarquardt {
+ public:
+  enum class Outcome {
+    Accepted,  // the trial step lowered the error and was taken
+    Rejected,  // it did not: damping raised, pose unchanged
+    Stalled,   // the step vanished or the damping ran away: a local minimum (or the goals' best)
+  };
+
+  void resize(int rows, int dof);
+  // Forget the damping (after a restart): the next iteration starts from initialDamping * max diag(J^T J).
+  void reset() { mu_ = -1.0; }
+  // One trial step from `point`; on acceptance `point` moves (pose, kinematics, Jacobian and error).
+  // `bias` (may be null) is added to the step: the null-space term.
+  Outcome iterate(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
+                  double initialDamping, const Eigen::VectorXd* bias, LmPoint& point);
+  double damping() const { return mu_ < 0.0 ? 0.0 : mu_; }
+
+ private:
+  Eigen::MatrixXd normal_;
+  Eigen::VectorXd gradient_;
+  Eigen::VectorXd step_;
+  Eigen::VectorXd image_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  LmPoint trial_;
+  double mu_ = -1.0;
+  double nu_ = 2.0;
+};
+
+}  // namespace ikplay

@@ -1,0 +1,19 @@
+# The WebAssembly module: the core plus the embind layer, emitted as an ES module and its .wasm into
+# wasm_bindings/dist/, where the package's JS face loads it.
+# Emscripten's link step runs acorn from Debian's node modules, which the system Node does not search by itself.
+set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs)
+
+file(GLOB IKPLAY_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(ikplay_wasm ${IKPLAY_BINDING_SOURCES})
+target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
+set_target_properties(ikplay_wasm PROPERTIES
+  OUTPUT_NAME ikplay_core SUFFIX ".mjs"
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/dist)
+target_link_options(ikplay_wasm PRIVATE
+  --bind -fexceptions
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createIkplayCore
+  # Node gets the .wasm bytes from node.mjs; the glue's own Node paths break under ES modules in 3.1.6.
+  -sENVIRONMENT=web,worker
+  -sALLOW_MEMORY_GROWTH=1
+  -sNODEJS_CATCH_EXIT=0 -sNODEJS_CATCH_REJECTION=0
+  -sFILESYSTEM=0)

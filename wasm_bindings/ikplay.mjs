@@ -1,0 +1,296 @@
+// The package's JS face over the WebAssembly core: scenes, forward kinematics and solvers with typed arrays in and
+// out and explicit dispose(). Loaders for Node (node.mjs) and browsers (browser.mjs) hand the instantiated core here.
+
+const FRAME = 7; // position xyz + quaternion xyzw per frame in the packed arrays
+
+function sceneText(json) {
+  if (typeof json === 'string') return json;
+  if (json === null || typeof json !== 'object') throw new Error('scene: must be a JSON object or its text');
+  return JSON.stringify(json);
+}
+
+function poseArray(pose, field, dof) {
+  if (pose === undefined) return undefined;
+  if (!(pose instanceof Float64Array)) {
+    if (!Array.isArray(pose) && !ArrayBuffer.isView(pose)) throw new Error(`${field}: must be an array of numbers`);
+    const bad = Array.from(pose).findIndex((v) => typeof v !== 'number');
+    if (bad >= 0) throw new Error(`${field}[${bad}]: must be a number`);
+    pose = Float64Array.from(pose);
+  }
+  if (dof !== undefined && pose.length !== dof) throw new Error(`${field}: expected ${dof} values, got ${pose.length}`);
+  return pose;
+}
+
+/** Splits a packed Float64Array of frames into { position, quaternion } objects. */
+export function unpackFrames(packed, names) {
+  return names.map((name, i) => ({
+    name,
+    position: Array.from(packed.subarray(i * FRAME, i * FRAME + 3)),
+    quaternion: Array.from(packed.subarray(i * FRAME + 3, i * FRAME + 7)),
+  }));
+}
+
+function reportToJs(report) {
+  return { ...report, atLimit: Array.from(report.atLimit ?? []) };
+}
+
+export function createApi(core) {
+  let defaults;
+  const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
+
+  /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
+  class Solver {
+    #scene;
+    #handle;
+    #targets;
+    #options;
+    #start;
+
+    constructor(scene, { targets, pose, ...options } = {}) {
+      const section = scene.toJSON();
+      this.#scene = scene;
+      this.#targets = targets ?? section.targets ?? [];
+      this.#options = { ...(section.solver ?? {}), ...options };
+      this.#start = poseArray(pose, 'pose') ?? scene.defaultPose();
+      this.#rebuild();
+    }
+
+    #rebuild() {
+      const handle = new core.SolverHandle(
+        this.#scene.handle,
+        JSON.stringify(this.#targets),
+        JSON.stringify(this.#options),
+        this.#start,
+      );
+      this.#handle?.delete();
+      this.#handle = handle;
+    }
+
+    get handle() {
+      if (!this.#handle) throw new Error('solver: used after dispose()');
+      return this.#handle;
+    }
+
+    get method() {
+      return this.#options.method ?? solverDefaults().method;
+    }
+
+    /** The parameters in force: the method's defaults overlaid with what was set. */
+    get options() {
+      return { ...solverDefaults(), ...this.#options };
+    }
+
+    get targets() {
+      return structuredClone(this.#targets);
+    }
+
+    /** Exactly one iteration: what it did (errors, step, damping, singular values, joints at limits, status). */
+    step() {
+      return reportToJs(this.handle.step());
+    }
+
+    /** Iterates until a stop: converged, unreachable, max-iterations, singular or timeout. */
+    solve() {
+      return this.handle.solve();
+    }
+
+    /** Back to the start pose (or to `pose`, which becomes the start); iteration 0, trace cleared. */
+    reset(pose) {
+      if (pose !== undefined) this.#start = poseArray(pose, 'pose');
+      this.handle.reset(this.#start);
+    }
+
+    pose() {
+      return this.handle.pose();
+    }
+
+    get status() {
+      return this.handle.status();
+    }
+
+    get iteration() {
+      return this.handle.iteration();
+    }
+
+    errors() {
+      return this.handle.errors();
+    }
+
+    /** New targets; by default the solver goes on from its current pose (a target dragged while playing). */
+    setTargets(targets, { keepPose = true } = {}) {
+      if (!Array.isArray(targets)) throw new Error('targets: must be an array');
+      this.handle.setGoals(JSON.stringify(targets), keepPose);
+      this.#targets = structuredClone(targets);
+    }
+
+    /** Changes the target of one effector (position, quaternion, weight, enabled), keeping the others. */
+    setTarget(effector, target) {
+      const targets = this.targets;
+      const i = targets.findIndex((t) => t.effector === effector);
+      const next = { effector, ...target };
+      if (i >= 0) targets[i] = next;
+      else targets.push(next);
+      this.setTargets(targets);
+    }
+
+    /** Changes parameters (method included); the solver restarts from the current pose. */
+    setOptions(options) {
+      const previous = this.#options;
+      const start = this.#start;
+      this.#options = { ...previous, ...options };
+      this.#start = this.pose();
+      try {
+        this.#rebuild();
+      } catch (e) {
+        this.#options = previous;
+        this.#start = start;
+        throw e;
+      }
+    }
+
+    /** The stacked Jacobian at the current pose (row-major), the inverse the method uses, and its measures. */
+    jacobian() {
+      return this.handle.jacobian();
+    }
+
+    /** Every iteration so far: { iteration, error, stepNorm, pose, errors }. */
+    trace() {
+      return this.handle.trace();
+    }
+
+    dispose() {
+      this.#handle?.delete();
+      this.#handle = null;
+    }
+  }
+
+  class Scene {
+    #handle;
+    #info;
+
+    constructor(json) {
+      this.#handle = new core.SceneModel(sceneText(json));
+      const d = this.#handle.describe();
+      this.#info = d;
+      this.name = d.name;
+      this.dof = d.dof;
+      this.isDh = d.isDh;
+      this.links = d.linkNames.map((name, i) => ({
+        name,
+        parent: d.linkParents[i],
+        origin: {
+          position: Array.from(d.linkOrigins.subarray(i * FRAME, i * FRAME + 3)),
+          quaternion: Array.from(d.linkOrigins.subarray(i * FRAME + 3, i * FRAME + 7)),
+        },
+        joint: {
+          type: d.jointTypes[i],
+          axis: Array.from(d.jointAxes.subarray(i * 3, i * 3 + 3)),
+          poseIndex: d.jointPoseIndex[i],
+        },
+      }));
+      this.joints = Array.from(d.poseLinks, (link, i) => ({
+        link,
+        name: d.linkNames[link],
+        type: d.jointTypes[link],
+        limits: Number.isFinite(d.limits[2 * i]) ? [d.limits[2 * i], d.limits[2 * i + 1]] : null,
+      }));
+      this.effectors = d.effectorNames.map((name, i) => ({
+        name,
+        link: d.effectorLinks[i],
+        offset: Array.from(d.effectorOffsets.subarray(i * 3, i * 3 + 3)),
+      }));
+      this.root = { position: Array.from(d.root.subarray(0, 3)), quaternion: Array.from(d.root.subarray(3, 7)) };
+    }
+
+    get handle() {
+      if (!this.#handle) throw new Error('scene: used after dispose()');
+      return this.#handle;
+    }
+
+    /** The joints' `value`s from the scene (0 where absent), one per non-fixed joint in scene order. */
+    defaultPose() {
+      return this.handle.defaultPose();
+    }
+
+    /** World frames of every link and effector: Float64Arrays of 7 numbers per frame (x, y, z, qx, qy, qz, qw). */
+    forwardKinematics(pose = this.defaultPose()) {
+      return this.handle.forwardKinematics(poseArray(pose, 'pose'));
+    }
+
+    /** forwardKinematics as named objects: { links: [{ name, position, quaternion }], effectors: [...] }. */
+    frames(pose) {
+      const fk = this.forwardKinematics(pose);
+      return {
+        links: unpackFrames(fk.links, this.links.map((l) => l.name)),
+        effectors: unpackFrames(fk.effectors, this.effectors.map((e) => e.name)),
+      };
+    }
+
+    /** Joint-space interpolation; continuous revolute joints take the short way round. */
+    interpolatePose(from, to, t) {
+      if (typeof t !== 'number') throw new Error('t: must be a number');
+      return this.handle.interpolate(poseArray(from, 'from'), poseArray(to, 'to'), t);
+    }
+
+    /** An IK solver; targets and parameters default to the scene's `targets` and `solver` sections. */
+    createSolver(options) {
+      return new Solver(this, options);
+    }
+
+    /** The scene as JSON (an object); `JSON.stringify` of it reloads to the same tree. */
+    toJSON() {
+      return JSON.parse(this.handle.toJson());
+    }
+
+    dispose() {
+      if (this.#handle) this.#handle.delete();
+      this.#handle = null;
+    }
+  }
+
+  return {
+    Scene,
+    Solver,
+    /** Solver method names. */
+    get solverMethods() {
+      return core.solverMethods().split(', ');
+    },
+    /** Every solver parameter with its default. */
+    get solverDefaults() {
+      return solverDefaults();
+    },
+    /** Runs a benchmark set (see README) in the module; returns { summary, solutions } as parsed JSON. */
+    runBenchmark(set) {
+      const result = core.runBenchmark(sceneText(set));
+      return { summary: JSON.parse(result.summary), solutions: JSON.parse(result.solutions).solutions };
+    },
+    /** Parses and validates a scene (JSON text or object); throws an Error naming the offending field. */
+    loadScene: (json) => new Scene(json),
+    /** Number of core objects not yet disposed (for leak checks). */
+    liveObjects: () => core.liveObjects(),
+  };
+}
+
+/** Scene links for a spherical joint: revolute x, y, z with zero-length links between them (the lecture's way). */
+export function sphericalJointLinks(name, parent, origin = { xyz: [0, 0, 0], rpy: [0, 0, 0] }) {
+  return multiAxisLinks(name, parent, origin, [
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+  ]);
+}
+
+/** Scene links for a universal joint: revolute about axis1, then axis2. */
+export function universalJointLinks(name, parent, origin, axis1, axis2) {
+  return multiAxisLinks(name, parent, origin, [axis1, axis2]);
+}
+
+function multiAxisLinks(name, parent, origin, axes) {
+  const zero = { xyz: [0, 0, 0], rpy: [0, 0, 0] };
+  return axes.map((axis, i) => ({
+    name: i === axes.length - 1 ? name : `${name}.${i + 1}`,
+    parent: i === 0 ? parent : `${name}.${i}`,
+    origin: i === 0 ? origin : zero,
+    joint: { type: 'revolute', axis },
+  }));
+}

@@ -1,0 +1,36 @@
+// The object the JS face holds for a loaded scene: the scene as written, its model and a forward-kinematics workspace.
+#pragma once
+
+#include <emscripten/val.h>
+
+#include <string>
+
+#include "ikplay/forward_kinematics.hpp"
+#include "ikplay/scene.hpp"
+#include "js_interop.hpp"
+
+namespace ikplay::wasm {
+
+// Position then quaternion [x, y, z, w] of each transform, 7 numbers apiece: the layout the JS face documents.
+emscripten::val packTransforms(const std::vector<Transform>& transforms);
+// A JS pose (typed array) as a vector, checked against the model: "<field>: expected 6 values, got 5".
+std::vector<double> poseArgument(const Model& model, const emscripten::val& pose, const char* field);
+
+struct SceneModel {
+  explicit SceneModel(const std::string& json);
+  // What JS `new` calls: a failed parse unwinds in C++ before the JS Error is thrown, so nothing leaks.
+  static SceneModel* create(const std::string& json);
+
+  std::string toJson() const;
+  emscripten::val describe() const;
+  emscripten::val defaultPose() const;
+  emscripten::val forwardKinematics(const emscripten::val& pose);
+  emscripten::val interpolate(const emscripten::val& from, const emscripten::val& to, double t) const;
+
+  LiveObject live;
+  Scene scene;
+  Model model;
+  KinematicsData data;
+};
+
+}  // namespace ikplay::wasm

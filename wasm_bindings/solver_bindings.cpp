@@ -1,0 +1,194 @@
+// embind layer for IK: a solver over a loaded scene with the step-by-step API, its Jacobian, and benchmark sets.
+#include <emscripten/bind.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ikplay/benchmark_set.hpp"
+#include "ikplay/goals_json.hpp"
+#include "ikplay/jacobian.hpp"
+#include "ikplay/jacobian_inverse.hpp"
+#include "ikplay/solvers/ik_solver.hpp"
+#include "js_interop.hpp"
+#include "scene_model.hpp"
+
+namespace ikplay::wasm {
+namespace {
+
+using emscripten::val;
+
+template <typename Vector>
+val toFloat64(const Vector& v) {
+  return toFloat64Array(v.data(), static_cast<size_t>(v.size()));
+}
+
+val goalErrorsToJs(const Model& model, const std::vector<Goal>& goals, const std::vector<GoalError>& errors) {
+  val out = val::array();
+  for (size_t i = 0; i < errors.size() && i < goals.size(); ++i) {
+    val e = val::object();
+    e.set("effector", model.effectors[goals[i].effector].name);
+    e.set("position", errors[i].position);
+    e.set("orientation", errors[i].orientation);
+    out.call<void>("push", e);
+  }
+  return out;
+}
+
+}  // namespace
+
+class SolverHandle {
+ public:
+  SolverHandle(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson,
+               const val& start)
+      : solver_(scene.model, parseGoals(scene.model, goalsJson), parseSolverOptions(optionsJson),
+                start.isUndefined() ? scene.model.defaultPose() : poseArgument(scene.model, start, "pose")) {}
+
+  // What JS `new` calls; see SceneModel::create.
+  static SolverHandle* create(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson,
+                              const val& start) {
+    return guarded([&] { return new SolverHandle(scene, goalsJson, optionsJson, start); });
+  }
+
+  val step() {
+    return guarded([&] {
+      const StepReport r = solver_.step();
+      val out = val::object();
+      out.set("iteration", r.iteration);
+      out.set("status", std::string(statusName(r.status)));
+      out.set("error", r.error);
+      out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
+      out.set("delta", toFloat64Array(r.delta));
+      out.set("stepNorm", r.stepNorm);
+      out.set("damping", r.damping);
+      out.set("singularValues", toFloat64Array(r.singularValues));
+      out.set("atLimit", toInt32Array(r.jointsAtLimit));
+      out.set("restarted", r.restarted);
+      out.set("pose", toFloat64Array(solver_.pose()));
+      return out;
+    });
+  }
+
+  val solve() {
+    return guarded([&] {
+      const SolveResult r = solver_.solve();
+      val out = val::object();
+      out.set("status", std::string(statusName(r.status)));
+      out.set("iterations", r.iterations);
+      out.set("restarts", r.restarts);
+      out.set("pose", toFloat64Array(r.pose));
+      out.set("error", r.error);
+      out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
+      out.set("closestPose", toFloat64Array(r.closestPose));
+      out.set("closestError", r.closestError);
+      val solutions = val::array();
+      for (const auto& s : r.solutions) solutions.call<void>("push", toFloat64Array(s));
+      out.set("solutions", solutions);
+      if (!r.nearestReachable.empty()) out.set("nearestReachable", toFloat64Array(r.nearestReachable));
+      return out;
+    });
+  }
+
+  void reset(const val& start) {
+    guarded([&] {
+      if (start.isUndefined()) {
+        solver_.reset();
+      } else {
+        solver_.reset(poseArgument(solver_.model(), start, "pose"));
+      }
+    });
+  }
+
+  // New targets; with keepPose the solver continues from where it is (a target dragged while playing).
+  void setGoals(const std::string& goalsJson, bool keepPose) {
+    guarded([&] {
+      std::vector<Goal> goals = parseGoals(solver_.model(), goalsJson);
+      const std::vector<double> current = solver_.pose();
+      solver_.setGoals(std::move(goals));
+      if (keepPose) solver_.reset(current);
+    });
+  }
+
+  val pose() const { return toFloat64Array(solver_.pose()); }
+  std::string status() const { return statusName(solver_.status()); }
+  int iteration() const { return solver_.iteration(); }
+  val errors() const { return goalErrorsToJs(solver_.model(), solver_.goals(), solver_.errors()); }
+
+  // The stacked Jacobian at the current pose with the inverse the method's step uses (damped for dls/lm).
+  val jacobian() {
+    return guarded([&] {
+      const Model& model = solver_.model();
+      forwardKinematics(model, solver_.pose(), data_);
+      stackedJacobian(model, data_, solver_.goals(), jacobian_);
+      const SolverOptions& options = solver_.options();
+      const bool damped = options.method == SolverMethod::Dls || options.method == SolverMethod::Lm;
+      const Eigen::MatrixXd inverse = dampedPseudoInverse(jacobian_, damped ? options.damping : 0.0);
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rowMajor = jacobian_;
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverseRowMajor = inverse;
+      val out = val::object();
+      out.set("rows", static_cast<int>(jacobian_.rows()));
+      out.set("cols", static_cast<int>(jacobian_.cols()));
+      out.set("data", toFloat64Array(rowMajor.data(), rowMajor.size()));
+      out.set("inverse", toFloat64Array(inverseRowMajor.data(), inverseRowMajor.size()));
+      out.set("inverseKind", std::string(damped ? "damped" : "pseudoinverse"));
+      out.set("singularValues", toFloat64(singularValues(jacobian_)));
+      out.set("manipulability", manipulability(jacobian_));
+      out.set("condition", conditionNumber(jacobian_));
+      return out;
+    });
+  }
+
+  val trace() const {
+    val out = val::array();
+    for (const TraceEntry& t : solver_.trace()) {
+      val e = val::object();
+      e.set("iteration", t.iteration);
+      e.set("error", t.error);
+      e.set("stepNorm", t.stepNorm);
+      e.set("pose", toFloat64Array(t.pose));
+      e.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), t.errors));
+      out.call<void>("push", e);
+    }
+    return out;
+  }
+
+ private:
+  LiveObject live_;
+  IkSolver solver_;
+  KinematicsData data_;
+  Eigen::MatrixXd jacobian_;
+};
+
+// `ikplay bench`: runs a whole set in the module, so the per-target times are WebAssembly times. The solver is the
+// set's scene.solver section (the command line writes --solver into it).
+val runBenchmark(const std::string& setJson) {
+  return guarded([&] {
+    const BenchmarkSet set = parseBenchmarkSet(setJson);
+    const SolverOptions options = parseSolverOptions(set.scene.solverJson.empty() ? "{}" : set.scene.solverJson);
+    const std::vector<BenchmarkSolution> solutions = runBenchmarkSet(set, options);
+    val out = val::object();
+    out.set("summary", benchmarkSummaryJson(summarizeBenchmark(solverMethodName(options.method), solutions)));
+    out.set("solutions", benchmarkSolutionsJson(solutions));
+    return out;
+  });
+}
+
+EMSCRIPTEN_BINDINGS(ikplay_solver) {
+  emscripten::class_<SolverHandle>("SolverHandle")
+      .constructor(&SolverHandle::create, emscripten::allow_raw_pointers())
+      .function("step", &SolverHandle::step)
+      .function("solve", &SolverHandle::solve)
+      .function("reset", &SolverHandle::reset)
+      .function("setGoals", &SolverHandle::setGoals)
+      .function("pose", &SolverHandle::pose)
+      .function("status", &SolverHandle::status)
+      .function("iteration", &SolverHandle::iteration)
+      .function("errors", &SolverHandle::errors)
+      .function("jacobian", &SolverHandle::jacobian)
+      .function("trace", &SolverHandle::trace);
+  emscripten::function("runBenchmark", &runBenchmark);
+  emscripten::function("solverMethods", +[] { return solverMethodNames(); });
+  emscripten::function("defaultSolverOptions", +[] { return writeSolverOptions(SolverOptions{}); });
+}
+
+}  // namespace ikplay::wasm

@@ -1,0 +1,223 @@
+// A drawn kinematic tree: bones between frames, joint glyphs (revolute: a disc across its axis; prismatic: a rail),
+// effector markers, and the frames K0, K1, ... of the lecture. Built once per scene, updated from packed FK output.
+import * as THREE from 'three';
+import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+
+const Y = new THREE.Vector3(0, 1, 0);
+const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16, 1);
+const unitSphere = new THREE.SphereGeometry(1, 20, 12);
+const unitBox = new THREE.BoxGeometry(1, 1, 1);
+
+export const COLORS = {
+  bone: 0x9aa9bb,
+  selected: 0x4fa3ff,
+  revolute: 0x2bb39a,
+  prismatic: 0xb48ead,
+  fixed: 0x6b7786,
+  limit: 0xff5a5a,
+  effector: 0xffa53a,
+};
+
+const standard = (color, extra = {}) => new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.1, ...extra });
+
+function label(text, className) {
+  const el = document.createElement('div');
+  el.className = `label ${className}`;
+  el.textContent = text;
+  return new CSS2DObject(el);
+}
+
+const frameAt = (packed, i, position, quaternion) => {
+  const o = i * 7;
+  position?.set(packed[o], packed[o + 1], packed[o + 2]);
+  quaternion?.set(packed[o + 3], packed[o + 4], packed[o + 5], packed[o + 6]);
+};
+
+/**
+ * Sizes for drawing a scene: `reach` (largest distance of a frame from the root) and the bone `radius`.
+ */
+export function measureScene(scene, fk) {
+  const root = new THREE.Vector3(...scene.root.position);
+  const p = new THREE.Vector3();
+  const q = new THREE.Vector3();
+  let reach = 0;
+  const bones = [];
+  const all = [...scene.links.map((_, i) => [fk.links, i]), ...scene.effectors.map((_, i) => [fk.effectors, i])];
+  for (const [packed, i] of all) {
+    frameAt(packed, i, p);
+    reach = Math.max(reach, p.distanceTo(root));
+  }
+  scene.links.forEach((link, i) => {
+    if (link.parent < 0) return;
+    frameAt(fk.links, i, p);
+    frameAt(fk.links, link.parent, q);
+    const d = p.distanceTo(q);
+    if (d > 1e-9) bones.push(d);
+  });
+  bones.sort((a, b) => a - b);
+  reach = Math.max(reach, 0.5);
+  const typical = bones.length ? bones[bones.length >> 1] : reach / 2;
+  return { reach, radius: Math.max(reach * 0.004, Math.min(reach * 0.02, typical * 0.16)) };
+}
+
+export class ChainFigure extends THREE.Group {
+  /**
+   * `ghost`: thin bones and effector dots only, in `color` at `opacity` (for ghost poses, race and solutions).
+   */
+  constructor(scene, size, { ghost = false, color = COLORS.bone, opacity = 1 } = {}) {
+    super();
+    this.scene = scene;
+    this.ghost = ghost;
+    const r = ghost ? size.radius * 0.6 : size.radius;
+    this.radius = r;
+    const transparent = opacity < 1;
+    const mat = (c) => standard(c, { transparent, opacity, depthWrite: !transparent });
+    this.materials = {
+      bone: mat(ghost ? color : COLORS.bone),
+      selected: mat(COLORS.selected),
+      revolute: mat(COLORS.revolute),
+      prismatic: mat(COLORS.prismatic),
+      fixed: mat(COLORS.fixed),
+      limit: mat(COLORS.limit),
+      effector: mat(ghost ? color : COLORS.effector),
+    };
+    this.bones = []; // { mesh, from: link index or -1 (root), to: link index, toEffector: effector index, owner }
+    this.joints = []; // per link: { sphere, glyph, rail }
+    this.effectorMarks = [];
+    this.frameAxes = [];
+    this.labels = [];
+    this.pickables = [];
+
+    const bone = (from, to, toEffector, owner) => {
+      const mesh = new THREE.Mesh(unitCylinder, this.materials.bone);
+      mesh.userData.link = owner;
+      this.add(mesh);
+      this.bones.push({ mesh, from, to, toEffector, owner });
+      if (owner >= 0) this.pickables.push(mesh);
+    };
+
+    scene.links.forEach((link, i) => {
+      bone(link.parent, i, -1, link.parent);
+      const sphere = new THREE.Mesh(unitSphere, this.materials.bone);
+      sphere.scale.setScalar(r * 1.15);
+      sphere.userData.link = i;
+      this.add(sphere);
+      this.pickables.push(sphere);
+      const joint = { sphere, glyph: null, axis: new THREE.Vector3(...link.joint.axis).normalize(), type: link.joint.type };
+      if (!ghost && link.joint.type !== 'fixed') {
+        const glyph = new THREE.Mesh(link.joint.type === 'revolute' ? unitCylinder : unitBox, this.materials[link.joint.type]);
+        if (link.joint.type === 'revolute') glyph.scale.set(r * 2.3, r * 0.9, r * 2.3);
+        else glyph.scale.set(r * 1.1, size.reach * 0.16, r * 1.1);
+        glyph.userData.link = i;
+        this.add(glyph);
+        this.pickables.push(glyph);
+        joint.glyph = glyph;
+      }
+      this.joints.push(joint);
+    });
+    scene.effectors.forEach((effector, e) => {
+      bone(effector.link, -1, e, effector.link);
+      const mark = new THREE.Mesh(unitSphere, this.materials.effector);
+      mark.scale.setScalar(r * (ghost ? 1.6 : 1.8));
+      mark.userData.link = effector.link;
+      this.add(mark);
+      this.effectorMarks.push(mark);
+    });
+
+    if (!ghost) {
+      const axesSize = Math.max(size.reach * 0.07, r * 4);
+      const root = new THREE.Group();
+      root.position.set(...scene.root.position);
+      root.quaternion.set(...scene.root.quaternion);
+      root.add(new THREE.AxesHelper(axesSize * 1.6));
+      root.add(this.#label('K0', 'frame', axesSize * 0.3));
+      this.add(root);
+      this.rootFrame = root;
+      scene.links.forEach((link, i) => {
+        const axes = new THREE.AxesHelper(axesSize);
+        axes.add(this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name));
+        this.add(axes);
+        this.frameAxes.push(axes);
+      });
+      scene.effectors.forEach((effector, e) => {
+        this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0));
+      });
+    }
+  }
+
+  #label(text, kind, offset, title) {
+    const l = label(text, kind);
+    if (title) l.element.title = title;
+    l.position.set(offset, offset, offset);
+    this.labels.push(l);
+    return l;
+  }
+
+  /** Moves everything to the world frames `fk` ({ links, effectors } packed); `pose` places prismatic rails. */
+  update(fk, pose) {
+    const a = new THREE.Vector3();
+    const b = new THREE.Vector3();
+    const q = new THREE.Quaternion();
+    const root = new THREE.Vector3(...this.scene.root.position);
+    for (const { mesh, from, to, toEffector } of this.bones) {
+      if (from < 0) a.copy(root);
+      else frameAt(fk.links, from, a);
+      if (toEffector >= 0) frameAt(fk.effectors, toEffector, b);
+      else frameAt(fk.links, to, b);
+      const length = a.distanceTo(b);
+      mesh.visible = length > 1e-9;
+      if (!mesh.visible) continue;
+      mesh.position.addVectors(a, b).multiplyScalar(0.5);
+      mesh.quaternion.setFromUnitVectors(Y, b.sub(a).divideScalar(length));
+      mesh.scale.set(this.radius, length, this.radius);
+    }
+    this.joints.forEach((joint, i) => {
+      frameAt(fk.links, i, a, q);
+      joint.sphere.position.copy(a);
+      const axis = b.copy(joint.axis).applyQuaternion(q);
+      if (joint.glyph) {
+        joint.glyph.quaternion.setFromUnitVectors(Y, axis);
+        joint.glyph.position.copy(a);
+        // A prismatic rail stays with the parent: centred where the joint value is zero.
+        const value = joint.type === 'prismatic' && pose ? pose[this.scene.links[i].joint.poseIndex] : 0;
+        joint.glyph.position.addScaledVector(axis, -value);
+      }
+      if (this.frameAxes[i]) {
+        this.frameAxes[i].position.copy(a);
+        this.frameAxes[i].quaternion.copy(q);
+      }
+    });
+    this.effectorMarks.forEach((mark, e) => frameAt(fk.effectors, e, mark.position));
+  }
+
+  /** Colours the bones of link `index` (its body: the bones to its children and effectors) as selected. */
+  setSelected(index) {
+    for (const { mesh, owner } of this.bones) mesh.material = owner === index && index >= 0 ? this.materials.selected : this.materials.bone;
+    this.joints.forEach((joint, i) => {
+      joint.sphere.material = i === index ? this.materials.selected : this.materials.bone;
+    });
+  }
+
+  /** Highlights the joints (link indices) that sit at a limit. */
+  setAtLimit(links) {
+    const set = new Set(links);
+    this.joints.forEach((joint, i) => {
+      if (joint.glyph) joint.glyph.material = set.has(i) ? this.materials.limit : this.materials[joint.type];
+    });
+  }
+
+  showFrames(visible) {
+    for (const axes of this.frameAxes) axes.visible = visible;
+    if (this.rootFrame) this.rootFrame.visible = visible;
+  }
+
+  showLabels(visible) {
+    for (const l of this.labels) l.visible = visible;
+  }
+
+  dispose() {
+    for (const l of this.labels) l.element.remove();
+    for (const m of Object.values(this.materials)) m.dispose();
+    this.removeFromParent();
+  }
+}

@@ -1,0 +1,311 @@
+// The 3-D view: renderer, orbit camera (z up, as in robotics), grid, the chain figure, targets with a
+// TransformControls gizmo, and the overlays (ghost poses, race chain, elbow solutions, annulus, manipulability
+// ellipsoid, workspace cloud). Renders on demand.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { CSS2DRenderer, CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { ChainFigure, measureScene } from './chain-figure.js';
+
+export const OVERLAY_COLORS = { raceA: 0x4fa3ff, raceB: 0xff7ad9, ghost: 0x8fb8ff, solutionA: 0x4fa3ff, solutionB: 0xffd166 };
+const TARGET_COLOR = 0xff4f8b;
+
+function niceCeil(x) {
+  const p = 10 ** Math.floor(Math.log10(x));
+  return [1, 2, 5, 10].map((m) => m * p).find((v) => v >= x);
+}
+
+export class SceneView extends EventTarget {
+  constructor(container) {
+    super();
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.setClearColor(0x12161c);
+    container.appendChild(this.renderer.domElement);
+    this.labels = new CSS2DRenderer();
+    this.labels.domElement.className = 'labels-layer';
+    container.appendChild(this.labels.domElement);
+
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 500);
+    this.camera.up.set(0, 0, 1);
+    this.camera.position.set(2.5, -3.5, 2.2);
+    this.world = new THREE.Scene();
+    this.world.add(new THREE.HemisphereLight(0xdde8ff, 0x202630, 2.2));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(3, -2, 6);
+    this.world.add(sun);
+
+    this.orbit = new OrbitControls(this.camera, this.renderer.domElement);
+    this.orbit.enableDamping = false;
+    this.orbit.addEventListener('change', () => this.requestRender());
+
+    this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
+    this.gizmo.setSize(0.8);
+    this.gizmo.addEventListener('change', () => this.requestRender());
+    this.gizmo.addEventListener('dragging-changed', (e) => {
+      this.orbit.enabled = !e.value;
+      if (!e.value) this.dispatchEvent(new CustomEvent('target-commit', { detail: this.#activeTargetIndex() }));
+    });
+    this.gizmo.addEventListener('objectChange', () => {
+      const index = this.#activeTargetIndex();
+      if (index >= 0) this.dispatchEvent(new CustomEvent('target-move', { detail: this.#targetValue(index) }));
+    });
+    this.world.add(this.gizmo.getHelper());
+
+    this.figure = null;
+    this.overlays = new THREE.Group();
+    this.world.add(this.overlays);
+    this.ghosts = [];
+    this.targets = []; // { group, spec }
+    this.extra = {}; // named overlay objects
+    this.options = { frames: true, labels: true };
+    this.#dirty = true;
+    this.#pickHandlers();
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  #dirty;
+
+  requestRender() {
+    this.#dirty = true;
+  }
+
+  resize() {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    if (!w || !h) return;
+    this.renderer.setSize(w, h);
+    this.labels.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  /** Draws if anything changed since the last frame; called from the page's animation loop. */
+  renderIfNeeded() {
+    if (!this.#dirty) return false;
+    this.#dirty = false;
+    this.renderer.render(this.world, this.camera);
+    this.labels.render(this.world, this.camera);
+    return true;
+  }
+
+  /** Rebuilds the figure for a newly loaded scene; `frame` points the camera at it. */
+  setScene(scene, fk, { frame = false } = {}) {
+    this.figure?.dispose();
+    this.clearGhosts();
+    for (const key of Object.keys(this.extra)) this.setOverlay(key, null);
+    this.size = measureScene(scene, fk);
+    this.scene = scene;
+    this.figure = new ChainFigure(scene, this.size);
+    this.world.add(this.figure);
+    this.figure.showFrames(this.options.frames);
+    this.figure.showLabels(this.options.labels);
+    this.#grid();
+    if (frame) this.frameAll(fk);
+    this.requestRender();
+  }
+
+  #grid() {
+    this.grid?.removeFromParent();
+    const span = niceCeil(this.size.reach * 2.6);
+    this.grid = new THREE.GridHelper(span, 20, 0x3a4656, 0x252c36);
+    this.grid.rotateX(Math.PI / 2);
+    this.grid.position.set(this.scene.root.position[0], this.scene.root.position[1], 0);
+    this.world.add(this.grid);
+  }
+
+  frameAll(fk) {
+    const box = new THREE.Box3();
+    const p = new THREE.Vector3();
+    for (const packed of [fk.links, fk.effectors]) {
+      for (let i = 0; i < packed.length; i += 7) box.expandByPoint(p.set(packed[i], packed[i + 1], packed[i + 2]));
+    }
+    box.expandByPoint(p.set(...this.scene.root.position));
+    const center = box.getCenter(new THREE.Vector3());
+    const radius = Math.max(box.getSize(p).length() / 2, this.size.reach * 0.6);
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    const planar = box.max.z - box.min.z < 1e-6 && this.scene.links.every((l) => Math.abs(l.joint.axis[2]) > 0.99 || l.joint.type === 'fixed');
+    const dir = planar ? new THREE.Vector3(0.15, -0.55, 1).normalize() : new THREE.Vector3(1, -1.4, 0.75).normalize();
+    this.orbit.target.copy(center);
+    this.camera.position.copy(center).addScaledVector(dir, distance);
+    this.camera.near = distance / 200;
+    this.camera.far = distance * 20;
+    this.camera.updateProjectionMatrix();
+    this.orbit.update();
+    this.requestRender();
+  }
+
+  updatePose(fk, pose) {
+    this.figure?.update(fk, pose);
+    this.requestRender();
+  }
+
+  setOptions(options) {
+    Object.assign(this.options, options);
+    this.figure?.showFrames(this.options.frames);
+    this.figure?.showLabels(this.options.labels);
+    this.requestRender();
+  }
+
+  // ---- ghosts and secondary figures
+
+  /** Faded figures at earlier poses: `fks` is a list of packed FK results, oldest first. */
+  setGhosts(fks) {
+    while (this.ghosts.length > fks.length) this.ghosts.pop().dispose();
+    while (this.ghosts.length < fks.length) {
+      const ghost = new ChainFigure(this.scene, this.size, { ghost: true, color: OVERLAY_COLORS.ghost, opacity: 0.22 });
+      this.overlays.add(ghost);
+      this.ghosts.push(ghost);
+    }
+    fks.forEach((fk, i) => this.ghosts[i].update(fk));
+    this.requestRender();
+  }
+
+  clearGhosts() {
+    this.setGhosts([]);
+  }
+
+  /** A named secondary chain (race competitor, elbow solution) in `color`; `fk` null removes it. */
+  setFigure(key, fk, color, text) {
+    if (!fk) return this.setOverlay(key, null);
+    let figure = this.extra[key];
+    if (!(figure instanceof ChainFigure) || figure.scene !== this.scene) {
+      figure = new ChainFigure(this.scene, this.size, { ghost: true, color, opacity: 0.55 });
+      if (text) {
+        const el = document.createElement('div');
+        el.className = 'label tag';
+        el.textContent = text;
+        el.style.borderColor = `#${color.toString(16).padStart(6, '0')}`;
+        figure.tag = new CSS2DObject(el);
+        figure.add(figure.tag);
+      }
+      this.setOverlay(key, figure);
+    }
+    figure.update(fk);
+    if (figure.tag) {
+      const joint = this.scene.links.length > 1 ? this.scene.links.length - 1 : 0;
+      figure.tag.position.set(fk.links[joint * 7], fk.links[joint * 7 + 1], fk.links[joint * 7 + 2]);
+    }
+    this.requestRender();
+    return figure;
+  }
+
+  /** Puts `object` into the overlay slot `key` (disposing what was there). */
+  setOverlay(key, object) {
+    const old = this.extra[key];
+    if (old && old !== object) {
+      old.removeFromParent();
+      old.dispose?.();
+      old.traverse?.((o) => {
+        o.geometry?.dispose();
+        if (o.element) o.element.remove();
+      });
+    }
+    if (object) {
+      this.extra[key] = object;
+      this.overlays.add(object);
+    } else delete this.extra[key];
+    this.requestRender();
+  }
+
+  // ---- targets
+
+  /** Shows `targets` (scene JSON targets); the gizmo sits on `active`. */
+  setTargets(targets, active = 0, visible = true) {
+    for (const t of this.targets) t.group.removeFromParent();
+    const r = this.size.radius;
+    this.targets = targets.map((spec, i) => {
+      const group = new THREE.Group();
+      const ball = new THREE.Mesh(
+        new THREE.SphereGeometry(r * 2.6, 24, 16),
+        new THREE.MeshStandardMaterial({ color: TARGET_COLOR, transparent: true, opacity: 0.45, depthWrite: false }),
+      );
+      ball.userData.target = i;
+      group.add(ball);
+      const ring = new THREE.Mesh(new THREE.TorusGeometry(r * 3.6, r * 0.35, 8, 40), new THREE.MeshBasicMaterial({ color: TARGET_COLOR }));
+      ring.userData.target = i;
+      group.add(ring);
+      if (spec.quaternion) group.add(new THREE.AxesHelper(this.size.reach * 0.12));
+      group.position.set(...(spec.position ?? [0, 0, 0]));
+      if (spec.quaternion) group.quaternion.set(...spec.quaternion);
+      const l = document.createElement('div');
+      l.className = 'label target';
+      l.textContent = `target ${spec.effector}`;
+      const tag = new CSS2DObject(l);
+      tag.position.set(0, 0, r * 5);
+      group.add(tag);
+      group.visible = visible && spec.enabled !== false;
+      this.world.add(group);
+      return { group, ball, ring, spec };
+    });
+    this.activeTarget = Math.min(active, targets.length - 1);
+    this.#attachGizmo(visible);
+    this.requestRender();
+  }
+
+  /** Moves target `index` without rebuilding (while a solver plays or automation sets it). */
+  moveTarget(index, { position, quaternion }) {
+    const t = this.targets[index];
+    if (!t) return;
+    if (position) t.group.position.set(...position);
+    if (quaternion) t.group.quaternion.set(...quaternion);
+    this.requestRender();
+  }
+
+  setGizmoMode(mode) {
+    this.gizmo.setMode(mode);
+    this.requestRender();
+  }
+
+  #attachGizmo(visible) {
+    const t = this.targets[this.activeTarget];
+    if (t && visible && t.group.visible) {
+      this.gizmo.attach(t.group);
+      this.gizmo.setMode(t.spec.quaternion ? this.gizmo.mode : 'translate');
+    } else this.gizmo.detach();
+  }
+
+  #activeTargetIndex() {
+    return this.targets.findIndex((t) => t.group === this.gizmo.object);
+  }
+
+  #targetValue(index) {
+    const { group, spec } = this.targets[index];
+    const value = { index, position: group.position.toArray() };
+    if (spec.quaternion) value.quaternion = group.quaternion.toArray();
+    return value;
+  }
+
+  // ---- picking
+
+  #pickHandlers() {
+    const el = this.renderer.domElement;
+    const ray = new THREE.Raycaster();
+    let down = null;
+    el.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
+    el.addEventListener('pointerup', (e) => {
+      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4 || this.gizmo.dragging) return;
+      const rect = el.getBoundingClientRect();
+      const ndc = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+      ray.setFromCamera(ndc, this.camera);
+      const targetHit = ray.intersectObjects(this.targets.filter((t) => t.group.visible).flatMap((t) => [t.ball, t.ring]))[0];
+      if (targetHit) {
+        this.activeTarget = targetHit.object.userData.target;
+        this.#attachGizmo(true);
+        this.requestRender();
+        return;
+      }
+      const hit = this.figure ? ray.intersectObjects(this.figure.pickables)[0] : null;
+      this.dispatchEvent(new CustomEvent('pick', { detail: hit ? hit.object.userData.link : -1 }));
+    });
+  }
+
+  /** Screen position (CSS pixels, relative to the page) of a world point: for tests and tooltips. */
+  screenOf(position) {
+    const v = new THREE.Vector3(...position).project(this.camera);
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height };
+  }
+}

@@ -82,12 +82,150 @@ export declare class Scene {
   frames(pose?: PoseLike): { links: Frame[]; effectors: Frame[] };
   interpolatePose(from: PoseLike, to: PoseLike, t: number): Float64Array;
   toJSON(): SceneJson;
+  /** An IK solver; targets and parameters default to the scene's `targets` and `solver` sections. */
+  createSolver(options?: CreateSolverOptions): Solver;
   /** Frees the core's memory for this scene; the object is unusable afterwards. */
   dispose(): void;
 }
 
+export type SolverStatus = 'running' | 'converged' | 'unreachable' | 'max-iterations' | 'singular' | 'timeout';
+
+/** Solver parameters (all optional; see README for what each method uses and the defaults). */
+export interface SolverOptions {
+  method?: SolverName;
+  positionTolerance?: number;
+  orientationTolerance?: number;
+  maxIterations?: number;
+  timeBudgetMs?: number;
+  damping?: number;
+  adaptiveDamping?: boolean;
+  adaptiveThreshold?: number;
+  svdCutoff?: number;
+  maxJointStep?: number;
+  maxTargetDistance?: number;
+  stepSize?: number;
+  nullspaceGains?: number | number[];
+  restPose?: number[];
+  limits?: 'off' | 'clamp' | 'nullspace';
+  maxRestarts?: number;
+  seed?: number;
+  stallIterations?: number;
+  stallTolerance?: number;
+  recordTrace?: boolean;
+}
+export interface CreateSolverOptions extends SolverOptions {
+  targets?: TargetJson[];
+  /** Start pose; the scene's default pose when absent. */
+  pose?: PoseLike;
+}
+
+export interface EffectorError {
+  effector: string;
+  /** Distance to the target position (scene units), 0 without one. */
+  position: number;
+  /** Angle to the target orientation (radians), 0 without one. */
+  orientation: number;
+}
+
+export interface StepReport {
+  iteration: number;
+  status: SolverStatus;
+  /** Norm of the stacked, weighted error after the step. */
+  error: number;
+  errors: EffectorError[];
+  delta: Float64Array;
+  stepNorm: number;
+  damping: number;
+  singularValues: Float64Array;
+  /** Pose indices of the joints at a limit. */
+  atLimit: number[];
+  restarted: boolean;
+  pose: Float64Array;
+}
+
+export interface SolveResult {
+  status: SolverStatus;
+  iterations: number;
+  restarts: number;
+  pose: Float64Array;
+  error: number;
+  errors: EffectorError[];
+  closestPose: Float64Array;
+  closestError: number;
+  /** analytic2: both elbow solutions; `pose` is the first. */
+  solutions: Float64Array[];
+  /** analytic2 when the target is outside the annulus: the nearest reachable point. */
+  nearestReachable?: Float64Array;
+}
+
+export interface JacobianReport {
+  rows: number;
+  cols: number;
+  /** Row-major rows x cols. */
+  data: Float64Array;
+  /** Row-major cols x rows: J+ or, for dls and lm, the damped inverse. */
+  inverse: Float64Array;
+  inverseKind: 'pseudoinverse' | 'damped';
+  singularValues: Float64Array;
+  manipulability: number;
+  /** Infinity at a singularity. */
+  condition: number;
+}
+
+export interface TraceEntry {
+  iteration: number;
+  error: number;
+  stepNorm: number;
+  pose: Float64Array;
+  errors: EffectorError[];
+}
+
+export declare class Solver {
+  readonly method: SolverName;
+  readonly options: Required<Omit<SolverOptions, 'nullspaceGains'>> & { nullspaceGains: number[] };
+  readonly targets: TargetJson[];
+  readonly status: SolverStatus;
+  readonly iteration: number;
+  step(): StepReport;
+  solve(): SolveResult;
+  reset(pose?: PoseLike): void;
+  pose(): Float64Array;
+  errors(): EffectorError[];
+  setTargets(targets: TargetJson[], options?: { keepPose?: boolean }): void;
+  setTarget(effector: string, target: Omit<TargetJson, 'effector'>): void;
+  setOptions(options: SolverOptions): void;
+  jacobian(): JacobianReport;
+  trace(): TraceEntry[];
+  dispose(): void;
+}
+
+export interface BenchmarkSet {
+  scene: SceneJson;
+  seed: number[];
+  targets: TargetJson[] | TargetJson[][];
+  positionOnly?: boolean;
+  tolerance?: { position?: number; orientation?: number };
+  budgetMs?: number;
+}
+export interface BenchmarkSummary {
+  solver: string;
+  n: number;
+  success: number;
+  median_us: number;
+  mean_us: number;
+  p95_us: number;
+  median_iterations: number;
+}
+
 export interface Ikplay {
   Scene: typeof Scene;
+  Solver: typeof Solver;
+  readonly solverMethods: SolverName[];
+  readonly solverDefaults: Required<SolverOptions>;
+  runBenchmark(set: BenchmarkSet | string): {
+    summary: BenchmarkSummary;
+    solutions: { status: SolverStatus; pose: number[]; us: number }[];
+  };
   /** Parses and validates a scene; throws an Error whose message starts with the offending field's path. */
   loadScene(json: string | SceneJson): Scene;
   /** Core objects not yet disposed. */
@@ -106,4 +244,4 @@ export declare function universalJointLinks(
   axis2: Vec3,
 ): LinkJson[];
 
-export type SolverName = 'analytic2' | 'transpose' | 'pinv' | 'dls' | 'sdls' | 'lm' | 'ccd' | 'fabrik';
+export type SolverName = 'analytic2' | 'transpose' | 'pinv' | 'pinv-svd' | 'dls' | 'sdls' | 'lm' | 'ccd' | 'fabrik';

@@ -1,4 +1,6 @@
 // Model builders, multi-DOF joints, pose interpolation and the transform helpers' round trips.
+#include "ikplay/model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 #include <random>
 
 #include "ikplay/forward_kinematics.hpp"
-#include "ikplay/model.hpp"
 #include "ikplay/pose.hpp"
 #include "ikplay/transform.hpp"
 
@@ -229,8 +230,8 @@ TEST(Transform, RpyRoundTripsThroughGimbalLock) {
 TEST(Transform, QuaternionRoundTripsIncludingHalfTurns) {
   std::mt19937 random(13);
   std::normal_distribution<double> normal;
-  std::vector<glm::dquat> quaternions{{0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0},
-                                      {1.0, 0.0, 0.0, 0.0}, {1e-9, 0.6, 0.8, 0.0}};
+  std::vector<glm::dquat> quaternions{
+      {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}, {1.0, 0.0, 0.0, 0.0}, {1e-9, 0.6, 0.8, 0.0}};
   for (int trial = 0; trial < 200; ++trial) {
     quaternions.emplace_back(normal(random), normal(random), normal(random), normal(random));
   }

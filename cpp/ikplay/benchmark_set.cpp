@@ -1,0 +1,196 @@
+// Benchmark sets: reading and writing the SET format, solving every target from the seed, and the summary.
+#include "ikplay/benchmark_set.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "ikplay/forward_kinematics.hpp"
+#include "ikplay/json_fields.hpp"
+
+namespace ikplay {
+namespace {
+
+Goal readTarget(const Model& model, const Json& value, const std::string& path, bool positionOnly) {
+  requireObject(value, path);
+  rejectUnknownKeys(value, path, {"effector", "position", "quaternion"});
+  Goal goal;
+  if (value.contains("effector")) {
+    const std::string name = readString(value["effector"], path + ".effector");
+    goal.effector = model.findEffector(name);
+    if (goal.effector < 0) failField(path + ".effector", "unknown effector \"" + name + "\"");
+  }
+  if (value.contains("position")) goal.position = readVec3(value["position"], path + ".position");
+  if (value.contains("quaternion") && !positionOnly) {
+    const std::vector<double> q = readNumbers(value["quaternion"], path + ".quaternion");
+    if (q.size() != 4) failField(path + ".quaternion", "must hold 4 numbers [x, y, z, w]");
+    goal.orientation = glm::dquat(q[3], q[0], q[1], q[2]);
+  }
+  if (!goal.position && !goal.orientation) failField(path, "needs a position or a quaternion");
+  return goal;
+}
+
+Json targetJson(const Model& model, const Goal& goal) {
+  Json entry = {{"effector", model.effectors[goal.effector].name}};
+  if (goal.position) entry["position"] = Json::array({goal.position->x, goal.position->y, goal.position->z});
+  if (goal.orientation) {
+    const glm::dquat& q = *goal.orientation;
+    entry["quaternion"] = Json::array({q.x, q.y, q.z, q.w});
+  }
+  return entry;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const size_t index = static_cast<size_t>(std::ceil(fraction * values.size())) - (fraction > 0.0 ? 1 : 0);
+  return values[std::min(index, values.size() - 1)];
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const size_t half = values.size() / 2;
+  return values.size() % 2 ? values[half] : 0.5 * (values[half - 1] + values[half]);
+}
+
+}  // namespace
+
+BenchmarkSet parseBenchmarkSet(const std::string& json) {
+  const Json document = parseJsonText(json, "set");
+  requireObject(document, "set");
+  rejectUnknownKeys(document, "", {"scene", "seed", "targets", "positionOnly", "tolerance", "budgetMs"});
+  BenchmarkSet set;
+  if (!document.contains("scene")) failField("scene", "missing");
+  try {
+    set.scene = parseScene(document["scene"].dump());
+    set.model = buildModel(set.scene);
+  } catch (const InvalidInput& error) {
+    const std::string message = error.what();
+    throw InvalidInput(message.rfind("scene", 0) == 0 ? message : "scene." + message);
+  }
+  if (!document.contains("seed")) failField("seed", "missing");
+  set.seed = readNumbers(document["seed"], "seed");
+  set.model.checkPose(set.seed, "seed");
+  if (document.contains("positionOnly")) set.positionOnly = readBool(document["positionOnly"], "positionOnly");
+  if (document.contains("tolerance")) {
+    const Json& tolerance = requireObject(document["tolerance"], "tolerance");
+    rejectUnknownKeys(tolerance, "tolerance", {"position", "orientation"});
+    if (tolerance.contains("position")) set.positionTolerance = readNumber(tolerance["position"], "tolerance.position");
+    if (tolerance.contains("orientation")) {
+      set.orientationTolerance = readNumber(tolerance["orientation"], "tolerance.orientation");
+    }
+  }
+  if (document.contains("budgetMs")) set.budgetMs = readNumber(document["budgetMs"], "budgetMs");
+  if (!document.contains("targets")) failField("targets", "missing");
+  const Json& targets = requireArray(document["targets"], "targets");
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const std::string path = fieldElement("targets", i);
+    std::vector<Goal> goals;
+    if (targets[i].is_array()) {
+      for (size_t k = 0; k < targets[i].size(); ++k) {
+        goals.push_back(readTarget(set.model, targets[i][k], fieldElement(path, k), set.positionOnly));
+      }
+      checkGoals(set.model, goals, path);
+    } else {
+      goals.push_back(readTarget(set.model, targets[i], path, set.positionOnly));
+      checkGoals(set.model, goals, "targets");
+    }
+    set.targets.push_back(std::move(goals));
+  }
+  return set;
+}
+
+std::string writeBenchmarkSet(const BenchmarkSet& set) {
+  Json document = {{"scene", Json::parse(writeScene(set.scene))}, {"seed", set.seed}};
+  Json targets = Json::array();
+  for (const std::vector<Goal>& goals : set.targets) {
+    if (goals.size() == 1) {
+      targets.push_back(targetJson(set.model, goals[0]));
+      continue;
+    }
+    Json group = Json::array();
+    for (const Goal& goal : goals) group.push_back(targetJson(set.model, goal));
+    targets.push_back(group);
+  }
+  document["targets"] = targets;
+  document["positionOnly"] = set.positionOnly;
+  document["tolerance"] = {{"position", set.positionTolerance}, {"orientation", set.orientationTolerance}};
+  document["budgetMs"] = set.budgetMs;
+  return document.dump();
+}
+
+bool poseReachesGoals(const Model& model, const std::vector<double>& pose, const std::vector<Goal>& goals,
+                      double positionTolerance, double orientationTolerance) {
+  for (int i = 0; i < model.dof(); ++i) {
+    const auto& limits = model.links[model.poseLinks()[i]].joint.limits;
+    if (limits && (pose[i] < limits->min || pose[i] > limits->max)) return false;
+  }
+  KinematicsData data;
+  forwardKinematics(model, pose, data);
+  return goalsReached(goalErrors(data, goals), goals, positionTolerance, orientationTolerance);
+}
+
+std::vector<BenchmarkSolution> runBenchmarkSet(const BenchmarkSet& set, SolverOptions options) {
+  options.positionTolerance = set.positionTolerance;
+  options.orientationTolerance = set.orientationTolerance;
+  options.timeBudgetMs = set.budgetMs;
+  options.recordTrace = false;
+  std::vector<BenchmarkSolution> solutions;
+  if (set.targets.empty()) return solutions;
+  IkSolver solver(set.model, set.targets[0], options, set.seed);
+  using Clock = std::chrono::steady_clock;
+  for (const std::vector<Goal>& goals : set.targets) {
+    solver.setGoals(goals);  // validates and resets: outside the timed region
+    const auto started = Clock::now();
+    solver.reset();
+    const SolveResult result = solver.solve();
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+    BenchmarkSolution solution{result.status, result.closestPose, us, result.iterations, false};
+    solution.success = poseReachesGoals(set.model, solution.pose, goals, set.positionTolerance,
+                                        set.orientationTolerance);
+    solutions.push_back(std::move(solution));
+  }
+  return solutions;
+}
+
+BenchmarkSummary summarizeBenchmark(const std::string& solver, const std::vector<BenchmarkSolution>& solutions) {
+  BenchmarkSummary summary;
+  summary.solver = solver;
+  summary.n = static_cast<int>(solutions.size());
+  if (solutions.empty()) return summary;
+  std::vector<double> times;
+  std::vector<double> iterations;
+  int successes = 0;
+  for (const BenchmarkSolution& solution : solutions) {
+    times.push_back(solution.us);
+    iterations.push_back(solution.iterations);
+    successes += solution.success ? 1 : 0;
+  }
+  summary.success = static_cast<double>(successes) / summary.n;
+  summary.medianUs = median(times);
+  double total = 0.0;
+  for (double t : times) total += t;
+  summary.meanUs = total / summary.n;
+  summary.p95Us = percentile(times, 0.95);
+  summary.medianIterations = median(iterations);
+  return summary;
+}
+
+std::string benchmarkSummaryJson(const BenchmarkSummary& summary) {
+  const Json document = {{"solver", summary.solver},        {"n", summary.n},
+                         {"success", summary.success},      {"median_us", summary.medianUs},
+                         {"mean_us", summary.meanUs},       {"p95_us", summary.p95Us},
+                         {"median_iterations", summary.medianIterations}};
+  return document.dump();
+}
+
+std::string benchmarkSolutionsJson(const std::vector<BenchmarkSolution>& solutions) {
+  Json list = Json::array();
+  for (const BenchmarkSolution& solution : solutions) {
+    list.push_back({{"status", statusName(solution.status)}, {"pose", solution.pose}, {"us", solution.us}});
+  }
+  return Json({{"solutions", list}}).dump();
+}
+
+}  // namespace ikplay

@@ -1,0 +1,75 @@
+// The `ikplay` command line: exact output shapes, full-precision numbers, and bad input as exit 2 with one line.
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import { badScenes, robot, robotScene, twoLink } from './fixtures.mjs';
+
+const cli = fileURLToPath(new URL('../../wasm_bindings/cli.mjs', import.meta.url));
+const dir = mkdtempSync(join(tmpdir(), 'ikplay-cli-'));
+let files = 0;
+
+function file(content) {
+  const path = join(dir, `scene${files++}.json`);
+  writeFileSync(path, typeof content === 'string' ? content : JSON.stringify(content));
+  return path;
+}
+
+function ikplay(...args) {
+  const r = spawnSync(process.execPath, [cli, ...args], { encoding: 'utf8' });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+function expectBadInput(result, pattern) {
+  assert.equal(result.code, 2, `exit status (stderr: ${result.stderr})`);
+  assert.equal(result.stdout, '');
+  const lines = result.stderr.split('\n').filter(Boolean);
+  assert.equal(lines.length, 1, `one line on stderr: ${result.stderr}`);
+  assert.match(lines[0], pattern);
+}
+
+test('fk prints links and effectors with positions and quaternions in world coordinates', () => {
+  const r = ikplay('fk', file(twoLink()));
+  assert.equal(r.code, 0, r.stderr);
+  const out = JSON.parse(r.stdout);
+  assert.deepEqual(Object.keys(out), ['links', 'effectors']);
+  assert.deepEqual(out.links.map((l) => l.name), ['upper', 'fore']);
+  for (const frame of [...out.links, ...out.effectors]) assert.deepEqual(Object.keys(frame), ['name', 'position', 'quaternion']);
+  const hand = out.effectors[0];
+  assert.equal(hand.name, 'hand');
+  assert.ok(Math.abs(hand.position[0] - (Math.cos(0.3) + 0.7 * Math.cos(0.3))) < 1e-15);
+});
+
+test('fk --pose overrides the joint values, and printed numbers round-trip at full precision', () => {
+  const r = ikplay('fk', file(twoLink()), '--pose', '0.1,0.2');
+  const hand = JSON.parse(r.stdout).effectors[0].position;
+  const expected = Math.cos(0.1) + 0.7 * Math.cos(0.1 + 0.2);
+  assert.ok(Math.abs(hand[0] - expected) < 1e-15);
+  assert.match(r.stdout, /\d\.\d{15,}/, 'numbers are printed with all their digits');
+});
+
+test('fk of a dh scene reports the effector "tool" at the published PUMA 560 position', () => {
+  const ref = robot('puma560.json');
+  const c = ref.cases.find((x) => x.label === 'q1..6');
+  const r = ikplay('fk', file(robotScene('puma560.json')), '--pose', c.q.join(','));
+  const tool = JSON.parse(r.stdout).effectors.find((e) => e.name === 'tool');
+  tool.position.forEach((v, i) => assert.ok(Math.abs(v - c.position[i]) < ref.tolerance));
+});
+
+for (const [label, scene, message] of badScenes()) {
+  test(`fk: ${label} exits 2 with one line naming the field`, () => {
+    expectBadInput(ikplay('fk', file(scene)), new RegExp(`^ikplay: ${message.source.slice(1)}`));
+  });
+}
+
+test('fk: a pose of the wrong length, a non-number pose value and a missing file exit 2', () => {
+  expectBadInput(ikplay('fk', file(twoLink()), '--pose', '1,2,3'), /^ikplay: pose: /);
+  expectBadInput(ikplay('fk', file(twoLink()), '--pose', '1,abc'), /^ikplay: --pose\[1\]: /);
+  expectBadInput(ikplay('fk', join(dir, 'missing.json')), /^ikplay: scene: cannot read .*no such file/);
+  expectBadInput(ikplay('fk'), /^ikplay: fk: expected one SCENE.json/);
+  expectBadInput(ikplay('fk', file(twoLink()), '--bogus'), /^ikplay: unknown option --bogus/);
+  expectBadInput(ikplay('teleport'), /^ikplay: unknown command "teleport"/);
+});

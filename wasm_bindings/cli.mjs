@@ -42,7 +42,8 @@ function parseNumberList(text, field) {
   if (text.trim() === '') return [];
   return text.split(',').map((part, i) => {
     const v = Number(part);
-    if (part.trim() === '' || !Number.isFinite(v)) throw new UsageError(`${field}[${i}]: "${part}" is not a finite number`);
+    if (part.trim() === '' || !Number.isFinite(v))
+      throw new UsageError(`${field}[${i}]: "${part}" is not a finite number`);
     return v;
   });
 }

@@ -221,8 +221,14 @@ export function createApi(core) {
     frames(pose) {
       const fk = this.forwardKinematics(pose);
       return {
-        links: unpackFrames(fk.links, this.links.map((l) => l.name)),
-        effectors: unpackFrames(fk.effectors, this.effectors.map((e) => e.name)),
+        links: unpackFrames(
+          fk.links,
+          this.links.map((l) => l.name),
+        ),
+        effectors: unpackFrames(
+          fk.effectors,
+          this.effectors.map((e) => e.name),
+        ),
       };
     }
 

@@ -26,7 +26,14 @@ export interface LinkJson {
 }
 export interface DhJson {
   convention: 'standard' | 'modified';
-  joints: { type?: 'revolute' | 'prismatic'; a: number; alpha: number; d?: number; theta?: number; limits?: [number, number] }[];
+  joints: {
+    type?: 'revolute' | 'prismatic';
+    a: number;
+    alpha: number;
+    d?: number;
+    theta?: number;
+    limits?: [number, number];
+  }[];
   tool?: { xyz?: Vec3; rpy?: Vec3 };
 }
 export interface TargetJson {
@@ -235,7 +242,11 @@ export interface Ikplay {
 export declare function loadIkplay(): Promise<Ikplay>;
 export default loadIkplay;
 export declare function unpackFrames(packed: Float64Array, names: string[]): Frame[];
-export declare function sphericalJointLinks(name: string, parent: string | null, origin?: LinkJson['origin']): LinkJson[];
+export declare function sphericalJointLinks(
+  name: string,
+  parent: string | null,
+  origin?: LinkJson['origin'],
+): LinkJson[];
 export declare function universalJointLinks(
   name: string,
   parent: string | null,

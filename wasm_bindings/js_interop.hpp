@@ -37,9 +37,7 @@ auto guarded(Body&& body) -> decltype(body()) {
 }
 
 // A JS array or typed array of numbers as a vector. Non-numbers become NaN, which the core rejects by field name.
-inline std::vector<double> toVector(const emscripten::val& array) {
-  return emscripten::vecFromJSArray<double>(array);
-}
+inline std::vector<double> toVector(const emscripten::val& array) { return emscripten::vecFromJSArray<double>(array); }
 
 inline emscripten::val toFloat64Array(const double* data, size_t size) {
   emscripten::val out = emscripten::val::global("Float64Array").new_(size);

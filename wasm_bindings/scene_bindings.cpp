@@ -99,8 +99,7 @@ val SceneModel::forwardKinematics(const val& pose) {
 
 val SceneModel::interpolate(const val& from, const val& to, double t) const {
   return guarded([&] {
-    return toFloat64Array(
-        interpolatePose(model, poseArgument(model, from, "from"), poseArgument(model, to, "to"), t));
+    return toFloat64Array(interpolatePose(model, poseArgument(model, from, "from"), poseArgument(model, to, "to"), t));
   });
 }
 
@@ -112,7 +111,8 @@ EMSCRIPTEN_BINDINGS(ikplay_scene) {
       .function("defaultPose", &SceneModel::defaultPose)
       .function("forwardKinematics", &SceneModel::forwardKinematics)
       .function("interpolate", &SceneModel::interpolate);
-  emscripten::function("liveObjects", +[] { return LiveObject::count; });
+  emscripten::function(
+      "liveObjects", +[] { return LiveObject::count; });
 }
 
 }  // namespace ikplay::wasm

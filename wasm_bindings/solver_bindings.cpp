@@ -39,8 +39,7 @@ val goalErrorsToJs(const Model& model, const std::vector<Goal>& goals, const std
 
 class SolverHandle {
  public:
-  SolverHandle(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson,
-               const val& start)
+  SolverHandle(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson, const val& start)
       : solver_(scene.model, parseGoals(scene.model, goalsJson), parseSolverOptions(optionsJson),
                 start.isUndefined() ? scene.model.defaultPose() : poseArgument(scene.model, start, "pose")) {}
 
@@ -187,8 +186,10 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
       .function("jacobian", &SolverHandle::jacobian)
       .function("trace", &SolverHandle::trace);
   emscripten::function("runBenchmark", &runBenchmark);
-  emscripten::function("solverMethods", +[] { return solverMethodNames(); });
-  emscripten::function("defaultSolverOptions", +[] { return writeSolverOptions(SolverOptions{}); });
+  emscripten::function(
+      "solverMethods", +[] { return solverMethodNames(); });
+  emscripten::function(
+      "defaultSolverOptions", +[] { return writeSolverOptions(SolverOptions{}); });
 }
 
 }  // namespace ikplay::wasm

@@ -179,7 +179,7 @@ std::string readName(const Json& value, const std::string& path) {
 
 JointLimits readLimits(const Json& value, const std::string& path) {
   const std::vector<double> v = readNumbers(value, path, 2);
-  if (v[0] > v[1]) fail(path, "min must not exceed max, got [" + Json(v[0]).dump() + ", " + Json(v[1]).dump() + "]");
+  if (v[0] > v[1]) fail(path, "min must not exceed max, got " + value.dump());
   return {v[0], v[1]};
 }
 

@@ -40,10 +40,13 @@ struct Scene {
   std::string solverJson;
 };
 
-// Throws InvalidInput: "scene: invalid JSON at line 1, column 7: ..." or "<field path>: <what is wrong>".
+// Checks everything one field decides (types, unknown keys, ranges, zero axes, limit order) and throws InvalidInput:
+// "scene: invalid JSON at line 1, column 7: ..." or "<field path>: <what is wrong>".
 Scene parseScene(const std::string& json);
-// Validates references (parents, cycles, duplicates, effector links) and builds the tree.
+// Validates what needs several fields (parents, cycles, duplicate names, effector links) and builds the tree, links
+// sorted parent before child and the pose in the scene's joint order.
 Model buildModel(const Scene& scene);
+// Full double precision, so parseScene reads it back to the same model.
 std::string writeScene(const Scene& scene);
 
 }  // namespace ikplay

@@ -201,8 +201,8 @@ TEST(ForwardKinematics, HundredThousandLinkPlanarChainMatchesTheClosedForm) {
   for (auto fk : {forwardKinematics, forwardKinematicsTraversal}) {
     KinematicsData data;
     fk(model, pose, data);
-    // 100,000 rotations in sequence each round off by about one ulp: allow n * 1e-14 relative to the length n.
-    EXPECT_NEAR(glm::length(data.effectors[0].translation - tip), 0.0, n * n * 1e-14);
+    // Each of the 100,000 products in sequence rounds off (about 2e-8 in all, measured): allow 1e-12 of the length.
+    EXPECT_NEAR(glm::length(data.effectors[0].translation - tip), 0.0, n * 1e-12);
     EXPECT_NEAR(data.links.back().rotation[0].x, std::cos(n * a), 1e-8);
     EXPECT_NEAR(data.links.back().rotation[0].y, std::sin(n * a), 1e-8);
   }

@@ -33,7 +33,8 @@ for (const file of ['puma560.json', 'panda.json']) {
         const position = c.position ?? c.T.map((row) => row[3]);
         const rotation = c.rotation ?? c.T?.map((row) => row.slice(0, 3));
         assertClose(tool.position, position, ref.tolerance, `${c.label} position`);
-        if (rotation) assertClose(rotationOf(tool.quaternion).flat(), rotation.flat(), ref.tolerance, `${c.label} rotation`);
+        if (rotation)
+          assertClose(rotationOf(tool.quaternion).flat(), rotation.flat(), ref.tolerance, `${c.label} rotation`);
       }
     } finally {
       scene.dispose();
@@ -47,12 +48,22 @@ test('forward kinematics of the two-link arm is the closed-form sum of its links
   const fk = scene.forwardKinematics(new Float64Array([a, b]));
   assert.ok(fk.links instanceof Float64Array && fk.effectors instanceof Float64Array);
   assert.equal(fk.links.length, 2 * 7);
-  assertClose(fk.effectors.subarray(0, 3), [Math.cos(a) + 0.7 * Math.cos(a + b), Math.sin(a) + 0.7 * Math.sin(a + b), 0], 1e-12, 'hand');
-  assertClose(fk.effectors.subarray(3, 7), [0, 0, Math.sin((a + b) / 2), Math.cos((a + b) / 2)], 1e-12, 'hand quaternion');
+  assertClose(
+    fk.effectors.subarray(0, 3),
+    [Math.cos(a) + 0.7 * Math.cos(a + b), Math.sin(a) + 0.7 * Math.sin(a + b), 0],
+    1e-12,
+    'hand',
+  );
+  assertClose(
+    fk.effectors.subarray(3, 7),
+    [0, 0, Math.sin((a + b) / 2), Math.cos((a + b) / 2)],
+    1e-12,
+    'hand quaternion',
+  );
   scene.dispose();
 });
 
-test('the default pose is the joints\' values, 0 where absent', () => {
+test("the default pose is the joints' values, 0 where absent", () => {
   const scene = ik.loadScene(twoLink());
   assert.deepEqual(Array.from(scene.defaultPose()), [0.3, 0]);
   scene.dispose();
@@ -81,7 +92,10 @@ test('a spherical joint built from three revolute joints moves its child like th
   const scene = ik.loadScene({
     format: 'ikplay-scene',
     version: 1,
-    links: [...sphericalJointLinks('shoulder', null), { name: 'arm', parent: 'shoulder', origin: { xyz: [1, 0, 0] }, joint: { type: 'fixed' } }],
+    links: [
+      ...sphericalJointLinks('shoulder', null),
+      { name: 'arm', parent: 'shoulder', origin: { xyz: [1, 0, 0] }, joint: { type: 'fixed' } },
+    ],
     effectors: [{ name: 'hand', link: 'arm' }],
   });
   assert.equal(scene.dof, 3);
@@ -94,7 +108,10 @@ test('a spherical joint built from three revolute joints moves its child like th
 
 for (const [label, scene, message] of badScenes()) {
   test(`bad input is an Error naming the field, and the module stays usable: ${label}`, () => {
-    assert.throws(() => ik.loadScene(scene), (e) => e instanceof Error && message.test(e.message));
+    assert.throws(
+      () => ik.loadScene(scene),
+      (e) => e instanceof Error && message.test(e.message),
+    );
     const ok = ik.loadScene(twoLink());
     assert.equal(ok.dof, 2);
     ok.dispose();
@@ -129,7 +146,12 @@ test('a 100,000-link chain loads and its tip lies at the sum of the links', () =
     origin: { xyz: [i ? 0.001 : 0, 0, 0] },
     joint: { type: 'prismatic', axis: [1, 0, 0] },
   }));
-  const scene = ik.loadScene({ format: 'ikplay-scene', version: 1, links, effectors: [{ name: 'tip', link: `l${n - 1}` }] });
+  const scene = ik.loadScene({
+    format: 'ikplay-scene',
+    version: 1,
+    links,
+    effectors: [{ name: 'tip', link: `l${n - 1}` }],
+  });
   const pose = new Float64Array(n).fill(0.001);
   const tip = scene.forwardKinematics(pose).effectors;
   assert.ok(Math.abs(tip[0] - (0.001 * (n - 1) + 0.001 * n)) < 1e-6, `tip x ${tip[0]}`);

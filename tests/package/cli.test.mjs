@@ -1,7 +1,7 @@
 // The `ikplay` command line: exact output shapes, full-precision numbers, and bad input as exit 2 with one line.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test } from 'node:test';
@@ -36,8 +36,12 @@ test('fk prints links and effectors with positions and quaternions in world coor
   assert.equal(r.code, 0, r.stderr);
   const out = JSON.parse(r.stdout);
   assert.deepEqual(Object.keys(out), ['links', 'effectors']);
-  assert.deepEqual(out.links.map((l) => l.name), ['upper', 'fore']);
-  for (const frame of [...out.links, ...out.effectors]) assert.deepEqual(Object.keys(frame), ['name', 'position', 'quaternion']);
+  assert.deepEqual(
+    out.links.map((l) => l.name),
+    ['upper', 'fore'],
+  );
+  for (const frame of [...out.links, ...out.effectors])
+    assert.deepEqual(Object.keys(frame), ['name', 'position', 'quaternion']);
   const hand = out.effectors[0];
   assert.equal(hand.name, 'hand');
   assert.ok(Math.abs(hand.position[0] - (Math.cos(0.3) + 0.7 * Math.cos(0.3))) < 1e-15);
@@ -72,4 +76,82 @@ test('fk: a pose of the wrong length, a non-number pose value and a missing file
   expectBadInput(ikplay('fk'), /^ikplay: fk: expected one SCENE.json/);
   expectBadInput(ikplay('fk', file(twoLink()), '--bogus'), /^ikplay: unknown option --bogus/);
   expectBadInput(ikplay('teleport'), /^ikplay: unknown command "teleport"/);
+});
+
+const reachable = () => ({ ...twoLink(), targets: [{ effector: 'hand', position: [0.9, 0.8, 0] }] });
+
+test('solve prints status, iterations, pose, effectors with errors, and a trace with --trace', () => {
+  const r = ikplay('solve', file(reachable()), '--solver', 'dls', '--trace');
+  assert.equal(r.code, 0, r.stderr);
+  const out = JSON.parse(r.stdout);
+  assert.deepEqual(Object.keys(out), ['status', 'iterations', 'pose', 'effectors', 'trace']);
+  assert.equal(out.status, 'converged');
+  assert.equal(out.trace.length, out.iterations);
+  for (const t of out.trace) assert.deepEqual(Object.keys(t), ['iteration', 'error', 'stepNorm']);
+  const hand = out.effectors[0];
+  assert.deepEqual(Object.keys(hand), ['name', 'position', 'quaternion', 'error']);
+  assert.ok(hand.error.position < 1e-5);
+  const [a, b] = out.pose;
+  assert.ok(Math.hypot(Math.cos(a) + 0.7 * Math.cos(a + b) - 0.9, Math.sin(a) + 0.7 * Math.sin(a + b) - 0.8) < 1e-5);
+});
+
+test('solve --solver analytic2 adds both elbow solutions, pose being the first', () => {
+  const out = JSON.parse(ikplay('solve', file(reachable()), '--solver', 'analytic2').stdout);
+  assert.equal(out.solutions.length, 2);
+  assert.deepEqual(out.pose, out.solutions[0]);
+  assert.notDeepEqual(out.solutions[0], out.solutions[1]);
+});
+
+test('solve: an unknown solver or a bad target exits 2 with one line naming the field', () => {
+  expectBadInput(ikplay('solve', file(reachable()), '--solver', 'magic'), /^ikplay: solver\.method: .*magic/);
+  const bad = { ...twoLink(), targets: [{ effector: 'hand', quaternion: [0, 0, 0, 0] }] };
+  expectBadInput(ikplay('solve', file(bad)), /^ikplay: targets\[0\]\.quaternion: /);
+});
+
+test('bench solves every target from the seed and prints one summary line; --out writes the solutions', () => {
+  const scene = robotScene('puma560.json');
+  const poses = [
+    [0.1, -0.3, 0.4, 0.2, -0.5, 0.3],
+    [-0.8, 0.6, -0.2, 1.0, 0.4, -1.2],
+    [1.2, -1.0, 0.9, -0.7, 0.8, 0.5],
+  ];
+  const targets = poses.map((q) => {
+    const out = JSON.parse(ikplay('fk', file(scene), '--pose', q.join(',')).stdout).effectors[0];
+    return { effector: 'tool', position: out.position, quaternion: out.quaternion };
+  });
+  const set = { scene, seed: [0, 0, 0, 0, 0, 0], targets, budgetMs: 50 };
+  const solutions = join(dir, 'solutions.json');
+  const r = ikplay('bench', file(set), '--solver', 'lm', '--out', solutions);
+  assert.equal(r.code, 0, r.stderr);
+  assert.equal(r.stdout.trim().split('\n').length, 1);
+  const summary = JSON.parse(r.stdout);
+  assert.deepEqual(Object.keys(summary), [
+    'solver',
+    'n',
+    'success',
+    'median_us',
+    'mean_us',
+    'p95_us',
+    'median_iterations',
+  ]);
+  assert.equal(summary.solver, 'lm');
+  assert.equal(summary.n, 3);
+  assert.equal(summary.success, 1);
+  const written = JSON.parse(readFileSync(solutions, 'utf8')).solutions;
+  assert.equal(written.length, 3);
+  written.forEach((s, i) => {
+    assert.deepEqual(Object.keys(s), ['status', 'pose', 'us']);
+    const reached = JSON.parse(ikplay('fk', file(scene), '--pose', s.pose.join(',')).stdout).effectors[0].position;
+    assert.ok(Math.hypot(...reached.map((v, k) => v - targets[i].position[k])) < 1e-5);
+  });
+});
+
+test('bench: a malformed set exits 2 with one line naming the field', () => {
+  expectBadInput(ikplay('bench', file('{"scene":')), /^ikplay: set: invalid JSON/);
+  const scene = robotScene('puma560.json');
+  expectBadInput(ikplay('bench', file({ scene, seed: [0, 0], targets: [] })), /^ikplay: seed: /);
+  expectBadInput(
+    ikplay('bench', file({ scene, seed: [0, 0, 0, 0, 0, 0], targets: [{ effector: 'tool', position: [0, 'x', 0] }] })),
+    /^ikplay: targets\[0\]\.position/,
+  );
 });

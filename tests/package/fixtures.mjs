@@ -28,7 +28,12 @@ export const twoLink = () => ({
       origin: { xyz: [0, 0, 0], rpy: [0, 0, 0] },
       joint: { type: 'revolute', axis: [0, 0, 1], limits: [-3.14, 3.14], value: 0.3 },
     },
-    { name: 'fore', parent: 'upper', origin: { xyz: [1, 0, 0], rpy: [0, 0, 0] }, joint: { type: 'revolute', axis: [0, 0, 1] } },
+    {
+      name: 'fore',
+      parent: 'upper',
+      origin: { xyz: [1, 0, 0], rpy: [0, 0, 0] },
+      joint: { type: 'revolute', axis: [0, 0, 1] },
+    },
   ],
   effectors: [{ name: 'hand', link: 'fore', offset: [0.7, 0, 0] }],
 });
@@ -62,7 +67,11 @@ export const badScenes = () => {
     ],
     ['huge number', withLinks((s) => (s.links[1].origin.xyz = [1e300, 0, 0])), /^links\[1\]\.origin\.xyz/],
     ['wrong type', withLinks((s) => (s.links[1].origin.xyz = 'far')), /^links\[1\]\.origin\.xyz: /],
-    ['unknown joint type', withLinks((s) => (s.links[1].joint.type = 'helical')), /^links\[1\]\.joint\.type: .*helical/],
+    [
+      'unknown joint type',
+      withLinks((s) => (s.links[1].joint.type = 'helical')),
+      /^links\[1\]\.joint\.type: .*helical/,
+    ],
     [
       'unknown DH convention',
       { format: 'ikplay-scene', version: 1, dh: { convention: 'sideways', joints: [{ a: 1, alpha: 0 }] } },

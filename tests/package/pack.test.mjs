@@ -13,7 +13,10 @@ const root = fileURLToPath(new URL('../..', import.meta.url));
 test('the packed tarball installs into an empty project, imports in Node and runs `ikplay fk`', () => {
   const work = mkdtempSync(join(tmpdir(), 'ikplay-pack-'));
   const quiet = ['--silent', '--no-audit', '--no-fund'];
-  const tarball = execFileSync('npm', ['pack', '--pack-destination', work, ...quiet], { cwd: root, encoding: 'utf8' }).trim();
+  const tarball = execFileSync('npm', ['pack', '--pack-destination', work, ...quiet], {
+    cwd: root,
+    encoding: 'utf8',
+  }).trim();
   const project = join(work, 'project');
   execFileSync('mkdir', [project]);
   writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'user-project', private: true, type: 'module' }));
@@ -26,7 +29,10 @@ test('the packed tarball installs into an empty project, imports in Node and run
      const scene = ik.loadScene(${JSON.stringify(JSON.stringify(twoLink()))});
      console.log(JSON.stringify(Array.from(scene.forwardKinematics([0, 0]).effectors.subarray(0, 3))));`,
   );
-  assert.deepEqual(JSON.parse(execFileSync(process.execPath, ['use.mjs'], { cwd: project, encoding: 'utf8' })), [1.7, 0, 0]);
+  assert.deepEqual(
+    JSON.parse(execFileSync(process.execPath, ['use.mjs'], { cwd: project, encoding: 'utf8' })),
+    [1.7, 0, 0],
+  );
 
   writeFileSync(join(project, 'scene.json'), JSON.stringify(twoLink()));
   const out = execFileSync(join(project, 'node_modules/.bin/ikplay'), ['fk', 'scene.json', '--pose', '0,0'], {

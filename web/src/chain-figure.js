@@ -130,7 +130,7 @@ export class ChainFigure extends THREE.Group {
       root.position.set(...scene.root.position);
       root.quaternion.set(...scene.root.quaternion);
       root.add(new THREE.AxesHelper(axesSize * 1.6));
-      root.add(this.#label('K0', 'frame', axesSize * 0.3));
+      root.add(this.#label('K0', 'frame root', 0));
       this.add(root);
       this.rootFrame = root;
       scene.links.forEach((link, i) => {

@@ -20,6 +20,14 @@ export class History extends EventTarget {
     this.#changed();
   }
 
+  /** Replaces the latest state (consecutive keystrokes in one field are one step). */
+  replaceTop(state) {
+    if (this.#index < 0) return this.record(state);
+    this.#states.splice(this.#index + 1);
+    this.#states[this.#index] = JSON.stringify(state);
+    this.#changed();
+  }
+
   get canUndo() {
     return this.#index > 0;
   }

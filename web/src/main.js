@@ -1,45 +1,168 @@
-// Minimal page: loads the module and draws a chain from a scene with three.js.
-import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+// The ikplay playground: loads the package, builds the view and the panels, and runs the frame loop.
+import './styles.css';
 import { loadIkplay } from 'ikplay';
+import { SceneView } from './scene-view.js';
+import { App } from './app.js';
+import { presets, DEFAULT_PRESET } from './presets/index.js';
+import { ChainEditor } from './chain-editor.js';
+import { DhTable } from './dh-table.js';
+import { PosePanel } from './pose-panel.js';
+import { Interpolation } from './interpolation.js';
+import { SolverPanel } from './solver-panel.js';
+import { ConvergencePlot } from './convergence-plot.js';
+import { JacobianView } from './jacobian-view.js';
+import { Scrubber } from './scrubber.js';
+import { Hud } from './hud.js';
+import { IkSession } from './ik-session.js';
+import { installAutomation } from './automation.js';
+import { readUrlState } from './url-state.js';
+import { saveFile, openFile, shareLink } from './file-io.js';
+import { sampleWorkspace, workspaceObject } from './overlays.js';
+import { h } from './elements.js';
 
-const scene3 = new THREE.Scene();
-const canvas = document.getElementById('viewport');
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
-camera.position.set(1.5, -2.5, 2);
-camera.up.set(0, 0, 1);
-const controls = new OrbitControls(camera, canvas);
-scene3.add(new THREE.GridHelper(4, 20, 0x445066, 0x2a303b).rotateX(Math.PI / 2));
-scene3.add(new THREE.HemisphereLight(0xffffff, 0x303040, 2));
+const $ = (id) => document.getElementById(id);
+const MODE_NAMES = { fk: 'forward kinematics', ik: 'inverse kinematics', interp: 'pose interpolation' };
+const MODE_TABS = { fk: 'pose', ik: 'solver', interp: 'pose' };
+
+function toast(message, kind = 'info') {
+  const el = h('div', { class: `toast ${kind}`, role: 'status' }, message);
+  $('toasts').append(el);
+  setTimeout(() => el.remove(), 4000);
+}
+
+function selectTab(name) {
+  for (const tab of document.querySelectorAll('[role=tab]')) {
+    const on = tab.dataset.tab === name;
+    tab.setAttribute('aria-selected', String(on));
+    $(`panel-${tab.dataset.tab}`).hidden = !on;
+  }
+}
 
 const ik = await loadIkplay();
-const scene = ik.loadScene({
-  format: 'ikplay-scene',
-  version: 1,
-  name: 'two-link arm',
-  links: [
-    { name: 'upper', parent: null, joint: { type: 'revolute', axis: [0, 0, 1], value: 0.3 } },
-    { name: 'fore', parent: 'upper', origin: { xyz: [1, 0, 0] }, joint: { type: 'revolute', axis: [0, 0, 1], value: 0.8 } },
-  ],
-  effectors: [{ name: 'hand', link: 'fore', offset: [0.7, 0, 0] }],
-});
-const fk = scene.forwardKinematics();
-const points = [];
-for (let i = 0; i < scene.links.length; i++) points.push(new THREE.Vector3(...fk.links.subarray(i * 7, i * 7 + 3)));
-points.push(new THREE.Vector3(...fk.effectors.subarray(0, 3)));
-const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color: 0xffb347 }));
-scene3.add(line);
+const view = new SceneView($('viewport'));
+const app = new App(ik, view);
+const scrubber = new Scrubber($('scrubber'));
+const hud = new Hud($('hud'));
+const posePanel = new PosePanel($('pose-sliders'), app);
+const interpolation = new Interpolation($('interpolation'), app, scrubber);
+new ChainEditor($('chain-editor'), app);
+new DhTable($('dh-table'), app);
+const panel = new SolverPanel($('solver-panel'), ik);
+const plot = new ConvergencePlot($('plot'));
+const jacobian = new JacobianView($('jacobian'));
+jacobian.clear('Switch to IK mode: the Jacobian of the current pose appears here, with its inverse and singular values.');
+const session = new IkSession({ app, view, panel, plot, jacobian, posePanel, scrubber, hud });
 
-function resize() {
-  const { clientWidth: w, clientHeight: h } = canvas;
-  renderer.setSize(w, h, false);
-  camera.aspect = w / h;
-  camera.updateProjectionMatrix();
-}
-window.addEventListener('resize', resize);
-resize();
-renderer.setAnimationLoop(() => {
-  controls.update();
-  renderer.render(scene3, camera);
+// ---- top bar
+const presetSelect = $('preset');
+presetSelect.append(...Object.entries(presets).map(([id, p]) => h('option', { value: id }, p.label)));
+presetSelect.addEventListener('change', () => {
+  session.pause();
+  app.loadPreset(presetSelect.value);
 });
+for (const button of document.querySelectorAll('#modes button')) button.addEventListener('click', () => app.setMode(button.dataset.mode));
+$('undo').addEventListener('click', () => app.undo());
+$('redo').addEventListener('click', () => app.redo());
+$('save').addEventListener('click', () => saveFile(app));
+$('open').addEventListener('click', () => openFile(app, (m) => toast(m, 'error')));
+$('share').addEventListener('click', async () => toast(await shareLink(app)));
+for (const tab of document.querySelectorAll('[role=tab]')) tab.addEventListener('click', () => selectTab(tab.dataset.tab));
+app.history.addEventListener('change', () => {
+  $('undo').disabled = !app.history.canUndo;
+  $('redo').disabled = !app.history.canRedo;
+});
+window.addEventListener('keydown', (e) => {
+  if (e.target.matches?.('input, select, textarea')) return;
+  const key = e.key.toLowerCase();
+  if ((e.ctrlKey || e.metaKey) && key === 'z') (e.shiftKey ? app.redo() : app.undo(), e.preventDefault());
+  else if ((e.ctrlKey || e.metaKey) && key === 'y') (app.redo(), e.preventDefault());
+  else if (key === 't') view.setGizmoMode('translate');
+  else if (key === 'r') view.setGizmoMode('rotate');
+  else if (key === ' ' && app.mode === 'ik') (session.runner.playing ? session.pause() : session.play(), e.preventDefault());
+});
+
+// ---- view toggles
+const toggles = {
+  frames: { label: 'Frames K\u1d62', on: true, apply: (on) => view.setOptions({ frames: on }) },
+  labels: { label: 'Labels', on: true, apply: (on) => view.setOptions({ labels: on }) },
+  ghosts: { label: 'Ghosts', on: true, apply: (on) => ((session.options.ghosts = on), (session.dirty = true)) },
+  ellipsoid: { label: 'Ellipsoid', on: true, apply: (on) => ((session.options.ellipsoid = on), view.setOverlay('ellipsoid', null), (session.dirty = true)) },
+};
+for (const [key, t] of Object.entries(toggles)) {
+  const button = h('button', { class: 'toggle', 'aria-pressed': String(t.on), dataset: { toggle: key } }, t.label);
+  button.addEventListener('click', () => {
+    t.on = !t.on;
+    button.setAttribute('aria-pressed', String(t.on));
+    t.apply(t.on);
+  });
+  $('view-tools').append(button);
+}
+const workspaceButton = h('button', { class: 'toggle', 'aria-pressed': 'false', dataset: { toggle: 'workspace' }, title: 'reachable workspace: effector positions of random poses within the limits' }, 'Workspace');
+workspaceButton.addEventListener('click', () => {
+  const on = workspaceButton.getAttribute('aria-pressed') !== 'true';
+  workspaceButton.setAttribute('aria-pressed', String(on));
+  view.setOverlay('workspace', on ? workspaceObject(sampleWorkspace(app.scene, Math.round(Math.min(6000, 120000 / Math.max(1, app.scene.dof))))) : null);
+});
+const gizmoButton = h('button', { class: 'toggle', title: 'target gizmo: translate (T) or rotate (R) for orientation targets' }, 'Move');
+gizmoButton.addEventListener('click', () => {
+  const rotate = view.gizmo.mode !== 'rotate';
+  view.setGizmoMode(rotate ? 'rotate' : 'translate');
+  gizmoButton.textContent = rotate ? 'Rotate' : 'Move';
+});
+$('view-tools').append(workspaceButton, gizmoButton, h('button', { class: 'toggle', title: 'fit the chain in view', onclick: () => view.frameAll(app.scene.forwardKinematics(app.pose)) }, 'Fit'));
+
+// ---- app events that the shell reflects
+app.addEventListener('mode', ({ detail: { mode } }) => {
+  for (const b of document.querySelectorAll('#modes button')) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
+  document.body.dataset.mode = mode;
+  hud.set({ mode: MODE_NAMES[mode] });
+  if (mode === 'fk') scrubber.hide();
+  if (mode !== 'ik') hud.set({ status: '\u2014', iteration: 0, error: null, ms: 0 });
+  selectTab(MODE_TABS[mode]);
+  gizmoButton.hidden = mode !== 'ik';
+});
+app.addEventListener('scene', ({ detail }) => {
+  $('scene-name').textContent = app.doc.name ?? 'untitled scene';
+  $('scene-about').textContent = presets[app.presetId]?.about ?? '';
+  if (presets[app.presetId]) presetSelect.value = app.presetId;
+  $('error-banner').hidden = true;
+  if (detail.structural) {
+    workspaceButton.setAttribute('aria-pressed', 'false');
+  }
+});
+app.addEventListener('error', ({ detail }) => {
+  const banner = $('error-banner');
+  banner.hidden = false;
+  banner.replaceChildren(
+    h('b', {}, 'Not applied: '),
+    h('code', {}, detail.path || 'scene'),
+    ` ${detail.message}`,
+    h('button', { class: 'link', onclick: () => app.document.revert() }, 'Revert'),
+  );
+});
+
+// ---- start: the URL's scene, else the default preset
+const shared = readUrlState();
+app.setMode(shared?.mode ?? 'fk');
+let started = false;
+if (shared) {
+  try {
+    app.loadDocument(shared.scene, { frame: true, pose: shared.pose?.length ? shared.pose : null });
+    started = true;
+  } catch (error) {
+    toast(`The shared scene did not load: ${error.message}`, 'error');
+  }
+}
+if (!started) app.loadPreset(DEFAULT_PRESET);
+hud.set({ mode: MODE_NAMES[app.mode] });
+app.dispatchEvent(new CustomEvent('mode', { detail: { mode: app.mode } }));
+installAutomation({ app, session, panel, plot, presets });
+
+function frame(now) {
+  session.tick(now);
+  interpolation.tick(now);
+  view.renderIfNeeded();
+  requestAnimationFrame(frame);
+}
+requestAnimationFrame(frame);
+document.body.dataset.ready = 'true';

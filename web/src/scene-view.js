@@ -123,10 +123,12 @@ export class SceneView extends EventTarget {
       for (let i = 0; i < packed.length; i += 7) box.expandByPoint(p.set(packed[i], packed[i + 1], packed[i + 2]));
     }
     box.expandByPoint(p.set(...this.scene.root.position));
-    const center = box.getCenter(new THREE.Vector3());
-    const radius = Math.max(box.getSize(p).length() / 2, this.size.reach * 0.6);
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
     const planar = box.max.z - box.min.z < 1e-6 && this.scene.links.every((l) => Math.abs(l.joint.axis[2]) > 0.99 || l.joint.type === 'fixed');
+    // A planar arm: its whole reach (the annulus) around the root; otherwise the chain as posed.
+    const center = planar ? new THREE.Vector3(...this.scene.root.position) : box.getCenter(new THREE.Vector3());
+    const radius = planar ? this.size.reach * 1.02 : Math.max(box.getSize(p).length() / 2, this.size.reach * 0.6);
+    const fov = Math.min(this.camera.fov, this.camera.fov * this.camera.aspect);
+    const distance = (radius / Math.sin(THREE.MathUtils.degToRad(fov / 2))) * 1.02;
     const dir = planar ? new THREE.Vector3(0.15, -0.55, 1).normalize() : new THREE.Vector3(1, -1.4, 0.75).normalize();
     this.orbit.target.copy(center);
     this.camera.position.copy(center).addScaledVector(dir, distance);

@@ -142,8 +142,9 @@ struct IkSolver::State {
   int restarts = 0;
   SolveStatus status = SolveStatus::Running;
   std::vector<GoalError> errors;
-  double bestError = 0.0;  // for stall detection
-  int stalledFor = 0;
+  double windowError = 0.0;  // the error where the current stall window began
+  int stalledFor = 0;        // iterations into the window
+  bool stalled = false;
   std::vector<double> closestPose;
   double closestError = 0.0;
   std::vector<TraceEntry> trace;
@@ -218,13 +219,21 @@ struct IkSolver::State {
     nearestReachable.clear();
     lm.reset();
     refresh();
-    bestError = point.error.norm();
+    windowError = point.error.norm();
     stalledFor = 0;
+    stalled = false;
     closestPose = point.pose;
-    closestError = bestError;
-    if (goalsReached(errors, goals, options.positionTolerance, options.orientationTolerance)) {
-      status = SolveStatus::Converged;
-    }
+    closestError = windowError;
+    // With a null-space bias the pose keeps moving toward the rest pose after the goals are reached.
+    if (reached() && !gains.any()) status = SolveStatus::Converged;
+  }
+
+  bool reached() const { return goalsReached(errors, goals, options.positionTolerance, options.orientationTolerance); }
+
+  // lm restarts after every stall, so a search that ends by its iteration or time limit having stalled before has
+  // found nothing better than the closest approach: the goals count as unreachable.
+  SolveStatus endOfSearch(SolveStatus limit) const {
+    return options.method == SolverMethod::Lm && restarts > 0 ? SolveStatus::Unreachable : limit;
   }
 
   bool nullspaceActive() const { return options.limits == LimitsMode::Nullspace || gains.any(); }
@@ -301,7 +310,7 @@ struct IkSolver::State {
     const auto outcome = lm.iterate(model, goals, bounds, options.damping, gains.any() ? &bias : nullptr, point);
     damping = lm.damping();
     if (outcome == LevenbergMarquardt::Outcome::Accepted) errors = goalErrors(point.data, goals);
-    if (outcome != LevenbergMarquardt::Outcome::Stalled && stalledFor < options.stallIterations) {
+    if (outcome != LevenbergMarquardt::Outcome::Stalled && !stalled) {
       return SolveStatus::Running;
     }
     if (restarts >= options.maxRestarts) return SolveStatus::Unreachable;
@@ -312,8 +321,9 @@ struct IkSolver::State {
     }
     lm.reset();
     refresh();
-    bestError = point.error.norm();
+    windowError = point.error.norm();
     stalledFor = 0;
+    stalled = false;
     return SolveStatus::Running;
   }
 
@@ -360,22 +370,23 @@ struct IkSolver::State {
       closestError = error;
       closestPose = point.pose;
     }
-    if (error < bestError * (1.0 - options.stallTolerance)) {
-      bestError = error;
+    // Progress is judged over windows of stallIterations: a window that ends above (1 - stallTolerance) times the
+    // error it started with has stalled.
+    if (++stalledFor >= options.stallIterations) {
+      stalled = error > windowError * (1.0 - options.stallTolerance);
+      windowError = error;
       stalledFor = 0;
-    } else {
-      ++stalledFor;
     }
-    if (goalsReached(errors, goals, options.positionTolerance, options.orientationTolerance)) {
+    if (reached() && (!gains.any() || stepNorm() <= options.orientationTolerance)) {
       status = SolveStatus::Converged;
     } else if (stop != SolveStatus::Running) {
       status = stop;
     } else if (options.method == SolverMethod::Analytic2) {
       status = SolveStatus::Unreachable;  // reachable in theory, but not within tolerance
-    } else if (options.method != SolverMethod::Lm && stalledFor >= options.stallIterations) {
+    } else if (options.method != SolverMethod::Lm && stalled) {
       status = SolveStatus::Unreachable;
     } else if (iteration >= options.maxIterations) {
-      status = SolveStatus::MaxIterations;
+      status = endOfSearch(SolveStatus::MaxIterations);
     }
     if (options.recordTrace) trace.push_back(traceEntry());
   }
@@ -455,7 +466,9 @@ SolveResult IkSolver::solve() {
       std::chrono::duration<double, std::milli>(s.options.timeBudgetMs));
   while (s.status == SolveStatus::Running) {
     s.iterate();
-    if (timed && s.status == SolveStatus::Running && Clock::now() - started >= budget) s.status = SolveStatus::Timeout;
+    if (timed && s.status == SolveStatus::Running && Clock::now() - started >= budget) {
+      s.status = s.endOfSearch(SolveStatus::Timeout);
+    }
   }
   SolveResult result;
   result.status = s.status;

@@ -1,0 +1,91 @@
+// Shared set-up for the browser tests: a static server over the built playground (web/dist) and headless Chromium
+// launched as TOOLCHAIN.md says, with console errors collected per page.
+import { createServer } from 'node:http';
+import { readFile, mkdtemp, mkdir, rm } from 'node:fs/promises';
+import { extname, join, normalize } from 'node:path';
+import { tmpdir } from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const root = fileURLToPath(new URL('../../web/dist/', import.meta.url));
+export const artifacts = fileURLToPath(new URL('../artifacts/', import.meta.url));
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.mjs': 'text/javascript',
+  '.css': 'text/css',
+  '.json': 'application/json',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+};
+
+function serve() {
+  const server = createServer(async (req, res) => {
+    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
+    try {
+      const body = await readFile(join(root, path.endsWith('/') ? `${path}index.html` : path));
+      res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? (path.endsWith('/') ? TYPES['.html'] : 'application/octet-stream') });
+      res.end(body);
+    } catch {
+      res.writeHead(404);
+      res.end('not found');
+    }
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+/** Starts the server and the browser; returns { url, open(path, viewport), close() }. */
+export async function startBrowser() {
+  const server = await serve();
+  const url = `http://127.0.0.1:${server.address().port}/`;
+  const profile = await mkdtemp(join(tmpdir(), 'ikplay-chromium-'));
+  await mkdir(artifacts, { recursive: true });
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1280, height: 800 },
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+  return {
+    url,
+    context,
+    /** A page at `path` (hash included) once the playground is ready; page.consoleErrors collects errors. */
+    async open(path = '', viewport = { width: 1280, height: 800 }) {
+      const page = await context.newPage();
+      page.consoleErrors = [];
+      page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
+      page.on('pageerror', (e) => page.consoleErrors.push(String(e)));
+      await page.setViewportSize(viewport);
+      await page.goto(url + path);
+      await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
+      return page;
+    },
+    async close() {
+      await context.close();
+      server.close();
+      await rm(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/** Fraction of canvas pixels that differ from the clear colour: more than a few percent means something is drawn. */
+export function drawnFraction(page) {
+  return page.evaluate(() => {
+    const src = document.querySelector('#viewport canvas');
+    const c = document.createElement('canvas');
+    c.width = 160;
+    c.height = 100;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0, c.width, c.height);
+    const { data } = g.getImageData(0, 0, c.width, c.height);
+    const [r0, g0, b0] = [0x12, 0x16, 0x1c];
+    let drawn = 0;
+    for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 30) drawn++;
+    return drawn / (data.length / 4);
+  });
+}
+
+/** Waits for the next two animation frames (the page renders on demand in its frame loop). */
+export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

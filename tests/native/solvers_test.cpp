@@ -1,0 +1,397 @@
+// Every IK method on the reference arms, random trees and planar arms, checked by forward kinematics of the pose
+// it returns; plus the step API, null-space bias, limits, singular starts, unreachable goals and trace replay.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ikplay/benchmark_set.hpp"
+#include "ikplay/forward_kinematics.hpp"
+#include "ikplay/solvers/analytic_two_link.hpp"
+#include "ikplay/solvers/ik_solver.hpp"
+#include "kinematic_fixtures.hpp"
+
+namespace ikplay {
+namespace {
+
+// Goals at the effectors' frames in `pose`: reachable by construction.
+std::vector<Goal> goalsAt(const Model& model, const std::vector<double>& pose, bool orientation) {
+  KinematicsData data;
+  forwardKinematics(model, pose, data);
+  std::vector<Goal> goals;
+  for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
+    Goal goal;
+    goal.effector = e;
+    goal.position = data.effectors[e].translation;
+    if (orientation) goal.orientation = quaternionFromRotation(data.effectors[e].rotation);
+    goals.push_back(goal);
+  }
+  return goals;
+}
+
+bool withinLimits(const Model& model, const std::vector<double>& pose) {
+  for (int i = 0; i < model.dof(); ++i) {
+    const auto& limits = model.links[model.poseLinks()[i]].joint.limits;
+    if (limits && (pose[i] < limits->min || pose[i] > limits->max)) return false;
+  }
+  return true;
+}
+
+bool allFinite(const std::vector<double>& pose) {
+  for (double q : pose) {
+    if (!std::isfinite(q)) return false;
+  }
+  return true;
+}
+
+SolverOptions optionsFor(SolverMethod method) {
+  SolverOptions options;
+  options.method = method;
+  options.maxIterations = 2000;
+  options.damping = method == SolverMethod::Lm ? 1e-3 : 0.05;
+  options.maxJointStep = method == SolverMethod::Lm ? 0.0 : 0.3;
+  options.stallIterations = 50;
+  return options;
+}
+
+struct ArmCase {
+  const char* file;
+  SolverMethod method;
+  bool orientation;
+};
+
+class ReferenceArm : public ::testing::TestWithParam<ArmCase> {};
+
+TEST_P(ReferenceArm, ConvergesOnReachableTargetsCheckedByForwardKinematics) {
+  const ArmCase& param = GetParam();
+  const Model model = fixtures::loadRobot(param.file);
+  std::mt19937 rng(5);
+  SolverOptions options = optionsFor(param.method);
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::vector<double> target = fixtures::randomPose(model, rng);
+    // Start near the target, as the playground does while dragging; lm also gets the mid-limit start.
+    std::vector<double> start = target;
+    for (double& q : start) q += std::uniform_real_distribution<double>(-0.2, 0.2)(rng);
+    const std::vector<Goal> goals = goalsAt(model, target, param.orientation);
+    IkSolver solver(model, goals, options, start);
+    const SolveResult result = solver.solve();
+    EXPECT_EQ(result.status, SolveStatus::Converged) << param.file << " " << solverMethodName(param.method);
+    EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5))
+        << param.file << " " << solverMethodName(param.method) << " trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Methods, ReferenceArm,
+    ::testing::Values(ArmCase{"puma560.json", SolverMethod::Transpose, false},
+                      ArmCase{"puma560.json", SolverMethod::Pinv, true}, ArmCase{"ur5.json", SolverMethod::Pinv, true},
+                      ArmCase{"iiwa14.json", SolverMethod::Pinv, true},
+                      ArmCase{"puma560.json", SolverMethod::PinvSvd, true},
+                      ArmCase{"iiwa14.json", SolverMethod::PinvSvd, true},
+                      ArmCase{"puma560.json", SolverMethod::Dls, true}, ArmCase{"ur5.json", SolverMethod::Dls, true},
+                      ArmCase{"iiwa14.json", SolverMethod::Dls, true}, ArmCase{"puma560.json", SolverMethod::Sdls, true},
+                      ArmCase{"iiwa14.json", SolverMethod::Sdls, true}, ArmCase{"puma560.json", SolverMethod::Lm, true},
+                      ArmCase{"ur5.json", SolverMethod::Lm, true}, ArmCase{"iiwa14.json", SolverMethod::Lm, true},
+                      ArmCase{"puma560.json", SolverMethod::Ccd, false},
+                      ArmCase{"iiwa14.json", SolverMethod::Ccd, false},
+                      ArmCase{"ur5.json", SolverMethod::Fabrik, false},
+                      ArmCase{"iiwa14.json", SolverMethod::Fabrik, false}),
+    [](const ::testing::TestParamInfo<ArmCase>& info) {
+      std::string name = std::string(info.param.file).substr(0, std::string(info.param.file).find('.')) + "_" +
+                         solverMethodName(info.param.method);
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
+
+TEST(LevenbergMarquardt, SolvesFullPoseTargetsFromTheMidLimitPoseWithinLimits) {
+  for (const char* file : {"ur5.json", "puma560.json", "iiwa14.json"}) {
+    const Model model = fixtures::loadRobot(file);
+    std::mt19937 rng(17);
+    SolverOptions options;
+    options.method = SolverMethod::Lm;
+    options.maxIterations = 5000;
+    std::vector<double> mid(model.dof());
+    for (int i = 0; i < model.dof(); ++i) {
+      const auto& limits = *model.links[model.poseLinks()[i]].joint.limits;
+      mid[i] = 0.5 * (limits.min + limits.max);
+    }
+    IkSolver solver(model, goalsAt(model, mid, true), options, mid);
+    for (int trial = 0; trial < 20; ++trial) {
+      const std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), true);
+      solver.setGoals(goals);
+      const SolveResult result = solver.solve();
+      EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5)) << file << " trial " << trial;
+    }
+  }
+}
+
+TEST(Solvers, ConvergeOnRandomTreesWithSeveralPositionGoals) {
+  std::mt19937 rng(23);
+  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Sdls, SolverMethod::Lm, SolverMethod::Ccd,
+                              SolverMethod::PinvSvd}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const Model model = fixtures::randomTree(rng, 14, false);
+      const std::vector<double> target = fixtures::randomPose(model, rng);
+      std::vector<double> start = target;
+      for (double& q : start) q += std::uniform_real_distribution<double>(-0.15, 0.15)(rng);
+      const std::vector<Goal> goals = goalsAt(model, target, false);
+      SolverOptions options = optionsFor(method);
+      options.maxIterations = 5000;
+      IkSolver solver(model, goals, options, start);
+      const SolveResult result = solver.solve();
+      EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5))
+          << solverMethodName(method) << " trial " << trial << " status " << statusName(result.status);
+    }
+  }
+}
+
+TEST(AnalyticTwoLink, ReturnsBothElbowsExactly) {
+  const Model model = fixtures::planarArm({1.0, 0.7});
+  const auto arm = detectTwoLinkArm(model, 0);
+  ASSERT_TRUE(arm.has_value());
+  EXPECT_NEAR(arm->l1, 1.0, 1e-15);
+  EXPECT_NEAR(arm->l2, 0.7, 1e-15);
+  Goal goal;
+  goal.position = glm::dvec3(0.9, 0.8, 0.0);
+  SolverOptions options;
+  options.method = SolverMethod::Analytic2;
+  IkSolver solver(model, {goal}, options, {0.0, 0.0});
+  const SolveResult result = solver.solve();
+  EXPECT_EQ(result.status, SolveStatus::Converged);
+  EXPECT_EQ(result.iterations, 1);
+  ASSERT_EQ(result.solutions.size(), 2u);
+  KinematicsData data;
+  for (const std::vector<double>& pose : result.solutions) {
+    forwardKinematics(model, pose, data);
+    EXPECT_LT(glm::length(data.effectors[0].translation - *goal.position), 1e-14);
+  }
+  // Mirror images about the line to the target: opposite elbow angles.
+  EXPECT_NEAR(result.solutions[0][1], -result.solutions[1][1], 1e-14);
+  EXPECT_GT(std::abs(result.solutions[0][1]), 0.1);
+  EXPECT_EQ(result.pose, result.solutions[0]);
+}
+
+TEST(AnalyticTwoLink, OutsideTheAnnulusIsUnreachableWithTheNearestReachablePoint) {
+  const Model model = fixtures::planarArm({1.0, 0.4});
+  SolverOptions options;
+  options.method = SolverMethod::Analytic2;
+  for (const glm::dvec3& target : {glm::dvec3(3.0, 4.0, 0.0), glm::dvec3(0.3, 0.4, 0.0)}) {
+    Goal goal;
+    goal.position = target;
+    IkSolver solver(model, {goal}, options, {0.0, 0.0});
+    const SolveResult result = solver.solve();
+    EXPECT_EQ(result.status, SolveStatus::Unreachable);
+    ASSERT_EQ(result.nearestReachable.size(), 3u);
+    const glm::dvec3 nearest(result.nearestReachable[0], result.nearestReachable[1], result.nearestReachable[2]);
+    const double radius = glm::length(target) > 1.4 ? 1.4 : 0.6;
+    EXPECT_NEAR(glm::length(nearest), radius, 1e-14);
+    EXPECT_NEAR(glm::dot(glm::normalize(nearest), glm::normalize(target)), 1.0, 1e-14);
+    KinematicsData data;
+    forwardKinematics(model, result.pose, data);
+    EXPECT_LT(glm::length(data.effectors[0].translation - nearest), 1e-12);
+  }
+}
+
+TEST(AnalyticTwoLink, RefusesAnArmThatIsNotPlanarTwoLink) {
+  const Model model = fixtures::planarArm({1.0, 0.7, 0.5});
+  Goal goal;
+  goal.position = glm::dvec3(1.0, 0.0, 0.0);
+  SolverOptions options;
+  options.method = SolverMethod::Analytic2;
+  EXPECT_THROW(IkSolver(model, {goal}, options, {0.0, 0.0, 0.0}), InvalidInput);
+}
+
+TEST(Nullspace, MovesTowardTheRestPoseWhileTheEffectorStaysWithinTolerance) {
+  const Model model = fixtures::planarArm({1.0, 1.0, 1.0});
+  const std::vector<double> start = {0.9, -1.2, 1.0};
+  std::vector<Goal> goals = goalsAt(model, start, false);
+  for (SolverMethod method : {SolverMethod::PinvSvd, SolverMethod::Dls, SolverMethod::Lm}) {
+    SolverOptions options;
+    options.method = method;
+    options.damping = 1e-4;
+    options.nullspaceGains = {0.1};
+    options.restPose = {0.0, 0.0, 0.0};
+    options.maxIterations = 400;
+    IkSolver solver(model, goals, options, start);
+    const auto distanceToRest = [&] {
+      double sum = 0.0;
+      for (double q : solver.pose()) sum += q * q;
+      return std::sqrt(sum);
+    };
+    const double before = distanceToRest();
+    KinematicsData data;
+    for (int i = 0; i < 400 && solver.status() == SolveStatus::Running; ++i) {
+      solver.step();
+      forwardKinematics(model, solver.pose(), data);
+      ASSERT_LT(glm::length(data.effectors[0].translation - *goals[0].position), 1e-3) << solverMethodName(method);
+    }
+    EXPECT_EQ(solver.status(), SolveStatus::Converged) << solverMethodName(method);
+    EXPECT_TRUE(poseReachesGoals(model, solver.pose(), goals, 1e-5, 1e-5)) << solverMethodName(method);
+    EXPECT_LT(distanceToRest(), 0.8 * before) << solverMethodName(method);
+  }
+}
+
+TEST(Limits, EnforcedLimitsAreNeverViolatedAtAnyStep) {
+  const Model model = fixtures::loadRobot("puma560.json");
+  std::mt19937 rng(31);
+  for (LimitsMode mode : {LimitsMode::Clamp, LimitsMode::Nullspace}) {
+    for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm, SolverMethod::Ccd, SolverMethod::Transpose}) {
+      SolverOptions options = optionsFor(method);
+      options.limits = mode;
+      options.recordTrace = true;
+      options.maxIterations = 300;
+      // Targets partly outside the reachable set push joints against their limits.
+      std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), method != SolverMethod::Ccd);
+      *goals[0].position *= 1.3;
+      IkSolver solver(model, goals, options, std::vector<double>(model.dof(), 0.0));
+      const SolveResult result = solver.solve();
+      for (const TraceEntry& entry : result.trace) {
+        ASSERT_TRUE(withinLimits(model, entry.pose)) << solverMethodName(method) << " step " << entry.iteration;
+      }
+      EXPECT_TRUE(withinLimits(model, result.pose));
+    }
+  }
+}
+
+TEST(Singularity, StretchedStartGivesNoNanWithDlsAndLm) {
+  const Model model = fixtures::planarArm({1.0, 0.8, 0.6});
+  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm}) {
+    for (const glm::dvec3& target : {glm::dvec3(1.2, 0.9, 0.0), glm::dvec3(2.4, 0.0, 0.0), glm::dvec3(3.0, 0.0, 0.0)}) {
+      Goal goal;
+      goal.position = target;
+      SolverOptions options = optionsFor(method);
+      IkSolver solver(model, {goal}, options, {0.0, 0.0, 0.0});
+      const StepReport first = solver.step();
+      EXPECT_TRUE(allFinite(first.delta));
+      const SolveResult result = solver.solve();
+      EXPECT_TRUE(allFinite(result.pose)) << solverMethodName(method);
+      EXPECT_TRUE(std::isfinite(result.error));
+      if (glm::length(target) < 2.4 - 1e-9) EXPECT_EQ(result.status, SolveStatus::Converged);
+    }
+  }
+}
+
+TEST(Singularity, PinvReportsASingularJacobian) {
+  const Model model = fixtures::planarArm({1.0, 0.8});
+  Goal goal;
+  goal.position = glm::dvec3(1.0, 1.0, 0.0);
+  SolverOptions options;
+  options.method = SolverMethod::Pinv;
+  // x and y rows only through a 2-row goal are not expressible; a 3-row position goal on a planar 2-joint arm is
+  // over-determined, and at the stretched pose J^T J is singular.
+  IkSolver solver(model, {goal}, options, {0.0, 0.0});
+  const StepReport report = solver.step();
+  EXPECT_EQ(report.status, SolveStatus::Singular);
+  EXPECT_TRUE(allFinite(solver.pose()));
+}
+
+TEST(Unreachable, TargetsBeyondReachEndUnreachableWithFiniteJoints) {
+  const Model model = fixtures::planarArm({1.0, 0.8, 0.6});
+  Goal goal;
+  goal.position = glm::dvec3(2.0, 3.0, 0.5);
+  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm, SolverMethod::Sdls, SolverMethod::Ccd,
+                              SolverMethod::Fabrik, SolverMethod::PinvSvd}) {
+    SolverOptions options = optionsFor(method);
+    IkSolver solver(model, {goal}, options, {0.3, 0.2, 0.1});
+    const SolveResult result = solver.solve();
+    EXPECT_EQ(result.status, SolveStatus::Unreachable) << solverMethodName(method);
+    EXPECT_TRUE(allFinite(result.pose));
+    // The closest approach points the stretched arm at the target's projection.
+    KinematicsData data;
+    forwardKinematics(model, result.closestPose, data);
+    const double expected = glm::length(*goal.position - glm::dvec3(2.0, 3.0, 0.0) * (2.4 / std::sqrt(13.0)));
+    EXPECT_NEAR(glm::length(data.effectors[0].translation - *goal.position), expected, 1e-3)
+        << solverMethodName(method);
+  }
+}
+
+TEST(StepApi, StepsReportWhatTheyDidAndTheTraceReplaysToTheSamePose) {
+  const Model model = fixtures::loadRobot("iiwa14.json");
+  std::mt19937 rng(41);
+  const std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), true);
+  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm, SolverMethod::Ccd}) {
+    SolverOptions options = optionsFor(method);
+    options.recordTrace = true;
+    const std::vector<double> start(model.dof(), 0.1);
+    IkSolver solver(model, goals, options, start);
+    const StepReport first = solver.step();
+    EXPECT_EQ(first.iteration, 1);
+    EXPECT_EQ(first.errors.size(), goals.size());
+    EXPECT_EQ(first.delta.size(), static_cast<size_t>(model.dof()));
+    if (method != SolverMethod::Ccd) EXPECT_EQ(first.singularValues.size(), 6u);
+    const StepReport second = solver.step();
+    EXPECT_EQ(second.iteration, 2);
+    const SolveResult result = solver.solve();
+    ASSERT_EQ(result.trace.size(), static_cast<size_t>(result.iterations));
+    const std::vector<double> replayed = replayTrace(start, result.trace);
+    for (int i = 0; i < model.dof(); ++i) EXPECT_NEAR(replayed[i], result.pose[i], 1e-12);
+    EXPECT_EQ(result.trace.back().pose, result.pose);
+    const std::vector<double> atTwo = replayTrace(start, result.trace, 2);
+    for (int i = 0; i < model.dof(); ++i) EXPECT_NEAR(atTwo[i], result.trace[1].pose[i], 1e-12);
+
+    solver.reset();
+    EXPECT_EQ(solver.iteration(), 0);
+    EXPECT_EQ(solver.pose(), start);
+    EXPECT_TRUE(solver.trace().empty());
+    const SolveResult again = solver.solve();
+    EXPECT_EQ(again.pose, result.pose) << "deterministic";
+    const StepReport stopped = solver.step();
+    EXPECT_EQ(stopped.status, again.status);
+    EXPECT_EQ(stopped.stepNorm, 0.0);
+  }
+}
+
+TEST(StepApi, ADisabledGoalDoesNotBlockConvergence) {
+  const Model model = fixtures::planarArm({1.0, 0.8, 0.6});
+  std::vector<Goal> goals(2);
+  goals[0].position = glm::dvec3(1.0, 1.0, 0.0);
+  goals[1].position = glm::dvec3(50.0, 0.0, 0.0);
+  goals[1].enabled = false;
+  IkSolver solver(model, goals, optionsFor(SolverMethod::Dls), {0.2, 0.2, 0.2});
+  EXPECT_EQ(solver.solve().status, SolveStatus::Converged);
+}
+
+TEST(Names, StatusAndMethodNamesAreSpelledAsTheIssueSpellsThem) {
+  EXPECT_STREQ(statusName(SolveStatus::Converged), "converged");
+  EXPECT_STREQ(statusName(SolveStatus::Unreachable), "unreachable");
+  EXPECT_STREQ(statusName(SolveStatus::MaxIterations), "max-iterations");
+  EXPECT_STREQ(statusName(SolveStatus::Singular), "singular");
+  EXPECT_STREQ(statusName(SolveStatus::Timeout), "timeout");
+  EXPECT_STREQ(statusName(SolveStatus::Running), "running");
+  for (const char* name : {"analytic2", "transpose", "pinv", "pinv-svd", "dls", "sdls", "lm", "ccd", "fabrik"}) {
+    const auto method = solverMethodFromName(name);
+    ASSERT_TRUE(method.has_value()) << name;
+    EXPECT_STREQ(solverMethodName(*method), name);
+  }
+  EXPECT_FALSE(solverMethodFromName("newton").has_value());
+}
+
+TEST(BadInput, GoalsWithNonFiniteNumbersOrZeroQuaternionsAreRefused) {
+  const Model model = fixtures::planarArm({1.0, 0.8});
+  Goal goal;
+  goal.position = glm::dvec3(std::nan(""), 0.0, 0.0);
+  try {
+    IkSolver(model, {goal}, SolverOptions{}, {0.0, 0.0});
+    FAIL();
+  } catch (const InvalidInput& error) {
+    EXPECT_STREQ(error.what(), "targets[0].position: must hold finite numbers of magnitude at most 1e9");
+  }
+  goal.position = glm::dvec3(1.0, 0.0, 0.0);
+  goal.orientation = glm::dquat(0.0, 0.0, 0.0, 0.0);
+  try {
+    IkSolver(model, {goal}, SolverOptions{}, {0.0, 0.0});
+    FAIL();
+  } catch (const InvalidInput& error) {
+    EXPECT_STREQ(error.what(), "targets[0].quaternion: must have non-zero length");
+  }
+  goal.orientation.reset();
+  goal.effector = 3;
+  EXPECT_THROW(IkSolver(model, {goal}, SolverOptions{}, {0.0, 0.0}), InvalidInput);
+  goal.effector = 0;
+  EXPECT_THROW(IkSolver(model, {goal}, SolverOptions{}, {0.0}), InvalidInput);
+  SolverOptions options;
+  options.stepSize = -1.0;
+  EXPECT_THROW(IkSolver(model, {goal}, options, {0.0, 0.0}), InvalidInput);
+}
+
+}  // namespace
+}  // namespace ikplay

@@ -1,0 +1,184 @@
+// The playground's state: the scene document (with undo history and the URL), the pose shown, the mode, the
+// selected link and target. Panels listen to its events: 'scene', 'pose', 'mode', 'select', 'error'.
+import { SceneDocument } from './scene-document.js';
+import { History } from './history.js';
+import { writeUrlState } from './url-state.js';
+import { presets, targetsAt, goalPose } from './presets/index.js';
+
+const CORE_KEYS = new Set(['format', 'version', 'name', 'root', 'links', 'dh', 'effectors', 'targets', 'solver']);
+
+export class App extends EventTarget {
+  constructor(ik, view) {
+    super();
+    this.ik = ik;
+    this.view = view;
+    this.document = new SceneDocument(ik, CORE_KEYS);
+    this.history = new History();
+    this.mode = 'fk';
+    this.selected = -1;
+    this.pose = new Float64Array(0);
+    this.presetId = null;
+    this.goalPose = null; // the pose a preset's targets come from
+    this.document.addEventListener('change', (e) => this.#sceneChanged(e.detail));
+    this.document.addEventListener('error', (e) => this.#emit('error', e.detail));
+  }
+
+  get scene() {
+    return this.document.scene;
+  }
+
+  get doc() {
+    return this.document.doc;
+  }
+
+  get targets() {
+    return this.document.doc?.targets ?? [];
+  }
+
+  #emit(type, detail) {
+    this.dispatchEvent(new CustomEvent(type, { detail }));
+  }
+
+  /** Loads a preset by id: its scene, targets from its goal pose, and its solver. */
+  loadPreset(id) {
+    const preset = presets[id];
+    if (!preset) throw new Error(`preset: unknown "${id}"`);
+    const doc = preset.doc();
+    const probe = this.ik.loadScene(doc);
+    this.goalPose = goalPose(preset, probe);
+    doc.targets = targetsAt(probe, this.goalPose, preset.orientation);
+    doc.solver = { ...preset.solver };
+    probe.dispose();
+    this.presetId = id;
+    return this.loadDocument(doc, { frame: true });
+  }
+
+  /** Replaces the whole document (a preset, a file, a URL, automation). Throws when it does not load. */
+  loadDocument(doc, { frame = true, pose = null, record = true } = {}) {
+    this.#pendingFrame = frame;
+    this.#pendingPose = pose;
+    if (!this.document.set(doc, { replace: true })) {
+      this.#pendingFrame = false;
+      const message = this.document.error.text;
+      if (this.document.doc) this.document.revert();
+      throw new Error(message);
+    }
+    if (record) this.history.record(this.doc);
+    return this.scene;
+  }
+
+  #pendingFrame = false;
+  #pendingPose = null;
+  #recordKey = null;
+  #recordTime = 0;
+
+  /**
+   * Edits the document through `mutate(draft)`. Consecutive edits with the same `key` within a second are one
+   * undo step (typing in a field). Returns whether the edit loaded.
+   */
+  edit(mutate, { key = null } = {}) {
+    const ok = this.document.edit(mutate);
+    if (ok) {
+      const now = performance.now();
+      const coalesce = key && key === this.#recordKey && now - this.#recordTime < 1000;
+      if (coalesce) this.history.replaceTop(this.doc);
+      else this.history.record(this.doc);
+      this.#recordKey = key;
+      this.#recordTime = now;
+    }
+    return ok;
+  }
+
+  undo() {
+    const doc = this.history.undo();
+    if (doc) this.document.set(doc, { history: true });
+  }
+
+  redo() {
+    const doc = this.history.redo();
+    if (doc) this.document.set(doc, { history: true });
+  }
+
+  #sceneChanged({ structural, replace }) {
+    const scene = this.scene;
+    if (this.#syncTargets({ structural, replace })) return; // reloaded with targets for new effectors
+    if (structural || replace || this.pose.length !== scene.dof) {
+      this.pose = this.#pendingPose ? Float64Array.from(this.#pendingPose) : scene.defaultPose();
+      this.#pendingPose = null;
+      if (this.selected >= scene.links.length) this.selected = -1;
+    }
+    const fk = scene.forwardKinematics(this.pose);
+    this.view.setScene(scene, fk, { frame: this.#pendingFrame });
+    this.#pendingFrame = false;
+    this.view.updatePose(fk, this.pose);
+    this.view.figure.setSelected(this.selected);
+    this.#emit('scene', { structural: structural || replace });
+    this.#emit('pose', { source: 'scene' });
+    this.saveUrl();
+  }
+
+  /** Adds a target for each effector without one and drops targets of removed effectors; true if it reloaded. */
+  #syncTargets(detail) {
+    const doc = this.document.doc;
+    const names = new Set(this.scene.effectors.map((e) => e.name));
+    const targets = (doc.targets ?? []).filter((t) => names.has(t.effector));
+    const missing = this.scene.effectors.filter((e) => !targets.some((t) => t.effector === e.name));
+    if (!missing.length && targets.length === (doc.targets ?? []).length) return false;
+    const frames = this.scene.frames(this.pose.length === this.scene.dof ? this.pose : undefined).effectors;
+    const reach = Math.max(0.2, ...frames.map((f) => Math.hypot(...f.position)));
+    for (const e of missing) {
+      const p = frames.find((f) => f.name === e.name).position;
+      targets.push({ effector: e.name, position: p.map((v, i) => +(v + (i === 2 ? 0.15 : -0.1) * reach).toFixed(4)) });
+    }
+    const next = structuredClone(doc);
+    next.targets = targets;
+    this.document.set(next, detail);
+    return true;
+  }
+
+  /** Shows `pose` (a Float64Array of scene.dof values). */
+  setPose(pose, source = 'user') {
+    this.pose = Float64Array.from(pose);
+    const fk = this.scene.forwardKinematics(this.pose);
+    this.view.updatePose(fk, this.pose);
+    this.#emit('pose', { source, fk });
+    return fk;
+  }
+
+  setMode(mode) {
+    if (mode === this.mode) return;
+    this.mode = mode;
+    this.#emit('mode', { mode });
+    this.saveUrl();
+  }
+
+  select(index) {
+    this.selected = index;
+    this.view.figure?.setSelected(index);
+    this.view.requestRender();
+    this.#emit('select', { index });
+  }
+
+  /** Changes a target in the document without an undo step per drag event (the drag end records one). */
+  setTargetValue(index, value, { record = false } = {}) {
+    const doc = this.document.doc;
+    const target = doc.targets[index];
+    if (!target) return;
+    if (value.position) target.position = value.position.map((v) => +v.toFixed(6));
+    if (value.quaternion) target.quaternion = value.quaternion.map((v) => +v.toFixed(8));
+    if (value.enabled !== undefined) target.enabled = value.enabled;
+    this.document.draft = structuredClone(doc);
+    if (record) this.history.record(doc);
+    this.#emit('targets', { index });
+    this.saveUrl();
+  }
+
+  /** The state a shared link carries. */
+  shareState() {
+    return { scene: this.doc, pose: Array.from(this.pose), mode: this.mode };
+  }
+
+  saveUrl() {
+    if (this.doc) writeUrlState(this.shareState());
+  }
+}

@@ -1,0 +1,87 @@
+// window.ikplay: the page's interface for automation and lesson pages. After loadScene the page is paused: iterations
+// run only through step(), solve() or play().
+const plain = (report) =>
+  report && {
+    ...report,
+    pose: report.pose && Array.from(report.pose),
+    delta: report.delta && Array.from(report.delta),
+    singularValues: report.singularValues && Array.from(report.singularValues),
+    solutions: report.solutions?.map((s) => Array.from(s)),
+    closestPose: report.closestPose && Array.from(report.closestPose),
+    nearestReachable: report.nearestReachable && Array.from(report.nearestReachable),
+  };
+
+export function installAutomation({ app, session, panel, plot, presets }) {
+  const toIk = () => app.setMode('ik');
+  const api = {
+    /** Replaces the scene (JSON text or object); rejects with the core's message (field path first). */
+    async loadScene(json) {
+      const doc = typeof json === 'string' ? JSON.parse(json) : json;
+      session.pause();
+      app.loadDocument(doc, { frame: true });
+      return api.scene();
+    },
+    /** The current scene JSON (the document, with its targets and solver sections). */
+    scene() {
+      return structuredClone(app.doc);
+    },
+    async setTarget(effector, { position, quaternion } = {}) {
+      let index = app.targets.findIndex((t) => t.effector === effector);
+      if (index < 0) {
+        if (!app.scene.effectors.some((e) => e.name === effector)) throw new Error(`effector: unknown "${effector}"`);
+        app.doc.targets = [...app.targets, { effector }];
+        index = app.targets.length - 1;
+      }
+      app.setTargetValue(index, { position, quaternion }, { record: true });
+      return structuredClone(app.targets[index]);
+    },
+    async setSolver(name, params = {}) {
+      if (!app.ik.solverMethods.includes(name)) throw new Error(`solver: unknown method "${name}"`);
+      panel.setSection({ ...(app.doc.solver?.method === name ? app.doc.solver : {}), ...params, method: name });
+      app.doc.solver = panel.section();
+      session.configure({ keepSection: true });
+      if (session.runner.error) throw session.runner.error;
+      return structuredClone(app.doc.solver);
+    },
+    async step() {
+      toIk();
+      const report = session.step();
+      session.display();
+      return plain(report ?? session.runner.primary?.last);
+    },
+    async solve() {
+      toIk();
+      await session.solve();
+      session.display();
+      const run = session.runner.primary;
+      return plain({ ...run.last, status: run.status, iterations: run.solver.iteration, error: run.trace.at(-1).error, pose: run.pose, solutions: run.solutions });
+    },
+    async play() {
+      toIk();
+      session.play();
+    },
+    async pause() {
+      session.pause();
+    },
+    async reset() {
+      session.reset();
+      session.display();
+    },
+    state() {
+      return session.state();
+    },
+    // Beyond the required interface: modes, presets and the plotted numbers.
+    setMode(mode) {
+      app.setMode(mode);
+    },
+    presets: () => Object.keys(presets),
+    async loadPreset(id) {
+      session.pause();
+      app.loadPreset(id);
+      return api.scene();
+    },
+    plotData: () => plot.plotted(),
+  };
+  window.ikplay = api;
+  return api;
+}

@@ -1,0 +1,305 @@
+// Building chains: the tree of links (click to select, as in the view), the selected link's arc (attachment
+// transform and joint articulation), adding children and effectors, removing and renaming.
+import * as THREE from 'three';
+import { h, numberField, setPath, markErrors, formatNumber } from './elements.js';
+
+const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+
+function uniqueName(taken, stem) {
+  for (let i = 1; ; i++) if (!taken.has(`${stem}${i}`)) return `${stem}${i}`;
+}
+
+/** The scene's tree as hand-built links (for editing a DH chain as a tree): same frames, same FK. */
+export function linksFromScene(scene) {
+  const euler = new THREE.Euler();
+  const links = scene.links.map((link, i) => {
+    euler.setFromQuaternion(new THREE.Quaternion(...link.origin.quaternion), 'ZYX');
+    const joint = { type: link.joint.type };
+    if (link.joint.type !== 'fixed') joint.axis = link.joint.axis;
+    const limits = link.joint.poseIndex >= 0 ? scene.joints[link.joint.poseIndex].limits : null;
+    if (limits) joint.limits = limits;
+    return {
+      name: link.name,
+      parent: link.parent < 0 ? null : scene.links[link.parent].name,
+      origin: { xyz: link.origin.position, rpy: [euler.x, euler.y, euler.z] },
+      joint,
+    };
+  });
+  const effectors = scene.effectors.map((e) => ({ name: e.name, link: scene.links[e.link].name, offset: e.offset }));
+  return { links, effectors };
+}
+
+export class ChainEditor {
+  constructor(container, app) {
+    this.app = app;
+    this.container = container;
+    this.addOptions = { type: 'revolute', axis: 'z', direction: 'x', length: 0.5 };
+    app.addEventListener('scene', (e) => {
+      const typing = this.container.contains(document.activeElement) && document.activeElement.matches('input.num');
+      if (typing && !e.detail.structural) markErrors(this.container, null);
+      else this.render();
+    });
+    app.addEventListener('select', () => this.render());
+    app.addEventListener('error', (e) => this.showError(e.detail));
+  }
+
+  get #docLinks() {
+    return this.app.document.draft?.links ?? [];
+  }
+
+  #docIndex(name) {
+    return this.#docLinks.findIndex((l) => l.name === name);
+  }
+
+  render() {
+    const { scene } = this.app;
+    if (!scene) return;
+    const isDh = Boolean(this.app.document.draft?.dh);
+    this.container.replaceChildren(
+      this.#outline(scene),
+      isDh ? this.#dhNote() : this.#linkForm(scene),
+      isDh ? '' : this.#effectorList(),
+    );
+    this.showError(this.app.document.error);
+  }
+
+  showError(error) {
+    markErrors(this.container, error);
+  }
+
+  #outline(scene) {
+    const depth = [];
+    const items = scene.links.map((link, i) => {
+      depth[i] = link.parent < 0 ? 0 : depth[link.parent] + 1;
+      const badge = { revolute: 'R', prismatic: 'P', fixed: 'F' }[link.joint.type];
+      const effectors = scene.effectors.filter((e) => e.link === i).map((e) => h('span', { class: 'eff-badge', title: 'effector' }, `\u25ce ${e.name}`));
+      return h(
+        'li',
+        {},
+        h(
+          'button',
+          {
+            class: `tree-item${i === this.app.selected ? ' selected' : ''}`,
+            style: `padding-left:${0.5 + Math.min(depth[i], 12) * 0.9}rem`,
+            'aria-pressed': String(i === this.app.selected),
+            dataset: { link: String(i) },
+            onclick: () => this.app.select(i),
+          },
+          h('span', { class: `badge ${link.joint.type}`, title: link.joint.type }, badge),
+          h('span', { class: 'frame-name' }, `K${i + 1}`),
+          h('span', { class: 'link-name' }, link.name),
+          ...effectors,
+        ),
+      );
+    });
+    return h(
+      'section',
+      { class: 'card' },
+      h('h3', {}, 'Links', h('small', {}, `${scene.links.length} links \u00b7 ${scene.dof} DOF \u00b7 ${scene.effectors.length} effectors`)),
+      h('p', { class: 'hint' }, 'A tree of links; each hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.'),
+      h('ul', { class: 'tree' }, items),
+    );
+  }
+
+  #dhNote() {
+    return h(
+      'section',
+      { class: 'card' },
+      h('p', { class: 'hint' }, 'This chain is defined by its Denavit\u2013Hartenberg table (below). Convert it to a link tree to add branches, effectors or prismatic joints by hand.'),
+      h('button', { onclick: () => this.#convertToTree() }, 'Convert to link tree'),
+    );
+  }
+
+  #convertToTree() {
+    const { links, effectors } = linksFromScene(this.app.scene);
+    this.app.edit((doc) => {
+      delete doc.dh;
+      doc.links = links;
+      doc.effectors = effectors;
+    });
+  }
+
+  #linkForm(scene) {
+    const index = this.app.selected;
+    if (index < 0) {
+      return h(
+        'section',
+        { class: 'card' },
+        h('p', { class: 'hint' }, 'Select a link to edit its arc, add a child or an effector.'),
+        this.#addRow(null),
+      );
+    }
+    const name = scene.links[index].name;
+    const k = this.#docIndex(name);
+    const link = this.#docLinks[k];
+    if (!link) return h('section', { class: 'card' }, h('p', { class: 'hint' }, `Link ${name} is not in the document.`));
+    const base = `links[${k}]`;
+    const edit = (value, path) => this.app.edit((doc) => setPath(doc, path, value), { key: path });
+    const vector = (path, values, labels) =>
+      h('div', { class: 'vec', dataset: { errorAnchor: '' } }, ...labels.map((l, i) => h('label', {}, h('span', {}, l), numberField(`${path}[${i}]`, values?.[i] ?? 0, edit))));
+    const joint = link.joint ?? { type: 'fixed' };
+    const limited = Array.isArray(joint.limits);
+    const limitsRow =
+      joint.type === 'fixed'
+        ? ''
+        : h(
+            'div',
+            { class: 'field' },
+            h('span', { class: 'field-label' }, 'limits'),
+            h(
+              'div',
+              { class: 'vec', dataset: { errorAnchor: '' } },
+              h('label', { class: 'check' }, h('input', { type: 'checkbox', checked: limited, onchange: (e) => this.#toggleLimits(k, e.target.checked) }), limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited'),
+              limited ? h('label', {}, h('span', {}, 'min'), numberField(`${base}.joint.limits[0]`, joint.limits[0], edit)) : '',
+              limited ? h('label', {}, h('span', {}, 'max'), numberField(`${base}.joint.limits[1]`, joint.limits[1], edit)) : '',
+            ),
+          );
+    return h(
+      'section',
+      { class: 'card link-form' },
+      h('h3', {}, `K${index + 1} \u00b7 ${name}`, h('small', {}, link.parent ? `child of ${link.parent}` : 'on the root K0')),
+      h(
+        'div',
+        { class: 'field' },
+        h('span', { class: 'field-label' }, 'name'),
+        h('input', { type: 'text', value: link.name, dataset: { path: `${base}.name` }, 'aria-label': 'link name', onchange: (e) => this.#rename(name, e.target.value.trim()) }),
+      ),
+      h('div', { class: 'field' }, h('span', { class: 'field-label', title: 'attachment to the parent: translate xyz' }, 'origin xyz'), vector(`${base}.origin.xyz`, link.origin?.xyz, ['x', 'y', 'z'])),
+      h('div', { class: 'field' }, h('span', { class: 'field-label', title: 'then rotate roll-pitch-yaw about fixed x, y, z (rad)' }, 'origin rpy'), vector(`${base}.origin.rpy`, link.origin?.rpy, ['r', 'p', 'y'])),
+      h(
+        'div',
+        { class: 'field' },
+        h('span', { class: 'field-label' }, 'joint'),
+        h(
+          'select',
+          { dataset: { path: `${base}.joint.type` }, 'aria-label': 'joint type', onchange: (e) => this.#setJointType(k, e.target.value) },
+          ...['revolute', 'prismatic', 'fixed'].map((t) => h('option', { value: t, selected: t === joint.type }, t)),
+        ),
+      ),
+      joint.type === 'fixed' ? '' : h('div', { class: 'field' }, h('span', { class: 'field-label', title: 'in the link frame after the origin' }, 'axis'), vector(`${base}.joint.axis`, joint.axis, ['x', 'y', 'z'])),
+      limitsRow,
+      this.#addRow(name),
+      h('div', { class: 'button-row' }, h('button', { class: 'danger', onclick: () => this.#remove(name) }, `Remove ${name} and its subtree`)),
+    );
+  }
+
+  #addRow(parentName) {
+    const o = this.addOptions;
+    const select = (key, values, label) =>
+      h('select', { 'aria-label': label, dataset: { add: key }, onchange: (e) => (o[key] = e.target.value) }, ...values.map((v) => h('option', { value: v, selected: v === o[key] }, v)));
+    return h(
+      'div',
+      { class: 'add-row' },
+      h('div', { class: 'k' }, parentName ? `Add to ${parentName}` : 'Add a link on the root'),
+      h(
+        'div',
+        { class: 'add-grid' },
+        h('label', {}, h('span', {}, 'joint'), select('type', ['revolute', 'prismatic', 'fixed'], 'new joint type')),
+        h('label', {}, h('span', {}, 'axis'), select('axis', ['x', 'y', 'z'], 'new joint axis')),
+        h('label', {}, h('span', {}, 'along'), select('direction', ['x', 'y', 'z'], 'offset direction')),
+        h('label', {}, h('span', {}, 'length'), h('input', { class: 'num', type: 'text', value: String(o.length), 'aria-label': 'new link length', dataset: { add: 'length' }, oninput: (e) => (o.length = Number(e.target.value)) })),
+      ),
+      h(
+        'div',
+        { class: 'button-row' },
+        h('button', { class: 'primary', dataset: { action: 'add-child' }, onclick: () => this.#addChild(parentName) }, parentName ? '+ Child link' : '+ Root link'),
+        parentName ? h('button', { dataset: { action: 'add-effector' }, onclick: () => this.#addEffector(parentName) }, '+ Effector here') : '',
+      ),
+    );
+  }
+
+  #offset() {
+    const length = Number.isFinite(this.addOptions.length) ? this.addOptions.length : 0.5;
+    return AXES[this.addOptions.direction].map((v) => v * length);
+  }
+
+  #addChild(parentName) {
+    const taken = new Set(this.#docLinks.map((l) => l.name));
+    const name = uniqueName(taken, 'link');
+    const { type, axis } = this.addOptions;
+    // The new link sits at the end of the parent's body: its effector offset when it has one, else `length` along.
+    const xyz = parentName ? this.#offset() : [0, 0, 0];
+    const ok = this.app.edit((doc) => {
+      doc.links ??= [];
+      doc.links.push({ name, parent: parentName, origin: { xyz, rpy: [0, 0, 0] }, joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] } });
+    });
+    if (ok) this.app.select(this.app.scene.links.findIndex((l) => l.name === name));
+  }
+
+  #addEffector(linkName) {
+    const doc = this.app.document.draft;
+    const name = uniqueName(new Set((doc.effectors ?? []).map((e) => e.name)), 'effector');
+    this.app.edit((d) => {
+      d.effectors ??= [];
+      d.effectors.push({ name, link: linkName, offset: this.#offset() });
+    });
+  }
+
+  #rename(from, to) {
+    if (!to || to === from) return this.render();
+    this.app.edit((doc) => {
+      for (const l of doc.links) {
+        if (l.name === from) l.name = to;
+        if (l.parent === from) l.parent = to;
+      }
+      for (const e of doc.effectors ?? []) if (e.link === from) e.link = to;
+    });
+  }
+
+  #remove(name) {
+    const doc = this.app.document.draft;
+    const gone = new Set([name]);
+    for (let grew = true; grew; ) {
+      grew = false;
+      for (const l of doc.links) if (gone.has(l.parent) && !gone.has(l.name)) gone.add(l.name), (grew = true);
+    }
+    this.app.select(-1);
+    this.app.edit((d) => {
+      d.links = d.links.filter((l) => !gone.has(l.name));
+      d.effectors = (d.effectors ?? []).filter((e) => !gone.has(e.link));
+    });
+  }
+
+  #setJointType(k, type) {
+    this.app.edit((doc) => {
+      const joint = doc.links[k].joint ?? {};
+      doc.links[k].joint = type === 'fixed' ? { type } : { type, axis: joint.axis ?? [0, 0, 1], ...(joint.limits ? { limits: joint.limits } : {}) };
+    });
+  }
+
+  #toggleLimits(k, on) {
+    this.app.edit((doc) => {
+      const joint = doc.links[k].joint;
+      if (on) joint.limits = joint.type === 'prismatic' ? [-0.5, 0.5] : [-Math.PI / 2, Math.PI / 2];
+      else delete joint.limits;
+    });
+  }
+
+  #effectorList() {
+    const doc = this.app.document.draft;
+    const effectors = doc.effectors ?? [];
+    const edit = (value, path) => this.app.edit((d) => setPath(d, path, value), { key: path });
+    return h(
+      'section',
+      { class: 'card' },
+      h('h3', {}, 'Effectors', h('small', {}, 'named points: a link plus an offset')),
+      effectors.length
+        ? h(
+            'div',
+            { class: 'effectors' },
+            ...effectors.map((e, i) =>
+              h(
+                'div',
+                { class: 'effector-row', dataset: { errorAnchor: '' } },
+                h('span', { class: 'eff-name' }, `\u25ce ${e.name}`),
+                h('span', { class: 'muted' }, `on ${e.link}`),
+                ...[0, 1, 2].map((c) => numberField(`effectors[${i}].offset[${c}]`, e.offset?.[c] ?? 0, edit, { label: `${e.name} offset ${'xyz'[c]}` })),
+                h('button', { class: 'icon', title: `remove ${e.name}`, 'aria-label': `remove ${e.name}`, onclick: () => this.app.edit((d) => d.effectors.splice(i, 1)) }, '\u00d7'),
+              ),
+            ),
+          )
+        : h('p', { class: 'hint' }, 'No effector yet: select a link and press \u201c+ Effector here\u201d.'),
+      h('p', { class: 'hint' }, `Offsets in the link frame; e.g. ${formatNumber(0.5)} along x.`),
+    );
+  }
+}

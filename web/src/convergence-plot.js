@@ -1,0 +1,56 @@
+// The live plot of error against iteration, log scale, one series per solver (uPlot).
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+
+const FLOOR = 1e-14; // log scale: an exact zero is drawn at the floor
+
+export class ConvergencePlot {
+  constructor(container) {
+    this.container = container;
+    this.data = [[]];
+    this.labels = [];
+    this.plot = null;
+    new ResizeObserver(() => this.#resize()).observe(container);
+  }
+
+  #size() {
+    return { width: Math.max(200, this.container.clientWidth), height: 170 };
+  }
+
+  #resize() {
+    if (this.plot && this.container.clientWidth) this.plot.setSize(this.#size());
+  }
+
+  /** `series` = [{ label, color, errors: [error per recorded iteration] }]. */
+  update(series) {
+    const labels = series.map((s) => `${s.label}|${s.color}`);
+    const length = Math.max(1, ...series.map((s) => s.errors.length));
+    const x = Array.from({ length }, (_, i) => i);
+    this.data = [x, ...series.map((s) => x.map((i) => (i < s.errors.length ? Math.max(s.errors[i], FLOOR) : null)))];
+    if (!this.plot || labels.join() !== this.labels.join()) {
+      this.labels = labels;
+      this.plot?.destroy();
+      this.plot = new uPlot(this.#options(series), this.data, this.container);
+    } else this.plot.setData(this.data);
+  }
+
+  #options(series) {
+    const axis = { stroke: '#9aa6b5', grid: { stroke: '#2a313b', width: 1 }, ticks: { stroke: '#2a313b' }, font: '11px system-ui' };
+    return {
+      ...this.#size(),
+      legend: { show: true, live: false },
+      cursor: { drag: { x: false, y: false } },
+      scales: { x: { time: false }, y: { distr: 3, log: 10 } },
+      axes: [
+        { ...axis, label: 'iteration', labelSize: 16, labelFont: '11px system-ui' },
+        { ...axis, size: 52, values: (u, ticks) => ticks.map((t) => (t == null ? '' : t.toExponential(0))) },
+      ],
+      series: [{ label: 'iteration' }, ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, points: { show: false }, spanGaps: false }))],
+    };
+  }
+
+  /** The plotted numbers ([iterations, ...series]), for tests and automation. */
+  plotted() {
+    return this.data.map((a) => Array.from(a));
+  }
+}

@@ -1,0 +1,26 @@
+// The overlay in the view's corner: mode, solver status, iteration, error and the solver's milliseconds per frame.
+import { h, formatNumber } from './elements.js';
+
+export class Hud {
+  constructor(container) {
+    this.container = container;
+    this.fields = {};
+    for (const key of ['mode', 'status', 'iteration', 'error', 'ms']) {
+      this.fields[key] = h('b', {});
+      container.append(h('div', { class: `hud-${key}` }, h('span', {}, { mode: 'mode', status: 'status', iteration: 'iteration', error: 'error', ms: 'solver ms/frame' }[key]), this.fields[key]));
+    }
+  }
+
+  set({ mode, status, iteration, error, ms }) {
+    const f = this.fields;
+    if (mode !== undefined) f.mode.textContent = mode;
+    if (status !== undefined) {
+      f.status.textContent = status;
+      f.status.dataset.status = status;
+    }
+    if (iteration !== undefined) f.iteration.textContent = String(iteration);
+    if (error !== undefined) f.error.textContent = error === null ? '\u2014' : formatNumber(error, 6);
+    if (ms !== undefined) f.ms.textContent = ms.toFixed(2);
+    if (mode !== undefined) this.container.classList.toggle('ik', mode === 'inverse kinematics');
+  }
+}

@@ -1,0 +1,222 @@
+// Inverse kinematics mode: the targets drive the solvers; their recorded iterations drive the view (pose, ghosts, race
+// competitor, elbow solutions), the plot, the Jacobian tables, the manipulability ellipsoid and the HUD.
+import { SolverRunner } from './solver-runner.js';
+import { OVERLAY_COLORS } from './scene-view.js';
+import { twoLinkGeometry, annulusObject, ellipsoidObject } from './overlays.js';
+import { jacobianRowLabels } from './jacobian-view.js';
+
+const GHOSTS = 6;
+const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
+
+export class IkSession {
+  constructor({ app, view, panel, plot, jacobian, posePanel, scrubber, hud }) {
+    Object.assign(this, { app, view, panel, plot, jacobian, posePanel, scrubber, hud });
+    this.runner = new SolverRunner();
+    this.scrub = 0; // index into the primary run's trace
+    this.follow = true; // the scrubber stays at the latest iteration
+    this.options = { ghosts: true, ellipsoid: true, annulus: true };
+    this.dirty = false;
+    this.#jacobianTime = 0;
+
+    app.addEventListener('scene', () => this.configure());
+    app.addEventListener('mode', () => this.#modeChanged());
+    app.addEventListener('pose', (e) => {
+      if (e.detail.source === 'slider' && app.mode === 'ik') {
+        this.runner.reset(app.pose);
+        this.follow = true;
+      }
+    });
+    app.addEventListener('targets', () => {
+      this.view.setTargets(this.app.targets, this.view.activeTarget, this.app.mode === 'ik');
+      this.runner.setTargets(this.app.targets);
+    });
+    view.addEventListener('target-move', (e) => {
+      const { index, ...value } = e.detail;
+      app.setTargetValue(index, value);
+    });
+    view.addEventListener('target-commit', () => app.history.record(app.doc));
+    panel.addEventListener('step', () => this.step());
+    panel.addEventListener('play-toggle', () => (this.runner.playing ? this.pause() : this.play()));
+    panel.addEventListener('solve', () => this.solve());
+    panel.addEventListener('reset', () => this.reset());
+    panel.addEventListener('rate', (e) => (this.runner.rate = e.detail));
+    panel.addEventListener('change', () => {
+      this.app.document.doc.solver = panel.section();
+      this.app.document.draft.solver = panel.section();
+      this.app.saveUrl();
+      this.configure({ keepSection: true });
+    });
+    this.runner.addEventListener('update', (e) => {
+      if (this.follow || e.detail.reason === 'configure' || e.detail.reason === 'reset') this.scrub = this.#lastIndex();
+      this.dirty = true;
+      this.panel.setPlaying(this.runner.playing);
+    });
+  }
+
+  #jacobianTime;
+
+  #lastIndex() {
+    return Math.max(0, (this.runner.primary?.trace.length ?? 1) - 1);
+  }
+
+  /** New solvers for the current scene, targets and pose (after an edit, a preset, a parameter change). */
+  configure({ keepSection = false } = {}) {
+    const { app } = this;
+    if (!keepSection) this.panel.setSection(app.doc.solver ?? {});
+    const start = app.mode === 'ik' && this.runner.primary ? this.runner.primary.start : app.pose;
+    const poseOk = start.length === app.scene.dof;
+    this.runner.configure(app.scene, this.panel.specs(app.scene, poseOk ? start : app.pose), app.targets, poseOk ? start : app.pose);
+    this.follow = true;
+    this.view.setTargets(app.targets, 0, app.mode === 'ik');
+    this.#annulus();
+    this.dirty = true;
+  }
+
+  #modeChanged() {
+    const ik = this.app.mode === 'ik';
+    if (!ik) this.pause();
+    this.view.setTargets(this.app.targets, this.view.activeTarget ?? 0, ik);
+    if (ik) {
+      this.runner.reset(this.app.pose);
+      this.follow = true;
+    } else {
+      this.view.clearGhosts();
+      for (const key of ['raceB', 'solutionA', 'solutionB', 'ellipsoid']) this.view.setOverlay(key, null);
+    }
+    this.#annulus();
+    this.dirty = true;
+  }
+
+  #annulus() {
+    const geometry = this.app.mode === 'ik' && this.options.annulus ? twoLinkGeometry(this.app.scene, this.app.scene.forwardKinematics(this.app.scene.defaultPose())) : null;
+    this.view.setOverlay('annulus', geometry ? annulusObject(geometry) : null);
+    this.annulus = geometry ? { inner: Math.abs(geometry.L1 - geometry.L2), outer: geometry.L1 + geometry.L2 } : null;
+  }
+
+  step() {
+    this.follow = true;
+    const reports = this.runner.step();
+    return reports[0];
+  }
+
+  play() {
+    this.follow = true;
+    this.runner.play();
+  }
+
+  pause() {
+    this.runner.pause();
+  }
+
+  async solve() {
+    this.follow = true;
+    const [result] = await this.runner.solve();
+    return result;
+  }
+
+  reset() {
+    this.runner.reset();
+    this.follow = true;
+  }
+
+  /** Called per animation frame: runs the solvers' slice and redraws what changed. */
+  tick(now) {
+    this.runner.tick(now);
+    if (this.dirty) this.display(now);
+  }
+
+  scrubTo(index) {
+    this.scrub = index;
+    this.follow = index >= this.#lastIndex();
+    this.dirty = true;
+  }
+
+  display(now = performance.now()) {
+    this.dirty = false;
+    const { app, runner, view } = this;
+    const [a, b] = runner.runs;
+    this.panel.showStatus(runner.runs, app.scene, runner.error);
+    if (app.mode !== 'ik') return;
+    if (!a) {
+      this.hud.set({ status: 'error', iteration: 0, error: null });
+      return;
+    }
+    const k = Math.min(this.scrub, a.trace.length - 1);
+    const entry = a.trace[k];
+    const fk = app.setPose(entry.pose, 'solver');
+    // Ghost poses: earlier iterations, evenly spread over the ones before the scrubbed one.
+    if (this.options.ghosts && k > 0) {
+      const stride = Math.max(1, Math.ceil(k / GHOSTS));
+      const picks = [];
+      for (let i = k - stride; i >= 0 && picks.length < GHOSTS; i -= stride) picks.unshift(a.trace[i].pose);
+      view.setGhosts(picks.map((p) => app.scene.forwardKinematics(p)));
+    } else view.clearGhosts();
+    if (b) {
+      const entryB = b.trace[Math.min(k, b.trace.length - 1)];
+      view.setFigure('raceB', app.scene.forwardKinematics(entryB.pose), OVERLAY_COLORS.raceB, `B \u00b7 ${b.method}`);
+    } else view.setOverlay('raceB', null);
+    const solutions = a.solutions && k > 0 ? a.solutions : null;
+    if (solutions?.length === 2) {
+      view.setFigure('solutionA', app.scene.forwardKinematics(solutions[0]), OVERLAY_COLORS.solutionA, 'elbow 1');
+      view.setFigure('solutionB', app.scene.forwardKinematics(solutions[1]), OVERLAY_COLORS.solutionB, 'elbow 2');
+    } else {
+      view.setOverlay('solutionA', null);
+      view.setOverlay('solutionB', null);
+    }
+    const atLimit = k === a.trace.length - 1 ? (a.last?.atLimit ?? []) : [];
+    view.figure.setAtLimit(atLimit.map((i) => app.scene.joints[i]?.link));
+    this.posePanel.setAtLimit(atLimit);
+    this.plot.update(runner.runs.map((run, i) => ({ label: `${'AB'[i]} ${run.method}`, color: hex(i ? OVERLAY_COLORS.raceB : OVERLAY_COLORS.raceA), errors: run.trace.map((t) => t.error) })));
+    this.scrubber.show({
+      caption: 'iteration',
+      min: 0,
+      max: a.trace.length - 1,
+      step: 1,
+      value: k,
+      label: `${entry.iteration} / ${a.trace[a.trace.length - 1].iteration}`,
+      onInput: (i) => this.scrubTo(i),
+      onPlay: () => (this.runner.playing ? this.pause() : this.play()),
+    });
+    this.scrubber.setPlaying(runner.playing);
+    this.hud.set({ status: a.status, iteration: entry.iteration, error: entry.error, ms: runner.msPerFrame });
+    // The Jacobian tables at most ten times a second while iterating.
+    if (now - this.#jacobianTime > 100 || !runner.playing) {
+      this.#jacobianTime = now;
+      this.#analysis(a, fk, k === a.trace.length - 1);
+    } else this.dirty = true;
+  }
+
+  #analysis(run, fk, current) {
+    if (!current) return;
+    let report;
+    try {
+      report = run.solver.jacobian();
+    } catch (error) {
+      this.jacobian.clear(`No Jacobian: ${error.message}`);
+      return;
+    }
+    this.jacobian.show(report, this.app.scene, this.app.targets);
+    const rows = jacobianRowLabels(this.app.targets);
+    const first = rows.findIndex((r) => r.kind === 'v');
+    const effector = first >= 0 ? this.app.scene.effectors.findIndex((e) => e.name === rows[first].effector) : -1;
+    if (this.options.ellipsoid && effector >= 0 && report.rows >= first + 3) {
+      const center = Array.from(fk.effectors.subarray(effector * 7, effector * 7 + 3));
+      this.view.setOverlay('ellipsoid', ellipsoidObject(report, first, center, 0.2));
+    } else this.view.setOverlay('ellipsoid', null);
+  }
+
+  /** What window.ikplay.state() reports. */
+  state() {
+    const a = this.runner.primary;
+    const last = a?.trace[a.trace.length - 1];
+    return {
+      iteration: a?.solver.iteration ?? 0,
+      error: last?.error ?? null,
+      status: a?.status ?? 'running',
+      pose: Array.from(this.app.mode === 'ik' && a ? a.pose : this.app.pose),
+      solver: a?.method ?? this.panel.params.method,
+      playing: this.runner.playing,
+      mode: this.app.mode,
+    };
+  }
+}

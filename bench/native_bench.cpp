@@ -2,16 +2,15 @@
 // (UR5, PUMA 560, iiwa 14 full pose; a 40-joint chain and a 4-effector tree position-only), and the writer of those
 // sets in the `ikplay bench` format.
 //   ikplay_bench [--n N] [--sets ur5,puma560,...] [--solvers lm,dls,...] [--write-sets DIR] [--out FILE.md]
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
-
-#include <chrono>
-#include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -84,7 +83,8 @@ BenchmarkSet makeSet(const SetSpec& spec, int n) {
 KDL::Chain kdlChain(const DhChain& dh) {
   KDL::Chain chain;
   for (const DhJoint& joint : dh.joints) {
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(joint.a, joint.alpha, joint.d, joint.theta)));
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(joint.a, joint.alpha, joint.d, joint.theta)));
   }
   return chain;
 }
@@ -137,11 +137,16 @@ int main(int argc, char** argv) {
   std::string out;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--n") n = std::stoi(argv[i + 1]);
-    else if (flag == "--sets") setNames = splitList(argv[i + 1]);
-    else if (flag == "--solvers") solverNames = splitList(argv[i + 1]);
-    else if (flag == "--write-sets") writeDir = argv[i + 1];
-    else if (flag == "--out") out = argv[i + 1];
+    if (flag == "--n")
+      n = std::stoi(argv[i + 1]);
+    else if (flag == "--sets")
+      setNames = splitList(argv[i + 1]);
+    else if (flag == "--solvers")
+      solverNames = splitList(argv[i + 1]);
+    else if (flag == "--write-sets")
+      writeDir = argv[i + 1];
+    else if (flag == "--out")
+      out = argv[i + 1];
     else {
       std::cerr << "unknown flag " << flag << "\n";
       return 2;
@@ -169,7 +174,8 @@ int main(int argc, char** argv) {
       const KDL::Chain chain = kdlChain(*set.scene.dh);
       Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
       KDL::ChainIkSolverPos_LMA lma(chain, weights, 1e-5, 500, 1e-15);
-      lines.push_back(row(spec.name, runKdl("KDL LMA", set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); }), false));
+      lines.push_back(row(
+          spec.name, runKdl("KDL LMA", set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); }), false));
       std::cerr << lines.back() << "\n";
       const JointBounds bounds = jointBounds(set.model, true);
       KDL::JntArray qmin(set.model.dof());
@@ -181,7 +187,9 @@ int main(int argc, char** argv) {
       KDL::ChainFkSolverPos_recursive fk(chain);
       KDL::ChainIkSolverVel_pinv velocity(chain);
       KDL::ChainIkSolverPos_NR_JL nrjl(chain, qmin, qmax, fk, velocity, 100, 1e-5);
-      lines.push_back(row(spec.name, runKdl("KDL NR_JL", set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }), false));
+      lines.push_back(row(spec.name,
+                          runKdl("KDL NR_JL", set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }),
+                          false));
       std::cerr << lines.back() << "\n";
     }
   }

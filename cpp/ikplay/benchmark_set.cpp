@@ -147,8 +147,8 @@ std::vector<BenchmarkSolution> runBenchmarkSet(const BenchmarkSet& set, SolverOp
     const SolveResult result = solver.solve();
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
     BenchmarkSolution solution{result.status, result.closestPose, us, result.iterations, false};
-    solution.success = poseReachesGoals(set.model, solution.pose, goals, set.positionTolerance,
-                                        set.orientationTolerance);
+    solution.success =
+        poseReachesGoals(set.model, solution.pose, goals, set.positionTolerance, set.orientationTolerance);
     solutions.push_back(std::move(solution));
   }
   return solutions;
@@ -178,9 +178,12 @@ BenchmarkSummary summarizeBenchmark(const std::string& solver, const std::vector
 }
 
 std::string benchmarkSummaryJson(const BenchmarkSummary& summary) {
-  const Json document = {{"solver", summary.solver},        {"n", summary.n},
-                         {"success", summary.success},      {"median_us", summary.medianUs},
-                         {"mean_us", summary.meanUs},       {"p95_us", summary.p95Us},
+  const Json document = {{"solver", summary.solver},
+                         {"n", summary.n},
+                         {"success", summary.success},
+                         {"median_us", summary.medianUs},
+                         {"mean_us", summary.meanUs},
+                         {"p95_us", summary.p95Us},
                          {"median_iterations", summary.medianIterations}};
   return document.dump();
 }

@@ -11,11 +11,11 @@
 namespace ikplay {
 
 struct Goal {
-  int effector = 0;                         // index into Model::effectors
-  std::optional<glm::dvec3> position;       // world coordinates
-  std::optional<glm::dquat> orientation;    // world orientation of the effector frame (unit quaternion)
-  double weight = 1.0;                      // least-squares weight: its rows are scaled by sqrt(weight)
-  bool enabled = true;                      // a disabled goal contributes no rows and never blocks convergence
+  int effector = 0;                       // index into Model::effectors
+  std::optional<glm::dvec3> position;     // world coordinates
+  std::optional<glm::dquat> orientation;  // world orientation of the effector frame (unit quaternion)
+  double weight = 1.0;                    // least-squares weight: its rows are scaled by sqrt(weight)
+  bool enabled = true;                    // a disabled goal contributes no rows and never blocks convergence
 };
 
 // How far an effector is from its goal: distance in scene units, angle in radians (0 for an absent part).

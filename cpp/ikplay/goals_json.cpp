@@ -90,8 +90,8 @@ const std::vector<OptionField>& optionFields() {
       numberField("stepSize", &SolverOptions::stepSize),
       {"nullspaceGains",
        [](const Json& value, const std::string& path, SolverOptions& options) {
-         options.nullspaceGains = value.is_number() ? std::vector<double>{readNumber(value, path)}
-                                                    : readNumbers(value, path);
+         options.nullspaceGains =
+             value.is_number() ? std::vector<double>{readNumber(value, path)} : readNumbers(value, path);
        },
        [](const SolverOptions& options) { return Json(options.nullspaceGains); }},
       {"restPose",
@@ -115,6 +115,7 @@ const std::vector<OptionField>& optionFields() {
       numberField("seed", &SolverOptions::seed),
       numberField("stallIterations", &SolverOptions::stallIterations),
       numberField("stallTolerance", &SolverOptions::stallTolerance),
+      numberField("restartTolerance", &SolverOptions::restartTolerance),
       numberField("recordTrace", &SolverOptions::recordTrace),
   };
   return fields;

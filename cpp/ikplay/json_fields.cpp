@@ -6,7 +6,39 @@
 
 namespace ikplay {
 
+namespace {
+
+// nlohmann's dump, copy and destruction recurse once per nesting level, so a hostile document could overflow the
+// stack (wasm's above all); no section we read nests more than a few levels.
+constexpr int kMaxNesting = 256;
+
+int nestingDepth(const std::string& text) {
+  int depth = 0;
+  int deepest = 0;
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+}  // namespace
+
 Json parseJsonText(const std::string& text, const std::string& path) {
+  if (nestingDepth(text) > kMaxNesting)
+    failField(path, "nested deeper than " + std::to_string(kMaxNesting) + " levels");
   try {
     return Json::parse(text);
   } catch (const Json::exception& error) {

@@ -105,8 +105,42 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
   std::string detail_;
 };
 
+// Far deeper than the format nests (5 levels), yet shallow enough for nlohmann's dump and copy, which recurse once
+// per level: a pasted document nested 100,000 deep would otherwise overflow the stack (WebAssembly's is small).
+constexpr int kMaxDepth = 64;
+
+void checkDepth(const std::string& text) {
+  int depth = 0;
+  bool inString = false;
+  size_t line = 1;
+  size_t lineStart = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') {
+        ++i;  // the escaped character cannot end the string
+      } else if (c == '"') {
+        inString = false;
+      }
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '\n') {
+      ++line;
+      lineStart = i + 1;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth) {
+        fail("scene", "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(i - lineStart + 1) +
+                          ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 Json parseJson(const std::string& text) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) fail("scene", "empty document");
+  checkDepth(text);
   try {
     return Json::parse(text);
   } catch (const Json::exception&) {

@@ -19,6 +19,9 @@ const TYPES = {
   '.wasm': 'application/wasm',
   '.svg': 'image/svg+xml',
   '.png': 'image/png',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
 };
 
 function serve() {
@@ -26,7 +29,9 @@ function serve() {
     const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
     try {
       const body = await readFile(join(root, path.endsWith('/') ? `${path}index.html` : path));
-      res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? (path.endsWith('/') ? TYPES['.html'] : 'application/octet-stream') });
+      res.writeHead(200, {
+        'content-type': TYPES[extname(path)] ?? (path.endsWith('/') ? TYPES['.html'] : 'application/octet-stream'),
+      });
       res.end(body);
     } catch {
       res.writeHead(404);
@@ -46,7 +51,16 @@ export async function startBrowser() {
     executablePath: '/usr/bin/chromium',
     headless: true,
     viewport: { width: 1280, height: 800 },
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+    args: [
+      '--headless',
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+    ],
   });
   return {
     url,
@@ -56,7 +70,7 @@ export async function startBrowser() {
       const page = await context.newPage();
       page.consoleErrors = [];
       page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
-      page.on('pageerror', (e) => page.consoleErrors.push(String(e)));
+      page.on('pageerror', (e) => page.consoleErrors.push(String(e.stack ?? e)));
       await page.setViewportSize(viewport);
       await page.goto(url + path);
       await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
@@ -82,10 +96,12 @@ export function drawnFraction(page) {
     const { data } = g.getImageData(0, 0, c.width, c.height);
     const [r0, g0, b0] = [0x12, 0x16, 0x1c];
     let drawn = 0;
-    for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 30) drawn++;
+    for (let i = 0; i < data.length; i += 4)
+      if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 30) drawn++;
     return drawn / (data.length / 4);
   });
 }
 
 /** Waits for the next two animation frames (the page renders on demand in its frame loop). */
-export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+export const frames = (page) =>
+  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

@@ -3,7 +3,7 @@
 import { SceneDocument } from './scene-document.js';
 import { History } from './history.js';
 import { writeUrlState } from './url-state.js';
-import { presets, targetsAt, goalPose } from './presets/index.js';
+import { presets, targetsAt, goalPose, startPose } from './presets/index.js';
 
 const CORE_KEYS = new Set(['format', 'version', 'name', 'root', 'links', 'dh', 'effectors', 'targets', 'solver']);
 
@@ -48,9 +48,10 @@ export class App extends EventTarget {
     this.goalPose = goalPose(preset, probe);
     doc.targets = targetsAt(probe, this.goalPose, preset.orientation);
     doc.solver = { ...preset.solver };
+    const pose = startPose(preset, probe);
     probe.dispose();
     this.presetId = id;
-    return this.loadDocument(doc, { frame: true });
+    return this.loadDocument(doc, { frame: true, pose });
   }
 
   /** Replaces the whole document (a preset, a file, a URL, automation). Throws when it does not load. */

@@ -54,7 +54,14 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       await session.solve();
       session.display();
       const run = session.runner.primary;
-      return plain({ ...run.last, status: run.status, iterations: run.solver.iteration, error: run.trace.at(-1).error, pose: run.pose, solutions: run.solutions });
+      return plain({
+        ...run.last,
+        status: run.status,
+        iterations: run.solver.iteration,
+        error: run.trace.at(-1).error,
+        pose: run.pose,
+        solutions: run.solutions,
+      });
     },
     async play() {
       toIk();

@@ -72,7 +72,9 @@ export class ChainEditor {
     const items = scene.links.map((link, i) => {
       depth[i] = link.parent < 0 ? 0 : depth[link.parent] + 1;
       const badge = { revolute: 'R', prismatic: 'P', fixed: 'F' }[link.joint.type];
-      const effectors = scene.effectors.filter((e) => e.link === i).map((e) => h('span', { class: 'eff-badge', title: 'effector' }, `\u25ce ${e.name}`));
+      const effectors = scene.effectors
+        .filter((e) => e.link === i)
+        .map((e) => h('span', { class: 'eff-badge', title: 'effector' }, `\u25ce ${e.name}`));
       return h(
         'li',
         {},
@@ -95,8 +97,21 @@ export class ChainEditor {
     return h(
       'section',
       { class: 'card' },
-      h('h3', {}, 'Links', h('small', {}, `${scene.links.length} links \u00b7 ${scene.dof} DOF \u00b7 ${scene.effectors.length} effectors`)),
-      h('p', { class: 'hint' }, 'A tree of links; each hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.'),
+      h(
+        'h3',
+        {},
+        'Links',
+        h(
+          'small',
+          {},
+          `${scene.links.length} links \u00b7 ${scene.dof} DOF \u00b7 ${scene.effectors.length} effectors`,
+        ),
+      ),
+      h(
+        'p',
+        { class: 'hint' },
+        'A tree of links; each hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.',
+      ),
       h('ul', { class: 'tree' }, items),
     );
   }
@@ -105,7 +120,11 @@ export class ChainEditor {
     return h(
       'section',
       { class: 'card' },
-      h('p', { class: 'hint' }, 'This chain is defined by its Denavit\u2013Hartenberg table (below). Convert it to a link tree to add branches, effectors or prismatic joints by hand.'),
+      h(
+        'p',
+        { class: 'hint' },
+        'This chain is defined by its Denavit\u2013Hartenberg table (below). Convert it to a link tree to add branches, effectors or prismatic joints by hand.',
+      ),
       h('button', { onclick: () => this.#convertToTree() }, 'Convert to link tree'),
     );
   }
@@ -132,11 +151,16 @@ export class ChainEditor {
     const name = scene.links[index].name;
     const k = this.#docIndex(name);
     const link = this.#docLinks[k];
-    if (!link) return h('section', { class: 'card' }, h('p', { class: 'hint' }, `Link ${name} is not in the document.`));
+    if (!link)
+      return h('section', { class: 'card' }, h('p', { class: 'hint' }, `Link ${name} is not in the document.`));
     const base = `links[${k}]`;
     const edit = (value, path) => this.app.edit((doc) => setPath(doc, path, value), { key: path });
     const vector = (path, values, labels) =>
-      h('div', { class: 'vec', dataset: { errorAnchor: '' } }, ...labels.map((l, i) => h('label', {}, h('span', {}, l), numberField(`${path}[${i}]`, values?.[i] ?? 0, edit))));
+      h(
+        'div',
+        { class: 'vec', dataset: { errorAnchor: '' } },
+        ...labels.map((l, i) => h('label', {}, h('span', {}, l), numberField(`${path}[${i}]`, values?.[i] ?? 0, edit))),
+      );
     const joint = link.joint ?? { type: 'fixed' };
     const limited = Array.isArray(joint.limits);
     const limitsRow =
@@ -149,44 +173,101 @@ export class ChainEditor {
             h(
               'div',
               { class: 'vec', dataset: { errorAnchor: '' } },
-              h('label', { class: 'check' }, h('input', { type: 'checkbox', checked: limited, onchange: (e) => this.#toggleLimits(k, e.target.checked) }), limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited'),
-              limited ? h('label', {}, h('span', {}, 'min'), numberField(`${base}.joint.limits[0]`, joint.limits[0], edit)) : '',
-              limited ? h('label', {}, h('span', {}, 'max'), numberField(`${base}.joint.limits[1]`, joint.limits[1], edit)) : '',
+              h(
+                'label',
+                { class: 'check' },
+                h('input', {
+                  type: 'checkbox',
+                  checked: limited,
+                  onchange: (e) => this.#toggleLimits(k, e.target.checked),
+                }),
+                limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited',
+              ),
+              limited
+                ? h('label', {}, h('span', {}, 'min'), numberField(`${base}.joint.limits[0]`, joint.limits[0], edit))
+                : '',
+              limited
+                ? h('label', {}, h('span', {}, 'max'), numberField(`${base}.joint.limits[1]`, joint.limits[1], edit))
+                : '',
             ),
           );
     return h(
       'section',
       { class: 'card link-form' },
-      h('h3', {}, `K${index + 1} \u00b7 ${name}`, h('small', {}, link.parent ? `child of ${link.parent}` : 'on the root K0')),
+      h(
+        'h3',
+        {},
+        `K${index + 1} \u00b7 ${name}`,
+        h('small', {}, link.parent ? `child of ${link.parent}` : 'on the root K0'),
+      ),
       h(
         'div',
         { class: 'field' },
         h('span', { class: 'field-label' }, 'name'),
-        h('input', { type: 'text', value: link.name, dataset: { path: `${base}.name` }, 'aria-label': 'link name', onchange: (e) => this.#rename(name, e.target.value.trim()) }),
+        h('input', {
+          type: 'text',
+          value: link.name,
+          dataset: { path: `${base}.name` },
+          'aria-label': 'link name',
+          onchange: (e) => this.#rename(name, e.target.value.trim()),
+        }),
       ),
-      h('div', { class: 'field' }, h('span', { class: 'field-label', title: 'attachment to the parent: translate xyz' }, 'origin xyz'), vector(`${base}.origin.xyz`, link.origin?.xyz, ['x', 'y', 'z'])),
-      h('div', { class: 'field' }, h('span', { class: 'field-label', title: 'then rotate roll-pitch-yaw about fixed x, y, z (rad)' }, 'origin rpy'), vector(`${base}.origin.rpy`, link.origin?.rpy, ['r', 'p', 'y'])),
+      h(
+        'div',
+        { class: 'field' },
+        h('span', { class: 'field-label', title: 'attachment to the parent: translate xyz' }, 'origin xyz'),
+        vector(`${base}.origin.xyz`, link.origin?.xyz, ['x', 'y', 'z']),
+      ),
+      h(
+        'div',
+        { class: 'field' },
+        h(
+          'span',
+          { class: 'field-label', title: 'then rotate roll-pitch-yaw about fixed x, y, z (rad)' },
+          'origin rpy',
+        ),
+        vector(`${base}.origin.rpy`, link.origin?.rpy, ['r', 'p', 'y']),
+      ),
       h(
         'div',
         { class: 'field' },
         h('span', { class: 'field-label' }, 'joint'),
         h(
           'select',
-          { dataset: { path: `${base}.joint.type` }, 'aria-label': 'joint type', onchange: (e) => this.#setJointType(k, e.target.value) },
+          {
+            dataset: { path: `${base}.joint.type` },
+            'aria-label': 'joint type',
+            onchange: (e) => this.#setJointType(k, e.target.value),
+          },
           ...['revolute', 'prismatic', 'fixed'].map((t) => h('option', { value: t, selected: t === joint.type }, t)),
         ),
       ),
-      joint.type === 'fixed' ? '' : h('div', { class: 'field' }, h('span', { class: 'field-label', title: 'in the link frame after the origin' }, 'axis'), vector(`${base}.joint.axis`, joint.axis, ['x', 'y', 'z'])),
+      joint.type === 'fixed'
+        ? ''
+        : h(
+            'div',
+            { class: 'field' },
+            h('span', { class: 'field-label', title: 'in the link frame after the origin' }, 'axis'),
+            vector(`${base}.joint.axis`, joint.axis, ['x', 'y', 'z']),
+          ),
       limitsRow,
       this.#addRow(name),
-      h('div', { class: 'button-row' }, h('button', { class: 'danger', onclick: () => this.#remove(name) }, `Remove ${name} and its subtree`)),
+      h(
+        'div',
+        { class: 'button-row' },
+        h('button', { class: 'danger', onclick: () => this.#remove(name) }, `Remove ${name} and its subtree`),
+      ),
     );
   }
 
   #addRow(parentName) {
     const o = this.addOptions;
     const select = (key, values, label) =>
-      h('select', { 'aria-label': label, dataset: { add: key }, onchange: (e) => (o[key] = e.target.value) }, ...values.map((v) => h('option', { value: v, selected: v === o[key] }, v)));
+      h(
+        'select',
+        { 'aria-label': label, dataset: { add: key }, onchange: (e) => (o[key] = e.target.value) },
+        ...values.map((v) => h('option', { value: v, selected: v === o[key] }, v)),
+      );
     return h(
       'div',
       { class: 'add-row' },
@@ -197,13 +278,35 @@ export class ChainEditor {
         h('label', {}, h('span', {}, 'joint'), select('type', ['revolute', 'prismatic', 'fixed'], 'new joint type')),
         h('label', {}, h('span', {}, 'axis'), select('axis', ['x', 'y', 'z'], 'new joint axis')),
         h('label', {}, h('span', {}, 'along'), select('direction', ['x', 'y', 'z'], 'offset direction')),
-        h('label', {}, h('span', {}, 'length'), h('input', { class: 'num', type: 'text', value: String(o.length), 'aria-label': 'new link length', dataset: { add: 'length' }, oninput: (e) => (o.length = Number(e.target.value)) })),
+        h(
+          'label',
+          {},
+          h('span', {}, 'length'),
+          h('input', {
+            class: 'num',
+            type: 'text',
+            value: String(o.length),
+            'aria-label': 'new link length',
+            dataset: { add: 'length' },
+            oninput: (e) => (o.length = Number(e.target.value)),
+          }),
+        ),
       ),
       h(
         'div',
         { class: 'button-row' },
-        h('button', { class: 'primary', dataset: { action: 'add-child' }, onclick: () => this.#addChild(parentName) }, parentName ? '+ Child link' : '+ Root link'),
-        parentName ? h('button', { dataset: { action: 'add-effector' }, onclick: () => this.#addEffector(parentName) }, '+ Effector here') : '',
+        h(
+          'button',
+          { class: 'primary', dataset: { action: 'add-child' }, onclick: () => this.#addChild(parentName) },
+          parentName ? '+ Child link' : '+ Root link',
+        ),
+        parentName
+          ? h(
+              'button',
+              { dataset: { action: 'add-effector' }, onclick: () => this.#addEffector(parentName) },
+              '+ Effector here',
+            )
+          : '',
       ),
     );
   }
@@ -221,7 +324,12 @@ export class ChainEditor {
     const xyz = parentName ? this.#offset() : [0, 0, 0];
     const ok = this.app.edit((doc) => {
       doc.links ??= [];
-      doc.links.push({ name, parent: parentName, origin: { xyz, rpy: [0, 0, 0] }, joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] } });
+      doc.links.push({
+        name,
+        parent: parentName,
+        origin: { xyz, rpy: [0, 0, 0] },
+        joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] },
+      });
     });
     if (ok) this.app.select(this.app.scene.links.findIndex((l) => l.name === name));
   }
@@ -249,9 +357,9 @@ export class ChainEditor {
   #remove(name) {
     const doc = this.app.document.draft;
     const gone = new Set([name]);
-    for (let grew = true; grew; ) {
+    for (let grew = true; grew;) {
       grew = false;
-      for (const l of doc.links) if (gone.has(l.parent) && !gone.has(l.name)) gone.add(l.name), (grew = true);
+      for (const l of doc.links) if (gone.has(l.parent) && !gone.has(l.name)) (gone.add(l.name), (grew = true));
     }
     this.app.select(-1);
     this.app.edit((d) => {
@@ -263,7 +371,10 @@ export class ChainEditor {
   #setJointType(k, type) {
     this.app.edit((doc) => {
       const joint = doc.links[k].joint ?? {};
-      doc.links[k].joint = type === 'fixed' ? { type } : { type, axis: joint.axis ?? [0, 0, 1], ...(joint.limits ? { limits: joint.limits } : {}) };
+      doc.links[k].joint =
+        type === 'fixed'
+          ? { type }
+          : { type, axis: joint.axis ?? [0, 0, 1], ...(joint.limits ? { limits: joint.limits } : {}) };
     });
   }
 
@@ -293,8 +404,21 @@ export class ChainEditor {
                 { class: 'effector-row', dataset: { errorAnchor: '' } },
                 h('span', { class: 'eff-name' }, `\u25ce ${e.name}`),
                 h('span', { class: 'muted' }, `on ${e.link}`),
-                ...[0, 1, 2].map((c) => numberField(`effectors[${i}].offset[${c}]`, e.offset?.[c] ?? 0, edit, { label: `${e.name} offset ${'xyz'[c]}` })),
-                h('button', { class: 'icon', title: `remove ${e.name}`, 'aria-label': `remove ${e.name}`, onclick: () => this.app.edit((d) => d.effectors.splice(i, 1)) }, '\u00d7'),
+                ...[0, 1, 2].map((c) =>
+                  numberField(`effectors[${i}].offset[${c}]`, e.offset?.[c] ?? 0, edit, {
+                    label: `${e.name} offset ${'xyz'[c]}`,
+                  }),
+                ),
+                h(
+                  'button',
+                  {
+                    class: 'icon',
+                    title: `remove ${e.name}`,
+                    'aria-label': `remove ${e.name}`,
+                    onclick: () => this.app.edit((d) => d.effectors.splice(i, 1)),
+                  },
+                  '\u00d7',
+                ),
               ),
             ),
           )

@@ -18,7 +18,8 @@ export const COLORS = {
   effector: 0xffa53a,
 };
 
-const standard = (color, extra = {}) => new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.1, ...extra });
+const standard = (color, extra = {}) =>
+  new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.1, ...extra });
 
 function label(text, className) {
   const el = document.createElement('div');
@@ -87,6 +88,7 @@ export class ChainFigure extends THREE.Group {
     this.frameAxes = [];
     this.labels = [];
     this.pickables = [];
+    this.selected = -1;
 
     const bone = (from, to, toEffector, owner) => {
       const mesh = new THREE.Mesh(unitCylinder, this.materials.bone);
@@ -98,14 +100,24 @@ export class ChainFigure extends THREE.Group {
 
     scene.links.forEach((link, i) => {
       bone(link.parent, i, -1, link.parent);
+      // Ghosts draw bones only: many of them play at once on long chains.
       const sphere = new THREE.Mesh(unitSphere, this.materials.bone);
       sphere.scale.setScalar(r * 1.15);
       sphere.userData.link = i;
+      sphere.visible = !ghost;
       this.add(sphere);
-      this.pickables.push(sphere);
-      const joint = { sphere, glyph: null, axis: new THREE.Vector3(...link.joint.axis).normalize(), type: link.joint.type };
+      if (!ghost) this.pickables.push(sphere);
+      const joint = {
+        sphere,
+        glyph: null,
+        axis: new THREE.Vector3(...link.joint.axis).normalize(),
+        type: link.joint.type,
+      };
       if (!ghost && link.joint.type !== 'fixed') {
-        const glyph = new THREE.Mesh(link.joint.type === 'revolute' ? unitCylinder : unitBox, this.materials[link.joint.type]);
+        const glyph = new THREE.Mesh(
+          link.joint.type === 'revolute' ? unitCylinder : unitBox,
+          this.materials[link.joint.type],
+        );
         if (link.joint.type === 'revolute') glyph.scale.set(r * 2.3, r * 0.9, r * 2.3);
         else glyph.scale.set(r * 1.1, size.reach * 0.16, r * 1.1);
         glyph.userData.link = i;
@@ -130,24 +142,37 @@ export class ChainFigure extends THREE.Group {
       root.position.set(...scene.root.position);
       root.quaternion.set(...scene.root.quaternion);
       root.add(new THREE.AxesHelper(axesSize * 1.6));
-      root.add(this.#label('K0', 'frame root', 0));
+      root.add(this.#label('K0', 'frame root', 0, undefined, { frame: 0, keep: true }));
       this.add(root);
       this.rootFrame = root;
+      // Frames that always coincide with their parent's (no translation, not prismatic) share one label.
+      const labelOf = [];
       scene.links.forEach((link, i) => {
         const axes = new THREE.AxesHelper(axesSize);
-        axes.add(this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name));
+        const coincident =
+          link.parent >= 0 && link.joint.type !== 'prismatic' && Math.hypot(...link.origin.position) < 1e-9;
+        if (coincident) {
+          labelOf[i] = labelOf[link.parent];
+          labelOf[i].element.textContent += `\u00b7${i + 1}`;
+          labelOf[i].element.title += `, ${link.name}`;
+        } else {
+          labelOf[i] = this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name, { frame: i + 1, link: i });
+          axes.add(labelOf[i]);
+        }
         this.add(axes);
         this.frameAxes.push(axes);
       });
       scene.effectors.forEach((effector, e) => {
-        this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0));
+        this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0, undefined, { keep: true }));
       });
     }
   }
 
-  #label(text, kind, offset, title) {
+  /** `data.frame`: the K number; `data.link`: the link it names; `data.keep`: never thinned out. */
+  #label(text, kind, offset, title, data = {}) {
     const l = label(text, kind);
     if (title) l.element.title = title;
+    Object.assign(l.userData, data);
     l.position.set(offset, offset, offset);
     this.labels.push(l);
     return l;
@@ -192,7 +217,9 @@ export class ChainFigure extends THREE.Group {
 
   /** Colours the bones of link `index` (its body: the bones to its children and effectors) as selected. */
   setSelected(index) {
-    for (const { mesh, owner } of this.bones) mesh.material = owner === index && index >= 0 ? this.materials.selected : this.materials.bone;
+    this.selected = index;
+    for (const { mesh, owner } of this.bones)
+      mesh.material = owner === index && index >= 0 ? this.materials.selected : this.materials.bone;
     this.joints.forEach((joint, i) => {
       joint.sphere.material = i === index ? this.materials.selected : this.materials.bone;
     });
@@ -204,6 +231,13 @@ export class ChainFigure extends THREE.Group {
     this.joints.forEach((joint, i) => {
       if (joint.glyph) joint.glyph.material = set.has(i) ? this.materials.limit : this.materials[joint.type];
     });
+  }
+
+  /** Links whose frame label is always shown: the selected one and those carrying an effector. */
+  get keyLinks() {
+    const keys = new Set(this.scene.effectors.map((e) => e.link));
+    if (this.selected >= 0) keys.add(this.selected);
+    return keys;
   }
 
   showFrames(visible) {

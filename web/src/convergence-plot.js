@@ -35,7 +35,12 @@ export class ConvergencePlot {
   }
 
   #options(series) {
-    const axis = { stroke: '#9aa6b5', grid: { stroke: '#2a313b', width: 1 }, ticks: { stroke: '#2a313b' }, font: '11px system-ui' };
+    const axis = {
+      stroke: '#9aa6b5',
+      grid: { stroke: '#2a313b', width: 1 },
+      ticks: { stroke: '#2a313b' },
+      font: '11px system-ui',
+    };
     return {
       ...this.#size(),
       legend: { show: true, live: false },
@@ -45,7 +50,10 @@ export class ConvergencePlot {
         { ...axis, label: 'iteration', labelSize: 16, labelFont: '11px system-ui' },
         { ...axis, size: 52, values: (u, ticks) => ticks.map((t) => (t == null ? '' : t.toExponential(0))) },
       ],
-      series: [{ label: 'iteration' }, ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, points: { show: false }, spanGaps: false }))],
+      series: [
+        { label: 'iteration' },
+        ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, points: { show: false }, spanGaps: false })),
+      ],
     };
   }
 

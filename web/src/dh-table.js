@@ -45,7 +45,11 @@ export class DhTable {
           { class: 'card' },
           h('h3', {}, 'Denavit\u2013Hartenberg table'),
           h('p', { class: 'hint' }, 'This scene is a hand-built link tree. Start a chain from a DH table instead:'),
-          h('button', { dataset: { action: 'new-dh' }, onclick: () => this.app.loadDocument(newDhScene()) }, 'New DH chain'),
+          h(
+            'button',
+            { dataset: { action: 'new-dh' }, onclick: () => this.app.loadDocument(newDhScene()) },
+            'New DH chain',
+          ),
         ),
       );
       return;
@@ -76,12 +80,18 @@ export class DhTable {
           {},
           h(
             'select',
-            { dataset: { path: `${base}.type` }, 'aria-label': `row ${i + 1} type`, onchange: (e) => edit(e.target.value, `${base}.type`) },
+            {
+              dataset: { path: `${base}.type` },
+              'aria-label': `row ${i + 1} type`,
+              onchange: (e) => edit(e.target.value, `${base}.type`),
+            },
             h('option', { value: 'revolute', selected: joint.type !== 'prismatic' }, 'R'),
             h('option', { value: 'prismatic', selected: joint.type === 'prismatic' }, 'P'),
           ),
         ),
-        ...PARAMS.map(([key]) => h('td', {}, numberField(`${base}.${key}`, joint[key] ?? 0, edit, { label: `row ${i + 1} ${key}` }))),
+        ...PARAMS.map(([key]) =>
+          h('td', {}, numberField(`${base}.${key}`, joint[key] ?? 0, edit, { label: `row ${i + 1} ${key}` })),
+        ),
         ...[0, 1].map((c) =>
           h(
             'td',
@@ -93,11 +103,25 @@ export class DhTable {
               placeholder: '\u2013',
               dataset: { path: `${base}.limits[${c}]` },
               'aria-label': `row ${i + 1} limit ${c ? 'max' : 'min'}`,
-              oninput: (e) => editLimit(e.target.value.trim() === '' ? '' : parseNumber(e.target.value), `${base}.limits[${c}]`),
+              oninput: (e) =>
+                editLimit(e.target.value.trim() === '' ? '' : parseNumber(e.target.value), `${base}.limits[${c}]`),
             }),
           ),
         ),
-        h('td', {}, h('button', { class: 'icon', title: `remove row ${i + 1}`, 'aria-label': `remove row ${i + 1}`, onclick: () => this.app.edit((d) => d.dh.joints.splice(i, 1)) }, '\u00d7')),
+        h(
+          'td',
+          {},
+          h(
+            'button',
+            {
+              class: 'icon',
+              title: `remove row ${i + 1}`,
+              'aria-label': `remove row ${i + 1}`,
+              onclick: () => this.app.edit((d) => d.dh.joints.splice(i, 1)),
+            },
+            '\u00d7',
+          ),
+        ),
       );
     });
     const tool = dh.tool ?? { xyz: [0, 0, 0], rpy: [0, 0, 0] };
@@ -121,7 +145,12 @@ export class DhTable {
           'Denavit\u2013Hartenberg table',
           h(
             'select',
-            { class: 'inline', dataset: { path: 'dh.convention' }, 'aria-label': 'DH convention', onchange: (e) => edit(e.target.value, 'dh.convention') },
+            {
+              class: 'inline',
+              dataset: { path: 'dh.convention' },
+              'aria-label': 'DH convention',
+              onchange: (e) => edit(e.target.value, 'dh.convention'),
+            },
             h('option', { value: 'standard', selected: dh.convention === 'standard' }, 'standard (distal)'),
             h('option', { value: 'modified', selected: dh.convention === 'modified' }, 'modified (proximal, Craig)'),
           ),
@@ -133,7 +162,20 @@ export class DhTable {
           h(
             'table',
             { class: 'dh' },
-            h('thead', {}, h('tr', {}, h('th', {}, 'i'), h('th', { title: 'revolute or prismatic' }, 'type'), ...PARAMS.map(([, label, title]) => h('th', { title }, label)), h('th', {}, 'min'), h('th', {}, 'max'), h('th', {}))),
+            h(
+              'thead',
+              {},
+              h(
+                'tr',
+                {},
+                h('th', {}, 'i'),
+                h('th', { title: 'revolute or prismatic' }, 'type'),
+                ...PARAMS.map(([, label, title]) => h('th', { title }, label)),
+                h('th', {}, 'min'),
+                h('th', {}, 'max'),
+                h('th', {}),
+              ),
+            ),
             h('tbody', {}, rows),
           ),
         ),
@@ -141,12 +183,25 @@ export class DhTable {
           'div',
           { class: 'field tool', dataset: { errorAnchor: '' } },
           h('span', { class: 'field-label', title: 'fixed transform after the last joint' }, 'tool'),
-          h('div', { class: 'vec six' }, ...['x', 'y', 'z'].map((l, c) => h('label', {}, h('span', {}, l), toolField('xyz', c))), ...['r', 'p', 'y'].map((l, c) => h('label', {}, h('span', {}, l), toolField('rpy', c)))),
+          h(
+            'div',
+            { class: 'vec six' },
+            ...['x', 'y', 'z'].map((l, c) => h('label', {}, h('span', {}, l), toolField('xyz', c))),
+            ...['r', 'p', 'y'].map((l, c) => h('label', {}, h('span', {}, l), toolField('rpy', c))),
+          ),
         ),
         h(
           'div',
           { class: 'button-row' },
-          h('button', { dataset: { action: 'add-dh-row' }, onclick: () => this.app.edit((d) => d.dh.joints.push({ type: 'revolute', a: 0.3, alpha: 0, d: 0, theta: 0 })) }, '+ Row'),
+          h(
+            'button',
+            {
+              dataset: { action: 'add-dh-row' },
+              onclick: () =>
+                this.app.edit((d) => d.dh.joints.push({ type: 'revolute', a: 0.3, alpha: 0, d: 0, theta: 0 })),
+            },
+            '+ Row',
+          ),
         ),
       ),
     );

@@ -24,7 +24,7 @@ export function parseNumber(text) {
   const deg = /^([-+]?\d*\.?\d+)\s*(deg|°)$/i.exec(s);
   if (deg) return (Number(deg[1]) * Math.PI) / 180;
   const pi = /^([-+]?)(\d*\.?\d*)\s*\*?\s*pi(?:\s*\/\s*(\d*\.?\d+))?$/i.exec(s);
-  if (pi) return (pi[1] === '-' ? -1 : 1) * (pi[2] ? Number(pi[2]) : 1) * Math.PI / (pi[3] ? Number(pi[3]) : 1);
+  if (pi) return ((pi[1] === '-' ? -1 : 1) * (pi[2] ? Number(pi[2]) : 1) * Math.PI) / (pi[3] ? Number(pi[3]) : 1);
   return s;
 }
 
@@ -32,6 +32,8 @@ export function parseNumber(text) {
 export function formatNumber(value, digits = 4) {
   if (typeof value !== 'number') return String(value ?? '');
   if (value === 0) return '0';
+  if (!Number.isFinite(value)) return String(value);
+  if (Math.abs(value) >= 1e5) return value.toExponential(2);
   const fixed = Number(value.toFixed(digits));
   return String(fixed === 0 ? value.toPrecision(2) : fixed);
 }
@@ -80,6 +82,9 @@ export function markErrors(root, error) {
   }
   if (!hits.length) return null;
   const anchor = hits[0].closest('[data-error-anchor]') ?? hits[0];
-  anchor.insertAdjacentElement('afterend', h('div', { class: 'field-error', role: 'alert' }, `${error.path}: ${error.message}`));
+  anchor.insertAdjacentElement(
+    'afterend',
+    h('div', { class: 'field-error', role: 'alert' }, `${error.path}: ${error.message}`),
+  );
   return hits[0];
 }

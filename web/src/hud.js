@@ -7,7 +7,18 @@ export class Hud {
     this.fields = {};
     for (const key of ['mode', 'status', 'iteration', 'error', 'ms']) {
       this.fields[key] = h('b', {});
-      container.append(h('div', { class: `hud-${key}` }, h('span', {}, { mode: 'mode', status: 'status', iteration: 'iteration', error: 'error', ms: 'solver ms/frame' }[key]), this.fields[key]));
+      container.append(
+        h(
+          'div',
+          { class: `hud-${key}` },
+          h(
+            'span',
+            {},
+            { mode: 'mode', status: 'status', iteration: 'iteration', error: 'error', ms: 'solver ms/frame' }[key],
+          ),
+          this.fields[key],
+        ),
+      );
     }
   }
 

@@ -65,7 +65,12 @@ export class IkSession {
     if (!keepSection) this.panel.setSection(app.doc.solver ?? {});
     const start = app.mode === 'ik' && this.runner.primary ? this.runner.primary.start : app.pose;
     const poseOk = start.length === app.scene.dof;
-    this.runner.configure(app.scene, this.panel.specs(app.scene, poseOk ? start : app.pose), app.targets, poseOk ? start : app.pose);
+    this.runner.configure(
+      app.scene,
+      this.panel.specs(app.scene, poseOk ? start : app.pose),
+      app.targets,
+      poseOk ? start : app.pose,
+    );
     this.follow = true;
     this.view.setTargets(app.targets, 0, app.mode === 'ik');
     this.#annulus();
@@ -88,7 +93,10 @@ export class IkSession {
   }
 
   #annulus() {
-    const geometry = this.app.mode === 'ik' && this.options.annulus ? twoLinkGeometry(this.app.scene, this.app.scene.forwardKinematics(this.app.scene.defaultPose())) : null;
+    const { scene } = this.app;
+    const twoLink = twoLinkGeometry(scene, scene.forwardKinematics(scene.defaultPose()));
+    this.panel.showAnnulus(twoLink);
+    const geometry = this.app.mode === 'ik' && this.options.annulus ? twoLink : null;
     this.view.setOverlay('annulus', geometry ? annulusObject(geometry) : null);
     this.annulus = geometry ? { inner: Math.abs(geometry.L1 - geometry.L2), outer: geometry.L1 + geometry.L2 } : null;
   }
@@ -166,7 +174,13 @@ export class IkSession {
     const atLimit = k === a.trace.length - 1 ? (a.last?.atLimit ?? []) : [];
     view.figure.setAtLimit(atLimit.map((i) => app.scene.joints[i]?.link));
     this.posePanel.setAtLimit(atLimit);
-    this.plot.update(runner.runs.map((run, i) => ({ label: `${'AB'[i]} ${run.method}`, color: hex(i ? OVERLAY_COLORS.raceB : OVERLAY_COLORS.raceA), errors: run.trace.map((t) => t.error) })));
+    this.plot.update(
+      runner.runs.map((run, i) => ({
+        label: `${'AB'[i]} ${run.method}`,
+        color: hex(i ? OVERLAY_COLORS.raceB : OVERLAY_COLORS.raceA),
+        errors: run.trace.map((t) => t.error),
+      })),
+    );
     this.scrubber.show({
       caption: 'iteration',
       min: 0,
@@ -201,7 +215,7 @@ export class IkSession {
     const effector = first >= 0 ? this.app.scene.effectors.findIndex((e) => e.name === rows[first].effector) : -1;
     if (this.options.ellipsoid && effector >= 0 && report.rows >= first + 3) {
       const center = Array.from(fk.effectors.subarray(effector * 7, effector * 7 + 3));
-      this.view.setOverlay('ellipsoid', ellipsoidObject(report, first, center, 0.2));
+      this.view.setOverlay('ellipsoid', ellipsoidObject(report, first, center, 0.12));
     } else this.view.setOverlay('ellipsoid', null);
   }
 

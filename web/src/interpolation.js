@@ -19,10 +19,12 @@ export class Interpolation {
 
   #defaults() {
     const { scene } = this.app;
-    this.start = scene.defaultPose();
+    this.start = Float64Array.from(this.app.pose);
     // The end pose: the preset's goal (where its targets come from), else three quarters of each joint's range.
     const goal = this.app.goalPose?.length === scene.dof ? this.app.goalPose : null;
-    this.end = Float64Array.from(goal ?? scene.joints.map((j) => (j.limits ? j.limits[0] + 0.75 * (j.limits[1] - j.limits[0]) : 0.8)));
+    this.end = Float64Array.from(
+      goal ?? scene.joints.map((j) => (j.limits ? j.limits[0] + 0.75 * (j.limits[1] - j.limits[0]) : 0.8)),
+    );
     this.t = 0;
   }
 
@@ -32,7 +34,11 @@ export class Interpolation {
 
   render() {
     this.container.replaceChildren(
-      h('p', { class: 'hint' }, 'Given a start and an end pose vector, a motion is the interpolation between them: \u03b8(t) = (1\u2212t)\u00b7\u03b8start + t\u00b7\u03b8end.'),
+      h(
+        'p',
+        { class: 'hint' },
+        'Given a start and an end pose vector, a motion is the interpolation between them: \u03b8(t) = (1\u2212t)\u00b7\u03b8start + t\u00b7\u03b8end.',
+      ),
       h('div', { class: 'k' }, 'start pose'),
       h('code', { class: 'pose-vector' }, this.#vector(this.start)),
       h('div', { class: 'k' }, 'end pose'),
@@ -40,7 +46,11 @@ export class Interpolation {
       h(
         'div',
         { class: 'button-row' },
-        h('button', { dataset: { action: 'set-start' }, onclick: () => this.#capture('start') }, 'Start = current pose'),
+        h(
+          'button',
+          { dataset: { action: 'set-start' }, onclick: () => this.#capture('start') },
+          'Start = current pose',
+        ),
         h('button', { dataset: { action: 'set-end' }, onclick: () => this.#capture('end') }, 'End = current pose'),
       ),
     );

@@ -1,6 +1,7 @@
 // The Jacobian J and the inverse the method uses (J⁺ or the damped inverse) as tables coloured by magnitude, with the
 // singular values, the manipulability sqrt(det(J Jᵀ)) and the condition number.
 import { h, formatNumber } from './elements.js';
+import { tex, TEX } from './math.js';
 
 /** Row labels of the stacked Jacobian: per enabled target, v x y z for a position, ω x y z for an orientation. */
 export function jacobianRowLabels(targets) {
@@ -8,7 +9,8 @@ export function jacobianRowLabels(targets) {
   for (const t of targets) {
     if (t.enabled === false) continue;
     if (t.position) rows.push(...['x', 'y', 'z'].map((c) => ({ effector: t.effector, kind: 'v', text: `v${c}` })));
-    if (t.quaternion) rows.push(...['x', 'y', 'z'].map((c) => ({ effector: t.effector, kind: 'w', text: `\u03c9${c}` })));
+    if (t.quaternion)
+      rows.push(...['x', 'y', 'z'].map((c) => ({ effector: t.effector, kind: 'w', text: `\u03c9${c}` })));
   }
   return rows;
 }
@@ -23,7 +25,7 @@ function matrixTable(caption, rows, cols, data, rowLabels, colLabels) {
   let max = 0;
   for (const v of data) max = Math.max(max, Math.abs(v));
   const table = h('table', { class: 'matrix' });
-  table.append(h('caption', {}, caption));
+  table.append(h('caption', {}, ...[caption].flat()));
   table.append(h('tr', {}, h('th', {}), ...colLabels.map((c) => h('th', { title: c.title ?? '' }, c.text))));
   for (let r = 0; r < rows; r++) {
     const tr = h('tr', {}, h('th', { title: rowLabels[r]?.title ?? '' }, rowLabels[r]?.text ?? `${r + 1}`));
@@ -53,29 +55,84 @@ export class JacobianView {
     const rowInfo = jacobianRowLabels(targets);
     const rowLabels = Array.from({ length: report.rows }, (_, r) => {
       const info = rowInfo[r];
-      return info ? { text: info.text, title: `${info.effector}: ${info.kind === 'v' ? 'linear' : 'angular'} velocity` } : { text: `${r + 1}` };
+      return info
+        ? { text: info.text, title: `${info.effector}: ${info.kind === 'v' ? 'linear' : 'angular'} velocity` }
+        : { text: `${r + 1}` };
     });
     const joints = scene.joints.map((j, i) => ({ text: `\u03b8${i + 1}`, title: `${j.name} (${j.type})` }));
     const sv = Array.from(report.singularValues);
     const svMax = Math.max(...sv, 1e-12);
-    const inverseName = report.inverseKind === 'damped' ? 'Damped inverse J\u1d40(JJ\u1d40+\u03bb\u00b2I)\u207b\u00b9' : 'Pseudoinverse J\u207a = J\u1d40(JJ\u1d40)\u207b\u00b9';
+    const inverseName =
+      report.inverseKind === 'damped'
+        ? ['Damped inverse ', tex(TEX.dls)]
+        : ['Pseudoinverse ', tex(TEX.pseudoinverse)];
+    this.container.replaceChildren(h('p', { class: 'hint' }, message));
+  }
+
+  /** Shows `report` (solver.jacobian()) for `scene` and its `targets`. */
+  show(report, scene, targets) {
+    this.report = report;
+    const rowInfo = jacobianRowLabels(targets);
+    const rowLabels = Array.from({ length: report.rows }, (_, r) => {
+      const info = rowInfo[r];
+      return info
+        ? { text: info.text, title: `${info.effector}: ${info.kind === 'v' ? 'linear' : 'angular'} velocity` }
+        : { text: `${r + 1}` };
+    });
+    const joints = scene.joints.map((j, i) => ({ text: `\u03b8${i + 1}`, title: `${j.name} (${j.type})` }));
+    const sv = Array.from(report.singularValues);
+    const svMax = Math.max(...sv, 1e-12);
+    const inverseName =
+      report.inverseKind === 'damped'
+        ? 'Damped inverse J\u1d40(JJ\u1d40+\u03bb\u00b2I)\u207b\u00b9'
+        : 'Pseudoinverse J\u207a = J\u1d40(JJ\u1d40)\u207b\u00b9';
     this.container.replaceChildren(
       h(
         'div',
         { class: 'measures' },
-        h('div', {}, h('span', { class: 'k' }, 'manipulability \u221adet(JJ\u1d40)'), h('b', {}, formatNumber(report.manipulability, 5))),
-        h('div', {}, h('span', { class: 'k' }, 'condition \u03c3max/\u03c3min'), h('b', {}, Number.isFinite(report.condition) ? formatNumber(report.condition, 2) : '\u221e (singular)')),
+        h(
+          'div',
+          {},
+          h('span', { class: 'k' }, 'manipulability ', tex(TEX.manipulability)),
+          h('b', {}, formatNumber(report.manipulability, 5)),
+        ),
+        h(
+          'div',
+          {},
+          h('span', { class: 'k' }, 'condition ', tex(TEX.condition)),
+          h('b', {}, Number.isFinite(report.condition) ? formatNumber(report.condition, 2) : '\u221e (singular)'),
+        ),
       ),
       h(
         'div',
         { class: 'singular-values', 'aria-label': 'singular values' },
         h('div', { class: 'k' }, `singular values \u03c3 (${sv.length})`),
         ...sv.map((s, i) =>
-          h('div', { class: 'sv' }, h('span', {}, `\u03c3${i + 1}`), h('i', { style: `width:${Math.max(1, (100 * s) / svMax).toFixed(1)}%` }), h('b', {}, formatNumber(s, 4))),
+          h(
+            'div',
+            { class: 'sv' },
+            h('span', {}, `\u03c3${i + 1}`),
+            h('i', { style: `width:${Math.max(1, (100 * s) / svMax).toFixed(1)}%` }),
+            h('b', {}, formatNumber(s, 4)),
+          ),
         ),
       ),
-      matrixTable(`Jacobian J (${report.rows}\u00d7${report.cols}): V = J\u03b8\u0307`, report.rows, report.cols, report.data, rowLabels, joints),
-      matrixTable(`${inverseName} (${report.cols}\u00d7${report.rows})`, report.cols, report.rows, report.inverse, joints, rowLabels),
+      matrixTable(
+        [`Jacobian J (${report.rows}\u00d7${report.cols}) `, tex(TEX.velocity)],
+        report.rows,
+        report.cols,
+        report.data,
+        rowLabels,
+        joints,
+      ),
+      matrixTable(
+        [...inverseName, ` (${report.cols}\u00d7${report.rows})`],
+        report.cols,
+        report.rows,
+        report.inverse,
+        joints,
+        rowLabels,
+      ),
     );
   }
 }

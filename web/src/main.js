@@ -19,6 +19,7 @@ import { readUrlState } from './url-state.js';
 import { saveFile, openFile, shareLink } from './file-io.js';
 import { sampleWorkspace, workspaceObject } from './overlays.js';
 import { h } from './elements.js';
+import { typesetAll } from './math.js';
 
 const $ = (id) => document.getElementById(id);
 const MODE_NAMES = { fk: 'forward kinematics', ik: 'inverse kinematics', interp: 'pose interpolation' };
@@ -38,6 +39,7 @@ function selectTab(name) {
   }
 }
 
+typesetAll();
 const ik = await loadIkplay();
 const view = new SceneView($('viewport'));
 const app = new App(ik, view);
@@ -50,7 +52,9 @@ new DhTable($('dh-table'), app);
 const panel = new SolverPanel($('solver-panel'), ik);
 const plot = new ConvergencePlot($('plot'));
 const jacobian = new JacobianView($('jacobian'));
-jacobian.clear('Switch to IK mode: the Jacobian of the current pose appears here, with its inverse and singular values.');
+jacobian.clear(
+  'Switch to IK mode: the Jacobian of the current pose appears here, with its inverse and singular values.',
+);
 const session = new IkSession({ app, view, panel, plot, jacobian, posePanel, scrubber, hud });
 
 // ---- top bar
@@ -60,13 +64,19 @@ presetSelect.addEventListener('change', () => {
   session.pause();
   app.loadPreset(presetSelect.value);
 });
-for (const button of document.querySelectorAll('#modes button')) button.addEventListener('click', () => app.setMode(button.dataset.mode));
+for (const button of document.querySelectorAll('#modes button')) {
+  button.addEventListener('click', () => {
+    app.setMode(button.dataset.mode);
+    selectTab(MODE_TABS[button.dataset.mode]);
+  });
+}
 $('undo').addEventListener('click', () => app.undo());
 $('redo').addEventListener('click', () => app.redo());
 $('save').addEventListener('click', () => saveFile(app));
 $('open').addEventListener('click', () => openFile(app, (m) => toast(m, 'error')));
 $('share').addEventListener('click', async () => toast(await shareLink(app)));
-for (const tab of document.querySelectorAll('[role=tab]')) tab.addEventListener('click', () => selectTab(tab.dataset.tab));
+for (const tab of document.querySelectorAll('[role=tab]'))
+  tab.addEventListener('click', () => selectTab(tab.dataset.tab));
 app.history.addEventListener('change', () => {
   $('undo').disabled = !app.history.canUndo;
   $('redo').disabled = !app.history.canRedo;
@@ -78,15 +88,20 @@ window.addEventListener('keydown', (e) => {
   else if ((e.ctrlKey || e.metaKey) && key === 'y') (app.redo(), e.preventDefault());
   else if (key === 't') view.setGizmoMode('translate');
   else if (key === 'r') view.setGizmoMode('rotate');
-  else if (key === ' ' && app.mode === 'ik') (session.runner.playing ? session.pause() : session.play(), e.preventDefault());
+  else if (key === ' ' && app.mode === 'ik')
+    (session.runner.playing ? session.pause() : session.play(), e.preventDefault());
 });
 
 // ---- view toggles
 const toggles = {
-  frames: { label: 'Frames K\u1d62', on: true, apply: (on) => view.setOptions({ frames: on }) },
+  frames: { label: 'Frames', on: true, apply: (on) => view.setOptions({ frames: on }) },
   labels: { label: 'Labels', on: true, apply: (on) => view.setOptions({ labels: on }) },
   ghosts: { label: 'Ghosts', on: true, apply: (on) => ((session.options.ghosts = on), (session.dirty = true)) },
-  ellipsoid: { label: 'Ellipsoid', on: true, apply: (on) => ((session.options.ellipsoid = on), view.setOverlay('ellipsoid', null), (session.dirty = true)) },
+  ellipsoid: {
+    label: 'Ellipsoid',
+    on: true,
+    apply: (on) => ((session.options.ellipsoid = on), view.setOverlay('ellipsoid', null), (session.dirty = true)),
+  },
 };
 for (const [key, t] of Object.entries(toggles)) {
   const button = h('button', { class: 'toggle', 'aria-pressed': String(t.on), dataset: { toggle: key } }, t.label);
@@ -97,23 +112,54 @@ for (const [key, t] of Object.entries(toggles)) {
   });
   $('view-tools').append(button);
 }
-const workspaceButton = h('button', { class: 'toggle', 'aria-pressed': 'false', dataset: { toggle: 'workspace' }, title: 'reachable workspace: effector positions of random poses within the limits' }, 'Workspace');
+const workspaceButton = h(
+  'button',
+  {
+    class: 'toggle',
+    'aria-pressed': 'false',
+    dataset: { toggle: 'workspace' },
+    title: 'reachable workspace: effector positions of random poses within the limits',
+  },
+  'Workspace',
+);
 workspaceButton.addEventListener('click', () => {
   const on = workspaceButton.getAttribute('aria-pressed') !== 'true';
   workspaceButton.setAttribute('aria-pressed', String(on));
-  view.setOverlay('workspace', on ? workspaceObject(sampleWorkspace(app.scene, Math.round(Math.min(6000, 120000 / Math.max(1, app.scene.dof))))) : null);
+  view.setOverlay(
+    'workspace',
+    on
+      ? workspaceObject(sampleWorkspace(app.scene, Math.round(Math.min(6000, 120000 / Math.max(1, app.scene.dof)))))
+      : null,
+  );
 });
-const gizmoButton = h('button', { class: 'toggle', title: 'target gizmo: translate (T) or rotate (R) for orientation targets' }, 'Move');
+const gizmoButton = h(
+  'button',
+  { class: 'toggle', title: 'target gizmo: translate (T) or rotate (R) for orientation targets' },
+  'Move',
+);
 gizmoButton.addEventListener('click', () => {
   const rotate = view.gizmo.mode !== 'rotate';
   view.setGizmoMode(rotate ? 'rotate' : 'translate');
   gizmoButton.textContent = rotate ? 'Rotate' : 'Move';
 });
-$('view-tools').append(workspaceButton, gizmoButton, h('button', { class: 'toggle', title: 'fit the chain in view', onclick: () => view.frameAll(app.scene.forwardKinematics(app.pose)) }, 'Fit'));
+$('view-tools').append(
+  workspaceButton,
+  gizmoButton,
+  h(
+    'button',
+    {
+      class: 'toggle',
+      title: 'fit the chain in view',
+      onclick: () => view.frameAll(app.scene.forwardKinematics(app.pose)),
+    },
+    'Fit',
+  ),
+);
 
 // ---- app events that the shell reflects
 app.addEventListener('mode', ({ detail: { mode } }) => {
-  for (const b of document.querySelectorAll('#modes button')) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
+  for (const b of document.querySelectorAll('#modes button'))
+    b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
   document.body.dataset.mode = mode;
   hud.set({ mode: MODE_NAMES[mode] });
   if (mode === 'fk') scrubber.hide();
@@ -143,7 +189,6 @@ app.addEventListener('error', ({ detail }) => {
 
 // ---- start: the URL's scene, else the default preset
 const shared = readUrlState();
-app.setMode(shared?.mode ?? 'fk');
 let started = false;
 if (shared) {
   try {
@@ -154,6 +199,7 @@ if (shared) {
   }
 }
 if (!started) app.loadPreset(DEFAULT_PRESET);
+app.setMode(shared?.mode ?? 'fk');
 hud.set({ mode: MODE_NAMES[app.mode] });
 app.dispatchEvent(new CustomEvent('mode', { detail: { mode: app.mode } }));
 installAutomation({ app, session, panel, plot, presets });

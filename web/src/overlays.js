@@ -8,9 +8,16 @@ import * as THREE from 'three';
  */
 export function twoLinkGeometry(scene, fk) {
   const revolute = scene.links.filter((l) => l.joint.type !== 'fixed');
-  if (scene.dof !== 2 || revolute.length !== 2 || revolute.some((l) => l.joint.type !== 'revolute') || scene.effectors.length !== 1) return null;
+  if (
+    scene.dof !== 2 ||
+    revolute.length !== 2 ||
+    revolute.some((l) => l.joint.type !== 'revolute') ||
+    scene.effectors.length !== 1
+  )
+    return null;
   const at = (packed, i) => new THREE.Vector3(packed[i * 7], packed[i * 7 + 1], packed[i * 7 + 2]);
-  const rot = (i) => new THREE.Quaternion(fk.links[i * 7 + 3], fk.links[i * 7 + 4], fk.links[i * 7 + 5], fk.links[i * 7 + 6]);
+  const rot = (i) =>
+    new THREE.Quaternion(fk.links[i * 7 + 3], fk.links[i * 7 + 4], fk.links[i * 7 + 5], fk.links[i * 7 + 6]);
   const [a, b] = revolute.map((l) => scene.links.indexOf(l));
   const n1 = new THREE.Vector3(...scene.links[a].joint.axis).normalize().applyQuaternion(rot(a));
   const n2 = new THREE.Vector3(...scene.links[b].joint.axis).normalize().applyQuaternion(rot(b));
@@ -31,13 +38,24 @@ export function annulusObject({ L1, L2, shoulder, normal }) {
   const outer = L1 + L2;
   const fill = new THREE.Mesh(
     new THREE.RingGeometry(inner, outer, 128, 1),
-    new THREE.MeshBasicMaterial({ color: 0x2bb39a, transparent: true, opacity: 0.1, side: THREE.DoubleSide, depthWrite: false }),
+    new THREE.MeshBasicMaterial({
+      color: 0x2bb39a,
+      transparent: true,
+      opacity: 0.1,
+      side: THREE.DoubleSide,
+      depthWrite: false,
+    }),
   );
   group.add(fill);
   for (const r of [inner, outer]) {
     if (r < 1e-9) continue;
     const circle = new THREE.EllipseCurve(0, 0, r, r).getPoints(128).map((p) => new THREE.Vector3(p.x, p.y, 0));
-    group.add(new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(circle), new THREE.LineBasicMaterial({ color: 0x2bb39a })));
+    group.add(
+      new THREE.LineLoop(
+        new THREE.BufferGeometry().setFromPoints(circle),
+        new THREE.LineBasicMaterial({ color: 0x2bb39a }),
+      ),
+    );
   }
   group.position.copy(shoulder);
   group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), normal);
@@ -142,5 +160,8 @@ export function sampleWorkspace(scene, count) {
 export function workspaceObject(points, color = 0x7fd1ff) {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
-  return new THREE.Points(geometry, new THREE.PointsMaterial({ color, size: 2, sizeAttenuation: false, transparent: true, opacity: 0.55 }));
+  return new THREE.Points(
+    geometry,
+    new THREE.PointsMaterial({ color, size: 2, sizeAttenuation: false, transparent: true, opacity: 0.55 }),
+  );
 }

@@ -39,7 +39,10 @@ export class PosePanel {
       const value = h('span', { class: 'value' });
       const row = h(
         'label',
-        { class: 'slider-row', title: `${joint.name}: ${joint.type}${joint.limits ? `, limits [${joint.limits.map((v) => formatNumber(v, 3)).join(', ')}]` : ', continuous'}` },
+        {
+          class: 'slider-row',
+          title: `${joint.name}: ${joint.type}${joint.limits ? `, limits [${joint.limits.map((v) => formatNumber(v, 3)).join(', ')}]` : ', continuous'}`,
+        },
         h('span', { class: 'joint-name' }, h('b', {}, `\u03b8${i + 1}`), ` ${joint.name}`),
         slider,
         value,
@@ -52,10 +55,24 @@ export class PosePanel {
       { class: 'button-row' },
       h('button', { onclick: () => this.#set(() => 0) }, 'Zero'),
       h('button', { onclick: () => this.#set((j) => (j.limits ? (j.limits[0] + j.limits[1]) / 2 : 0)) }, 'Mid-limits'),
-      h('button', { onclick: () => this.#set((j) => { const [lo, hi] = jointRange(j); return lo + Math.random() * (hi - lo); }) }, 'Random'),
+      h(
+        'button',
+        {
+          onclick: () =>
+            this.#set((j) => {
+              const [lo, hi] = jointRange(j);
+              return lo + Math.random() * (hi - lo);
+            }),
+        },
+        'Random',
+      ),
     );
     this.container.replaceChildren(
-      h('p', { class: 'hint' }, 'The pose is the vector of all joint values, in scene order. Each slider moves one arc\u2019s articulation; FK multiplies the transforms from the root K0 down to every frame.'),
+      h(
+        'p',
+        { class: 'hint' },
+        'The pose is the vector of all joint values, in scene order. Each slider moves one arc\u2019s articulation; FK multiplies the transforms from the root K0 down to every frame.',
+      ),
       scene.dof ? list : h('p', { class: 'hint' }, 'This scene has no movable joints.'),
       h('div', { class: 'k' }, 'pose vector \u03b8'),
       this.vector,
@@ -81,7 +98,10 @@ export class PosePanel {
       if (document.activeElement !== slider) slider.value = String(pose[i]);
       value.textContent = joint.type === 'prismatic' ? formatNumber(pose[i], 3) : `${formatNumber(pose[i], 3)} rad`;
       const lim = joint.limits;
-      row.classList.toggle('at-limit', this.atLimit.has(i) || (lim && (pose[i] <= lim[0] + 1e-9 || pose[i] >= lim[1] - 1e-9)));
+      row.classList.toggle(
+        'at-limit',
+        this.atLimit.has(i) || (lim && (pose[i] <= lim[0] + 1e-9 || pose[i] >= lim[1] - 1e-9)),
+      );
     });
     if (this.vector) this.vector.textContent = `[${Array.from(pose, (v) => formatNumber(v, 3)).join(', ')}]`;
   }

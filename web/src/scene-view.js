@@ -7,8 +7,19 @@ import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DRenderer, CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { ChainFigure, measureScene } from './chain-figure.js';
 
-export const OVERLAY_COLORS = { raceA: 0x4fa3ff, raceB: 0xff7ad9, ghost: 0x8fb8ff, solutionA: 0x4fa3ff, solutionB: 0xffd166 };
+export const OVERLAY_COLORS = {
+  raceA: 0x4fa3ff,
+  raceB: 0xff7ad9,
+  ghost: 0x8fb8ff,
+  solutionA: 0x4fa3ff,
+  solutionB: 0xffd166,
+};
 const TARGET_COLOR = 0xff4f8b;
+/** Frame labels closer than this on screen (CSS px) are thinned out. */
+export const LABEL_SPACING = 30;
+/** Label strides tried in turn: every frame, every 2nd, 5th, ... (K numbers that are multiples of the stride). */
+const STRIDES = [1, 2, 5, 10, 20, 50];
+const EDGE = 4; // px kept between a label and the view's edge
 
 function niceCeil(x) {
   const p = 10 ** Math.floor(Math.log10(x));
@@ -88,7 +99,64 @@ export class SceneView extends EventTarget {
     this.#dirty = false;
     this.renderer.render(this.world, this.camera);
     this.labels.render(this.world, this.camera);
+    this.#declutter();
     return true;
+  }
+
+  /**
+   * Keeps the labels readable: on long chains only every k-th frame label is shown (the smallest k of STRIDES
+   * that keeps them LABEL_SPACING apart on screen), plus K0, the selected link and the effector links; labels that
+   * would still overlap are hidden. Effector, target and tag labels near the view's edge are moved inside it.
+   */
+  #declutter() {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    const keyLinks = this.figure?.keyLinks ?? new Set();
+    const kept = [];
+    const frames = [];
+    const v = new THREE.Vector3();
+    this.world.traverseVisible((o) => {
+      if (!o.isCSS2DObject || o.element.style.display === 'none') return;
+      v.setFromMatrixPosition(o.matrixWorld).project(this.camera);
+      const item = { o, x: ((v.x + 1) / 2) * w, y: ((1 - v.y) / 2) * h };
+      const { frame, link, keep } = o.userData;
+      if (frame === undefined || keep || keyLinks.has(link)) kept.push(item);
+      else frames.push(item);
+    });
+    const near = (a, shown) => shown.some((b) => Math.hypot(a.x - b.x, a.y - b.y) < LABEL_SPACING);
+    const onScreen = (a) => a.x >= 0 && a.x <= w && a.y >= 0 && a.y <= h;
+    let chosen = new Set();
+    for (const stride of STRIDES) {
+      const shown = kept.slice();
+      const candidates = frames.filter((f) => f.o.userData.frame % stride === 0 && onScreen(f));
+      let dropped = 0;
+      chosen = new Set();
+      for (const f of candidates) {
+        if (near(f, shown)) dropped++;
+        else (shown.push(f), chosen.add(f.o));
+      }
+      // A few collisions (a chain curling back on itself) are hidden one by one rather than thinning everything.
+      if (dropped <= Math.max(1, candidates.length * 0.15)) break;
+    }
+    for (const f of frames) f.o.element.classList.toggle('thinned', !chosen.has(f.o));
+    for (const { o } of kept) {
+      o.element.classList.remove('thinned');
+      if (o.userData.frame === undefined) this.#keepInside(o.element, w);
+    }
+  }
+
+  /** Shifts a label that sticks out of the view back inside (CSS2DRenderer rewrites the transform each render). */
+  #keepInside(el, width) {
+    const box = this.container.getBoundingClientRect();
+    const r = el.getBoundingClientRect();
+    let dx = 0;
+    if (r.right > box.left + width - EDGE) {
+      // Mirror a label that sits to the right of its point (an effector name) to its left, then clamp.
+      const margin = parseFloat(getComputedStyle(el).marginLeft) || 0;
+      dx = margin > 0 ? -2 * margin : 0;
+      dx = Math.min(dx, box.left + width - EDGE - r.right);
+    }
+    if (r.left + dx < box.left + EDGE) dx = box.left + EDGE - r.left;
+    if (dx) el.style.transform += ` translateX(${dx.toFixed(1)}px)`;
   }
 
   /** Rebuilds the figure for a newly loaded scene; `frame` points the camera at it. */
@@ -123,7 +191,9 @@ export class SceneView extends EventTarget {
       for (let i = 0; i < packed.length; i += 7) box.expandByPoint(p.set(packed[i], packed[i + 1], packed[i + 2]));
     }
     box.expandByPoint(p.set(...this.scene.root.position));
-    const planar = box.max.z - box.min.z < 1e-6 && this.scene.links.every((l) => Math.abs(l.joint.axis[2]) > 0.99 || l.joint.type === 'fixed');
+    const planar =
+      box.max.z - box.min.z < 1e-6 &&
+      this.scene.links.every((l) => Math.abs(l.joint.axis[2]) > 0.99 || l.joint.type === 'fixed');
     // A planar arm: its whole reach (the annulus) around the root; otherwise the chain as posed.
     const center = planar ? new THREE.Vector3(...this.scene.root.position) : box.getCenter(new THREE.Vector3());
     const radius = planar ? this.size.reach * 1.02 : Math.max(box.getSize(p).length() / 2, this.size.reach * 0.6);
@@ -216,7 +286,10 @@ export class SceneView extends EventTarget {
 
   /** Shows `targets` (scene JSON targets); the gizmo sits on `active`. */
   setTargets(targets, active = 0, visible = true) {
-    for (const t of this.targets) t.group.removeFromParent();
+    for (const t of this.targets) {
+      t.group.removeFromParent();
+      t.group.traverse((o) => o.element?.remove());
+    }
     const r = this.size.radius;
     this.targets = targets.map((spec, i) => {
       const group = new THREE.Group();
@@ -226,7 +299,10 @@ export class SceneView extends EventTarget {
       );
       ball.userData.target = i;
       group.add(ball);
-      const ring = new THREE.Mesh(new THREE.TorusGeometry(r * 3.6, r * 0.35, 8, 40), new THREE.MeshBasicMaterial({ color: TARGET_COLOR }));
+      const ring = new THREE.Mesh(
+        new THREE.TorusGeometry(r * 3.6, r * 0.35, 8, 40),
+        new THREE.MeshBasicMaterial({ color: TARGET_COLOR }),
+      );
       ring.userData.target = i;
       group.add(ring);
       if (spec.quaternion) group.add(new THREE.AxesHelper(this.size.reach * 0.12));
@@ -290,9 +366,14 @@ export class SceneView extends EventTarget {
     el.addEventListener('pointerup', (e) => {
       if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4 || this.gizmo.dragging) return;
       const rect = el.getBoundingClientRect();
-      const ndc = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+      const ndc = new THREE.Vector2(
+        ((e.clientX - rect.left) / rect.width) * 2 - 1,
+        -((e.clientY - rect.top) / rect.height) * 2 + 1,
+      );
       ray.setFromCamera(ndc, this.camera);
-      const targetHit = ray.intersectObjects(this.targets.filter((t) => t.group.visible).flatMap((t) => [t.ball, t.ring]))[0];
+      const targetHit = ray.intersectObjects(
+        this.targets.filter((t) => t.group.visible).flatMap((t) => [t.ball, t.ring]),
+      )[0];
       if (targetHit) {
         this.activeTarget = targetHit.object.userData.target;
         this.#attachGizmo(true);

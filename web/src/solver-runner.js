@@ -51,7 +51,14 @@ class SolverRun {
     this.last = report;
     this.status = report.status;
     const pose = Float64Array.from(report.pose ?? this.solver.pose());
-    this.trace.push({ n: this.trace.length, iteration: report.iteration, error: report.error, errors: report.errors, pose, status: report.status });
+    this.trace.push({
+      n: this.trace.length,
+      iteration: report.iteration,
+      error: report.error,
+      errors: report.errors,
+      pose,
+      status: report.status,
+    });
   }
 
   setTargets(targets) {
@@ -127,20 +134,22 @@ export class SolverRunner extends EventTarget {
 
   /** Runs every solver to a stop, in slices of `budgetMs` per frame; resolves when all have stopped. */
   solve() {
-    this.#solving ??= new Promise((resolve) => {
-      const slice = () => {
-        const t0 = performance.now();
-        while (!this.done && performance.now() - t0 < this.budgetMs) for (const run of this.runs) if (!run.done) run.step();
-        this.msPerFrame = performance.now() - t0;
-        this.#changed('step');
-        if (this.done || !this.runs.length) {
-          this.#solving = null;
-          resolve(this.runs.map((r) => r.last));
-        } else requestAnimationFrame(slice);
-      };
-      slice();
-    });
-    return this.#solving;
+    if (this.#solving) return this.#solving;
+    let resolve;
+    this.#solving = new Promise((r) => (resolve = r));
+    const slice = () => {
+      const t0 = performance.now();
+      while (!this.done && performance.now() - t0 < this.budgetMs)
+        for (const run of this.runs) if (!run.done) run.step();
+      this.msPerFrame = performance.now() - t0;
+      if (this.done || !this.runs.length) {
+        this.#solving = null;
+        resolve(this.runs.map((r) => r.last));
+      } else requestAnimationFrame(slice);
+      this.#changed('step');
+    };
+    slice();
+    return this.#solving ?? Promise.resolve(this.runs.map((r) => r.last));
   }
 
   get solving() {

@@ -69,8 +69,8 @@ TwoLinkSolution solveTwoLinkArm(const TwoLinkArm& arm, const glm::dvec3& target)
   const double outer = arm.l1 + arm.l2;
   const double slack = 1e-12 * outer;
   TwoLinkSolution solution;
-  solution.reachable = r >= inner - slack && r <= outer + slack &&
-                       std::abs(glm::dot(target - arm.origin, arm.axis)) <= slack;
+  solution.reachable =
+      r >= inner - slack && r <= outer + slack && std::abs(glm::dot(target - arm.origin, arm.axis)) <= slack;
   // The nearest reachable point lies in the plane, on the ray toward the target, at a radius inside the annulus.
   const double reach = std::clamp(r, inner, outer);
   if (r > 0.0) {
@@ -81,8 +81,8 @@ TwoLinkSolution solveTwoLinkArm(const TwoLinkArm& arm, const glm::dvec3& target)
   }
   solution.reached = arm.origin + arm.xAxis * x + yAxis * y;
   // Cosine rule for the elbow angle; atan2 for the shoulder keeps precision at the annulus' edges.
-  const double cosine = std::clamp((x * x + y * y - arm.l1 * arm.l1 - arm.l2 * arm.l2) / (2.0 * arm.l1 * arm.l2),
-                                   -1.0, 1.0);
+  const double cosine =
+      std::clamp((x * x + y * y - arm.l1 * arm.l1 - arm.l2 * arm.l2) / (2.0 * arm.l1 * arm.l2), -1.0, 1.0);
   for (int elbow = 0; elbow < 2; ++elbow) {
     const double theta2 = (elbow == 0 ? 1.0 : -1.0) * std::acos(cosine);
     const double theta1 = std::atan2(y, x) - std::atan2(arm.l2 * std::sin(theta2), arm.l1 + arm.l2 * std::cos(theta2));

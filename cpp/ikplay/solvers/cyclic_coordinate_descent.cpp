@@ -37,8 +37,7 @@ void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& g
       if (!goal.enabled || !isAncestorOrSelf(model, link, model.effectors[goal.effector].link)) continue;
       const Transform& effector = data.effectors[goal.effector];
       if (goal.position) {
-        alignment.add(axis, effector.translation - frame.translation, *goal.position - frame.translation,
-                      goal.weight);
+        alignment.add(axis, effector.translation - frame.translation, *goal.position - frame.translation, goal.weight);
         slide += goal.weight * glm::dot(*goal.position - effector.translation, axis);
         slideWeight += goal.weight;
       }

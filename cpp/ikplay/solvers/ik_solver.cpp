@@ -29,9 +29,15 @@ struct MethodName {
   const char* name;
 };
 constexpr MethodName kMethodNames[] = {
-    {SolverMethod::Analytic2, "analytic2"}, {SolverMethod::Transpose, "transpose"}, {SolverMethod::Pinv, "pinv"},
-    {SolverMethod::PinvSvd, "pinv-svd"},    {SolverMethod::Dls, "dls"},             {SolverMethod::Sdls, "sdls"},
-    {SolverMethod::Lm, "lm"},               {SolverMethod::Ccd, "ccd"},             {SolverMethod::Fabrik, "fabrik"},
+    {SolverMethod::Analytic2, "analytic2"},
+    {SolverMethod::Transpose, "transpose"},
+    {SolverMethod::Pinv, "pinv"},
+    {SolverMethod::PinvSvd, "pinv-svd"},
+    {SolverMethod::Dls, "dls"},
+    {SolverMethod::Sdls, "sdls"},
+    {SolverMethod::Lm, "lm"},
+    {SolverMethod::Ccd, "ccd"},
+    {SolverMethod::Fabrik, "fabrik"},
 };
 
 bool usesJacobian(SolverMethod method) {
@@ -57,8 +63,8 @@ class Random {
 
 void requireFinite(double value, const char* name, bool positive) {
   if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0) || value > kMaxMagnitude) {
-    throw InvalidInput(std::string("solver.") + name + (positive ? ": must be a finite number > 0"
-                                                                 : ": must be a finite number >= 0"));
+    throw InvalidInput(std::string("solver.") + name +
+                       (positive ? ": must be a finite number > 0" : ": must be a finite number >= 0"));
   }
 }
 
@@ -73,6 +79,7 @@ void checkOptions(const SolverOptions& options, const Model& model) {
   requireFinite(options.maxTargetDistance, "maxTargetDistance", false);
   requireFinite(options.stepSize, "stepSize", true);
   requireFinite(options.stallTolerance, "stallTolerance", false);
+  requireFinite(options.restartTolerance, "restartTolerance", false);
   if (options.maxIterations < 1) throw InvalidInput("solver.maxIterations: must be at least 1");
   if (options.maxRestarts < 0) throw InvalidInput("solver.maxRestarts: must be at least 0");
   if (options.stallIterations < 1) throw InvalidInput("solver.stallIterations: must be at least 1");
@@ -181,7 +188,8 @@ struct IkSolver::State {
     arm.reset();
     for (size_t i = 0; i < goals.size(); ++i) {
       const std::string field = "targets[" + std::to_string(i) + "]";
-      const bool positionOnlyMethod = options.method == SolverMethod::Analytic2 || options.method == SolverMethod::Fabrik;
+      const bool positionOnlyMethod =
+          options.method == SolverMethod::Analytic2 || options.method == SolverMethod::Fabrik;
       if (positionOnlyMethod && goals[i].enabled && goals[i].orientation) {
         throw InvalidInput(field + ".quaternion: " + solverMethodName(options.method) + " solves position goals only");
       }
@@ -236,8 +244,6 @@ struct IkSolver::State {
     return options.method == SolverMethod::Lm && restarts > 0 ? SolveStatus::Unreachable : limit;
   }
 
-  bool nullspaceActive() const { return options.limits == LimitsMode::Nullspace || gains.any(); }
-
   // The lecture's control expression: (I - J+ J) z with z = gains * (rest - q).
   Eigen::VectorXd restBias() const {
     const Eigen::Map<const Eigen::VectorXd> q(point.pose.data(), model.dof());
@@ -266,7 +272,9 @@ struct IkSolver::State {
     const Eigen::VectorXd error = clampedError();
     damping = 0.0;
     bool possible = true;
-    switch (options.method) {
+    // No enabled goal rows (only a null-space bias can move the pose): the primary step is zero.
+    const SolverMethod method = point.error.size() == 0 ? SolverMethod::PinvSvd : options.method;
+    switch (method) {
       case SolverMethod::Transpose:
         possible = jacobianTransposeStep(point.jacobian, error, step);
         break;
@@ -287,7 +295,7 @@ struct IkSolver::State {
     if (!possible) return false;
     if (gains.any()) step += restBias();
     step *= options.stepSize;
-    if (options.maxJointStep > 0.0) {
+    if (options.maxJointStep > 0.0 && step.size() > 0) {
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > options.maxJointStep) step *= options.maxJointStep / largest;
     }
@@ -303,11 +311,31 @@ struct IkSolver::State {
     return step.allFinite() && step.squaredNorm() > 0.0;
   }
 
+  // At the goals with a null-space bias, lm hands over to the lecture's control expression J+ e + (I - J+ J) z as
+  // an Euler step (an lm trial would reject the bias, which cannot lower an error already at its minimum), halved
+  // until the goals stay within tolerance; none found leaves the pose where it is.
+  void restBiasStep() {
+    pseudoinverseStepSvd(point.jacobian, point.error, options.svdCutoff, step);
+    step = options.stepSize * (step + restBias());
+    for (int attempt = 0; attempt < 10; ++attempt, step *= 0.5) {
+      for (int i = 0; i < model.dof(); ++i) point.pose[i] = clampToBounds(bounds, i, previous[i] + step[i]);
+      refresh();
+      if (reached()) break;
+    }
+    if (!reached()) {
+      point.pose = previous;
+      refresh();
+    }
+    lm.reset();
+  }
+
   // One lm trial; a stall restarts from a random pose while restarts remain.
   SolveStatus lmStep() {
-    Eigen::VectorXd bias;
-    if (gains.any()) bias = restBias();
-    const auto outcome = lm.iterate(model, goals, bounds, options.damping, gains.any() ? &bias : nullptr, point);
+    if (gains.any() && reached()) {
+      restBiasStep();
+      return SolveStatus::Running;
+    }
+    const auto outcome = lm.iterate(model, goals, bounds, options.damping, point);
     damping = lm.damping();
     if (outcome == LevenbergMarquardt::Outcome::Accepted) errors = goalErrors(point.data, goals);
     if (outcome != LevenbergMarquardt::Outcome::Stalled && !stalled) {
@@ -372,8 +400,13 @@ struct IkSolver::State {
     }
     // Progress is judged over windows of stallIterations: a window that ends above (1 - stallTolerance) times the
     // error it started with has stalled.
-    if (++stalledFor >= options.stallIterations) {
-      stalled = error > windowError * (1.0 - options.stallTolerance);
+    // Within tolerance the error no longer has to fall: only the null-space motion is still settling.
+    if (reached()) {
+      stalledFor = 0;
+      windowError = error;
+    } else if (++stalledFor >= options.stallIterations) {
+      const double tolerance = options.method == SolverMethod::Lm ? options.restartTolerance : options.stallTolerance;
+      stalled = error > windowError * (1.0 - tolerance);
       windowError = error;
       stalledFor = 0;
     }
@@ -462,8 +495,8 @@ SolveResult IkSolver::solve() {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   const bool timed = s.options.timeBudgetMs > 0.0;
-  const auto budget = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double, std::milli>(s.options.timeBudgetMs));
+  const auto budget =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(s.options.timeBudgetMs));
   while (s.status == SolveStatus::Running) {
     s.iterate();
     if (timed && s.status == SolveStatus::Running && Clock::now() - started >= budget) {

@@ -63,34 +63,39 @@ struct SolverOptions {
   // (Nakamura-Hanafusa / Chiaverini), so damping only acts near a singularity.
   bool adaptiveDamping = false;
   double adaptiveThreshold = 0.1;
-  double svdCutoff = 1e-6;          // pinv-svd, sdls; pinv: below it J counts as singular (relative to sigma_max)
-  double maxJointStep = 0.0;        // largest |dq_i| per iteration (the step is scaled down); 0: no clamp
-  double maxTargetDistance = 0.0;   // position error per goal clamped to this length before solving; 0: no clamp
-  double stepSize = 1.0;            // Euler step h: q <- q + h dq
+  double svdCutoff = 1e-6;         // pinv-svd, sdls; pinv: below it J counts as singular (relative to sigma_max)
+  double maxJointStep = 0.0;       // largest |dq_i| per iteration (the step is scaled down); 0: no clamp
+  double maxTargetDistance = 0.0;  // position error per goal clamped to this length before solving; 0: no clamp
+  double stepSize = 1.0;           // Euler step h: q <- q + h dq
   // Null-space bias z = gains * (restPose - q), added as (I - J+ J) z: empty or all 0 is off; one value applies to
-  // every joint, otherwise one per joint.
+  // every joint, otherwise one per joint. With a bias, converged also needs the motion to settle: |dq| at most
+  // orientationTolerance.
   std::vector<double> nullspaceGains;
-  std::vector<double> restPose;     // empty: the middle of each joint's limits (0 for joints without limits)
+  std::vector<double> restPose;  // empty: the middle of each joint's limits (0 for joints without limits)
   LimitsMode limits = LimitsMode::Clamp;
-  int maxRestarts = 100;            // lm: restarts from a random pose within the limits after a stall
-  std::uint64_t seed = 1;           // the restarts' random generator (deterministic)
-  int stallIterations = 10;         // no relative improvement above stallTolerance for this many: stalled
+  int maxRestarts = 100;   // lm: restarts from a random pose within the limits after a stall
+  std::uint64_t seed = 1;  // the restarts' random generator (deterministic)
+  // Progress is judged over windows of stallIterations: a window whose error falls by less than the fraction
+  // stallTolerance has stalled (the search ends unreachable); lm restarts instead, already when a window falls by
+  // less than restartTolerance, since a fresh start is cheaper than crawling.
+  int stallIterations = 10;
   double stallTolerance = 1e-6;
-  bool recordTrace = false;         // solve() records a TraceEntry per iteration
+  double restartTolerance = 0.3;
+  bool recordTrace = false;  // solve() records a TraceEntry per iteration
 };
 
 // What one iteration did.
 struct StepReport {
-  int iteration = 0;                 // 1 for the first step
+  int iteration = 0;  // 1 for the first step
   SolveStatus status = SolveStatus::Running;
-  std::vector<GoalError> errors;     // per goal, at the pose after the step
-  double error = 0.0;                // norm of the stacked weighted error after the step
-  std::vector<double> delta;         // the change of the pose this step made (after clamping)
-  double stepNorm = 0.0;             // |delta|
-  double damping = 0.0;              // lambda used (dls, sdls: 0, lm: mu), 0 for undamped methods
+  std::vector<GoalError> errors;       // per goal, at the pose after the step
+  double error = 0.0;                  // norm of the stacked weighted error after the step
+  std::vector<double> delta;           // the change of the pose this step made (after clamping)
+  double stepNorm = 0.0;               // |delta|
+  double damping = 0.0;                // lambda used (dls, sdls: 0, lm: mu), 0 for undamped methods
   std::vector<double> singularValues;  // of the stacked Jacobian where the step started (empty for ccd, fabrik)
-  std::vector<int> jointsAtLimit;    // pose indices at a limit after the step
-  bool restarted = false;            // lm: this step jumped to a random pose
+  std::vector<int> jointsAtLimit;      // pose indices at a limit after the step
+  bool restarted = false;              // lm: this step jumped to a random pose
 };
 
 struct TraceEntry {
@@ -106,14 +111,14 @@ struct SolveResult {
   SolveStatus status = SolveStatus::Running;
   int iterations = 0;
   int restarts = 0;
-  std::vector<double> pose;           // where the solver stopped (pose())
-  std::vector<GoalError> errors;      // at `pose`
+  std::vector<double> pose;       // where the solver stopped (pose())
+  std::vector<GoalError> errors;  // at `pose`
   double error = 0.0;
-  std::vector<double> closestPose;    // the closest approach seen (equal to pose when converged)
+  std::vector<double> closestPose;  // the closest approach seen (equal to pose when converged)
   double closestError = 0.0;
   std::vector<std::vector<double>> solutions;  // analytic2: both elbows; pose is the first (or the nearest)
   std::vector<double> nearestReachable;        // analytic2 when unreachable: the nearest reachable point (x, y, z)
-  std::vector<TraceEntry> trace;      // when options.recordTrace (also holds the steps taken by step())
+  std::vector<TraceEntry> trace;               // when options.recordTrace (also holds the steps taken by step())
 };
 
 // One IK problem. Holds its own copy of the model, so it outlives whatever it was built from; all workspace is
@@ -153,7 +158,6 @@ class IkSolver {
 
 // The pose after the first `count` trace entries (all when count < 0), applying their deltas to `start`:
 // replays a recording to the pose the solver had then (to rounding).
-std::vector<double> replayTrace(const std::vector<double>& start, const std::vector<TraceEntry>& trace,
-                                int count = -1);
+std::vector<double> replayTrace(const std::vector<double>& start, const std::vector<TraceEntry>& trace, int count = -1);
 
 }  // namespace ikplay

@@ -23,8 +23,9 @@ void LevenbergMarquardt::resize(int rows, int dof) {
 
 LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, const std::vector<Goal>& goals,
                                                         const JointBounds& bounds, double initialDamping,
-                                                        const Eigen::VectorXd* bias, LmPoint& point) {
+                                                        LmPoint& point) {
   const int dof = model.dof();
+  if (dof == 0 || point.error.size() == 0) return Outcome::Stalled;
   normal_.noalias() = point.jacobian.transpose() * point.jacobian;
   gradient_.noalias() = point.jacobian.transpose() * point.error;
   if (mu_ < 0.0) {
@@ -34,7 +35,6 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
   normal_.diagonal().array() += mu_;
   ldlt_.compute(normal_);
   step_ = ldlt_.solve(gradient_);
-  if (bias) step_ += *bias;
   for (int i = 0; i < dof; ++i) trial_.pose[i] = clampToBounds(bounds, i, point.pose[i] + step_[i]);
   // The projected step, the one actually tried.
   double stepNorm2 = 0.0;

@@ -32,9 +32,8 @@ class LevenbergMarquardt {
   // Forget the damping (after a restart): the next iteration starts from initialDamping * max diag(J^T J).
   void reset() { mu_ = -1.0; }
   // One trial step from `point`; on acceptance `point` moves (pose, kinematics, Jacobian and error).
-  // `bias` (may be null) is added to the step: the null-space term.
-  Outcome iterate(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
-                  double initialDamping, const Eigen::VectorXd* bias, LmPoint& point);
+  Outcome iterate(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds, double initialDamping,
+                  LmPoint& point);
   double damping() const { return mu_ < 0.0 ? 0.0 : mu_; }
 
  private:

@@ -38,10 +38,15 @@ bool pseudoinverseStepLu(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd&
 
 void pseudoinverseStepSvd(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error, double cutoff,
                           Eigen::VectorXd& step) {
+  if (jacobian.size() == 0) {
+    step = Eigen::VectorXd::Zero(jacobian.cols());
+    return;
+  }
   step = decompose(jacobian, cutoff).solve(error);
 }
 
 Eigen::VectorXd nullspaceProjection(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& z, double cutoff) {
+  if (jacobian.size() == 0) return z;  // no goal rows: every direction is free
   return z - decompose(jacobian, cutoff).solve(jacobian * z);
 }
 

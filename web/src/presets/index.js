@@ -51,7 +51,9 @@ function snake(count) {
   const links = [];
   for (let i = 1; i <= count; i++) {
     const axis = i % 2 ? [0, 0, 1] : [0, 1, 0];
-    links.push(revolute(`s${i}`, i === 1 ? null : `s${i - 1}`, [i === 1 ? 0 : 0.1, 0, 0], axis, { limits: [-0.6, 0.6] }));
+    links.push(
+      revolute(`s${i}`, i === 1 ? null : `s${i - 1}`, [i === 1 ? 0 : 0.1, 0, 0], axis, { limits: [-0.6, 0.6] }),
+    );
   }
   return scene(`${count}-link snake`, {
     links,
@@ -148,6 +150,7 @@ export const presets = {
     doc: () => dhScene(puma560.name, puma560),
     goal: [0.4, 0.6, -0.9, 0.3, 0.7, 0.2],
     orientation: true,
+    start: 'mid-limits',
     solver: { method: 'lm' },
   },
   ur5: {
@@ -156,6 +159,7 @@ export const presets = {
     doc: () => dhScene('UR5', ur5),
     goal: [0.5, -1.2, 1.4, -1.5, -1.2, 0.4],
     orientation: true,
+    start: 'mid-limits',
     solver: { method: 'lm' },
   },
   iiwa14: {
@@ -164,6 +168,7 @@ export const presets = {
     doc: () => dhScene('KUKA LBR iiwa 14', iiwa14),
     goal: [0.4, 0.7, -0.3, -1.2, 0.5, 0.8, 0.2],
     orientation: true,
+    start: 'mid-limits',
     solver: { method: 'lm' },
   },
   panda: {
@@ -172,6 +177,7 @@ export const presets = {
     doc: () => dhScene(panda.name, panda),
     goal: [0.3, -0.4, 0.2, -2.2, 0.1, 1.9, 0.6],
     orientation: true,
+    start: 'mid-limits',
     solver: { method: 'lm' },
   },
   snake: {
@@ -214,6 +220,16 @@ export function targetsAt(scene, pose, orientation) {
     position: e.position.map((v) => +v.toFixed(4)),
     ...(orientation ? { quaternion: e.quaternion.map((v) => +v.toFixed(6)) } : {}),
   }));
+}
+
+/** The pose a preset starts from: the scene's joint values, or the middle of each joint's range. */
+export function startPose(preset, scene) {
+  const values = scene.defaultPose();
+  return scene.joints.map((j, i) => {
+    if (!j.limits) return values[i];
+    if (preset.start === 'mid-limits') return (j.limits[0] + j.limits[1]) / 2;
+    return Math.min(j.limits[1], Math.max(j.limits[0], values[i]));
+  });
 }
 
 /** The goal pose of a preset for a scene with `dof` joints, clipped to the scene's limits. */

@@ -1,0 +1,109 @@
+// The scene's `targets` and `solver` sections and the benchmark SET format: parsing, field-path errors, round trips.
+#include "ikplay/goals_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ikplay/benchmark_set.hpp"
+#include "kinematic_fixtures.hpp"
+
+namespace ikplay {
+namespace {
+
+std::string errorOf(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InvalidInput& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(GoalsJson, ReadsPositionQuaternionWeightAndEnabled) {
+  const Model model = fixtures::planarArm({1.0, 0.5});
+  const std::vector<Goal> goals =
+      parseGoals(model, R"([{"effector": "hand", "position": [1, 2, 3], "quaternion": [0, 0, 0, 2], "weight": 2},
+                 {"position": [0, 1, 0], "enabled": false}])");
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_EQ(goals[0].effector, 0);
+  EXPECT_EQ(*goals[0].position, glm::dvec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(goals[0].orientation->w, 1.0);  // normalised
+  EXPECT_EQ(goals[0].weight, 2.0);
+  EXPECT_FALSE(goals[1].enabled);
+  EXPECT_FALSE(goals[1].orientation.has_value());
+  const std::vector<Goal> again = parseGoals(model, writeGoals(model, goals));
+  EXPECT_EQ(*again[0].position, *goals[0].position);
+  EXPECT_EQ(again[1].enabled, false);
+}
+
+TEST(GoalsJson, BadTargetsAreRefusedWithTheFieldPath) {
+  const Model model = fixtures::planarArm({1.0, 0.5});
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, 0, 0], "quaternion": [0, 0, 0, 0]}])"); }),
+            "targets[0].quaternion: must have non-zero length");
+  EXPECT_EQ(
+      errorOf([&] { parseGoals(model, R"([{"position": [0, 0, 0]}, {"effector": "foo", "position": [0, 0, 0]}])"); }),
+      "targets[1].effector: unknown effector \"foo\"");
+  // Overflowing numbers never parse (the scene reader locates them in a whole scene); the section is still named.
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, 1e999, 0]}])"); }).rfind("targets: invalid JSON", 0),
+            0u);
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, "x", 0]}])"); }),
+            "targets[0].position[1]: must be a number, not string");
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"weight": 1}])"); }), "targets[0]: needs a position or a quaternion");
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, 0, 0], "colour": 1}])"); }),
+            "targets[0].colour: unknown key");
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"({"position": [0, 0, 0]})"); }), "targets: must be an array, not object");
+}
+
+TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
+  const SolverOptions options = parseSolverOptions(
+      R"({"method": "lm", "positionTolerance": 1e-4, "maxIterations": 50, "damping": 0.2, "adaptiveDamping": true,
+          "nullspaceGains": 0.5, "restPose": [0, 1], "limits": "nullspace", "seed": 7, "recordTrace": true})");
+  EXPECT_EQ(options.method, SolverMethod::Lm);
+  EXPECT_EQ(options.positionTolerance, 1e-4);
+  EXPECT_EQ(options.maxIterations, 50);
+  EXPECT_TRUE(options.adaptiveDamping);
+  EXPECT_EQ(options.nullspaceGains, std::vector<double>{0.5});
+  EXPECT_EQ(options.limits, LimitsMode::Nullspace);
+  EXPECT_EQ(options.seed, 7u);
+  const SolverOptions again = parseSolverOptions(writeSolverOptions(options));
+  EXPECT_EQ(again.restPose, options.restPose);
+  EXPECT_EQ(again.damping, 0.2);
+  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"method": "x"})"); }),
+            "solver.method: unknown solver \"x\" (allowed: analytic2, transpose, pinv, pinv-svd, dls, sdls, lm, ccd, "
+            "fabrik)");
+  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"speed": 1})"); }), "solver.speed: unknown key");
+  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"limits": "soft"})"); }),
+            "solver.limits: unknown limits mode \"soft\" (allowed: off, clamp, nullspace)");
+  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"maxIterations": 2.5})"); }),
+            "solver.maxIterations: must be an integer");
+}
+
+TEST(BenchmarkSet, RoundTripsAndScoresSolutionsByForwardKinematics) {
+  const std::string text = R"({"scene": {"format": "ikplay-scene", "version": 1, "name": "arm",
+      "links": [{"name": "a", "parent": null, "joint": {"type": "revolute", "axis": [0, 0, 1], "limits": [-3, 3]}},
+                {"name": "b", "parent": "a", "origin": {"xyz": [1, 0, 0]}, "joint": {"type": "revolute", "axis": [0, 0, 1], "limits": [-3, 3]}}],
+      "effectors": [{"name": "hand", "link": "b", "offset": [0.5, 0, 0]}]},
+    "seed": [0.1, 0.1], "targets": [{"position": [1, 0.5, 0]}, {"effector": "hand", "position": [0.3, 1.2, 0]}],
+    "positionOnly": true, "budgetMs": 5})";
+  const BenchmarkSet set = parseBenchmarkSet(text);
+  ASSERT_EQ(set.targets.size(), 2u);
+  EXPECT_EQ(set.seed, (std::vector<double>{0.1, 0.1}));
+  const BenchmarkSet again = parseBenchmarkSet(writeBenchmarkSet(set));
+  EXPECT_EQ(*again.targets[1][0].position, *set.targets[1][0].position);
+  SolverOptions options;
+  options.method = SolverMethod::Lm;
+  const std::vector<BenchmarkSolution> solutions = runBenchmarkSet(set, options);
+  ASSERT_EQ(solutions.size(), 2u);
+  for (size_t i = 0; i < solutions.size(); ++i) {
+    EXPECT_TRUE(solutions[i].success);
+    EXPECT_TRUE(poseReachesGoals(set.model, solutions[i].pose, set.targets[i], 1e-5, 1e-5));
+  }
+  const BenchmarkSummary summary = summarizeBenchmark("lm", solutions);
+  EXPECT_EQ(summary.n, 2);
+  EXPECT_EQ(summary.success, 1.0);
+  EXPECT_NE(benchmarkSummaryJson(summary).find("\"median_iterations\""), std::string::npos);
+  EXPECT_NE(benchmarkSolutionsJson(solutions).find("\"converged\""), std::string::npos);
+  EXPECT_EQ(errorOf([&] { parseBenchmarkSet(R"({"scene": {}, "seed": [], "targets": []})"); }).rfind("scene", 0), 0u);
+}
+
+}  // namespace
+}  // namespace ikplay

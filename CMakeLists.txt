@@ -30,8 +30,15 @@ target_include_directories(ikplay_core PUBLIC ${CMAKE_SOURCE_DIR}/cpp)
 target_link_libraries(ikplay_core PUBLIC ikplay_glm ikplay_eigen PRIVATE ikplay_json)
 target_compile_options(ikplay_core PRIVATE -Wall -Wextra -Wpedantic)
 if(EMSCRIPTEN)
-  # C++ catch blocks only run with exceptions enabled; the binding turns InvalidInput into a JS Error.
-  target_compile_options(ikplay_core PUBLIC -fexceptions)
+  # Emscripten 3.1.6 implements C++ exceptions in JS (its cache has no wasm-exceptions runtime): with -fexceptions
+  # every call that may unwind goes through a JS trampoline, which made the solvers three times slower than native.
+  # So only the code that reads input and builds models is compiled with it: it catches parser errors and must free
+  # what it built when it throws InvalidInput. The numeric code only throws on invalid input before it starts work;
+  # such a throw still reaches the binding's catch, unwinding those frames without landing pads.
+  set_source_files_properties(
+    cpp/ikplay/scene.cpp cpp/ikplay/json_fields.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
+    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp cpp/ikplay/goals.cpp
+    PROPERTIES COMPILE_OPTIONS -fexceptions)
 endif()
 
 if(EMSCRIPTEN)

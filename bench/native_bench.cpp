@@ -2,6 +2,7 @@
 // (UR5, PUMA 560, iiwa 14 full pose; a 40-joint chain and a 4-effector tree position-only), and the writer of those
 // sets in the `ikplay bench` format.
 //   ikplay_bench [--n N] [--sets ur5,puma560,...] [--solvers lm,dls,...] [--write-sets DIR] [--out FILE.md]
+//                [--json FILE.json]  (every row as {set, solver, n, success, median_us, ...}, for bench/run.mjs)
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -18,6 +20,7 @@
 
 #include "ikplay/benchmark_set.hpp"
 #include "ikplay/forward_kinematics.hpp"
+#include "ikplay/goals_json.hpp"
 #include "ikplay/solvers/joint_bounds.hpp"
 
 namespace {
@@ -44,6 +47,15 @@ std::string readFile(const std::string& path) {
   return text.str();
 }
 
+// The options each method runs with, from bench/solver_options.json (the WebAssembly runner reads the same file):
+// the 5 ms budget, not the iteration count, is the limit, and the non-lm methods clamp their joint steps.
+SolverOptions benchOptions(const std::string& method) {
+  const nlohmann::json all = nlohmann::json::parse(readFile(std::string(IKPLAY_BENCH_DIR) + "/solver_options.json"));
+  nlohmann::json options = all.contains(method) ? all[method] : all["default"];
+  options["method"] = method;
+  return parseSolverOptions(options.dump());
+}
+
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream stream(text);
@@ -54,7 +66,7 @@ std::vector<std::string> splitList(const std::string& text) {
 // Targets from forward kinematics of poses uniform within the limits (fixed seed), solved from the mid-limit pose.
 BenchmarkSet makeSet(const SetSpec& spec, int n) {
   BenchmarkSet set;
-  set.scene = parseScene(readFile(std::string(IKPLAY_BENCH_ROBOTS_DIR) + "/" + spec.file));
+  set.scene = parseScene(readFile(std::string(IKPLAY_BENCH_DIR) + "/robots/" + spec.file));
   set.model = buildModel(set.scene);
   set.seed = midLimitPose(set.model);
   set.positionOnly = spec.positionOnly;
@@ -119,6 +131,11 @@ BenchmarkSummary runKdl(const std::string& name, const BenchmarkSet& set, Solve 
   return summarizeBenchmark(name, solutions);
 }
 
+// One row of --json: the set's name joined to the `ikplay bench` summary line.
+std::string jsonRow(const std::string& set, const BenchmarkSummary& s) {
+  return "{\"set\":\"" + set + "\"," + benchmarkSummaryJson(s).substr(1);
+}
+
 std::string row(const std::string& set, const BenchmarkSummary& s, bool iterations) {
   char line[256];
   std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.1f | %.1f | %.1f | %s |", set.c_str(), s.solver.c_str(),
@@ -135,6 +152,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> solverNames = {"lm", "dls", "sdls", "pinv", "pinv-svd", "transpose", "ccd", "fabrik"};
   std::string writeDir;
   std::string out;
+  std::string json;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--n")
@@ -147,6 +165,8 @@ int main(int argc, char** argv) {
       writeDir = argv[i + 1];
     else if (flag == "--out")
       out = argv[i + 1];
+    else if (flag == "--json")
+      json = argv[i + 1];
     else {
       std::cerr << "unknown flag " << flag << "\n";
       return 2;
@@ -154,6 +174,12 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> lines = {"| set | solver | success % | median µs | mean µs | p95 µs | median iterations |",
                                     "| --- | --- | ---: | ---: | ---: | ---: | ---: |"};
+  std::vector<std::string> jsonRows;
+  const auto record = [&](const std::string& set, const BenchmarkSummary& summary, bool iterations) {
+    lines.push_back(row(set, summary, iterations));
+    jsonRows.push_back(jsonRow(set, summary));
+    std::cerr << lines.back() << "\n";
+  };
   for (const SetSpec& spec : kSets) {
     if (!setNames.empty() && std::find(setNames.begin(), setNames.end(), spec.name) == setNames.end()) continue;
     const BenchmarkSet set = makeSet(spec, n);
@@ -162,21 +188,16 @@ int main(int argc, char** argv) {
       continue;
     }
     for (const std::string& name : solverNames) {
-      SolverOptions options;
-      options.method = *solverMethodFromName(name);
+      const SolverOptions options = benchOptions(name);
       if (options.method == SolverMethod::Fabrik && !spec.positionOnly) continue;
-      options.maxIterations = 1000000;  // the 5 ms budget is the limit
-      if (options.method != SolverMethod::Lm) options.maxJointStep = 0.2;
-      lines.push_back(row(spec.name, summarizeBenchmark(name, runBenchmarkSet(set, options)), true));
-      std::cerr << lines.back() << "\n";
+      record(spec.name, summarizeBenchmark(name, runBenchmarkSet(set, options)), true);
     }
     if (set.scene.dh && !spec.positionOnly) {
       const KDL::Chain chain = kdlChain(*set.scene.dh);
       Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
       KDL::ChainIkSolverPos_LMA lma(chain, weights, 1e-5, 500, 1e-15);
-      lines.push_back(row(
-          spec.name, runKdl("KDL LMA", set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); }), false));
-      std::cerr << lines.back() << "\n";
+      record(spec.name, runKdl("KDL LMA", set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); }),
+             false);
       const JointBounds bounds = jointBounds(set.model, true);
       KDL::JntArray qmin(set.model.dof());
       KDL::JntArray qmax(set.model.dof());
@@ -187,10 +208,8 @@ int main(int argc, char** argv) {
       KDL::ChainFkSolverPos_recursive fk(chain);
       KDL::ChainIkSolverVel_pinv velocity(chain);
       KDL::ChainIkSolverPos_NR_JL nrjl(chain, qmin, qmax, fk, velocity, 100, 1e-5);
-      lines.push_back(row(spec.name,
-                          runKdl("KDL NR_JL", set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }),
-                          false));
-      std::cerr << lines.back() << "\n";
+      record(spec.name, runKdl("KDL NR_JL", set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }),
+             false);
     }
   }
   if (!writeDir.empty()) return 0;
@@ -198,5 +217,11 @@ int main(int argc, char** argv) {
   for (const std::string& line : lines) table << line << "\n";
   std::cout << table.str();
   if (!out.empty()) std::ofstream(out) << table.str();
+  if (!json.empty()) {
+    std::ofstream file(json);
+    file << "[\n";
+    for (size_t i = 0; i < jsonRows.size(); ++i) file << jsonRows[i] << (i + 1 < jsonRows.size() ? ",\n" : "\n");
+    file << "]\n";
+  }
   return 0;
 }

@@ -6,6 +6,8 @@ set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodej
 file(GLOB IKPLAY_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(ikplay_wasm ${IKPLAY_BINDING_SOURCES})
 target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
+# The binding catches C++ exceptions to rethrow them as JS Errors.
+target_compile_options(ikplay_wasm PRIVATE -fexceptions)
 set_target_properties(ikplay_wasm PROPERTIES
   OUTPUT_NAME ikplay_core SUFFIX ".mjs"
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/dist)

@@ -11,6 +11,13 @@
 namespace ikplay {
 namespace {
 
+// Tolerances and the budget must be usable by the solver, which refuses zero and negative ones.
+double readPositive(const Json& value, const std::string& path) {
+  const double number = readNumber(value, path);
+  if (!(number > 0.0)) failField(path, "must be a number > 0");
+  return number;
+}
+
 Goal readTarget(const Model& model, const Json& value, const std::string& path, bool positionOnly) {
   requireObject(value, path);
   rejectUnknownKeys(value, path, {"effector", "position", "quaternion"});
@@ -76,12 +83,14 @@ BenchmarkSet parseBenchmarkSet(const std::string& json) {
   if (document.contains("tolerance")) {
     const Json& tolerance = requireObject(document["tolerance"], "tolerance");
     rejectUnknownKeys(tolerance, "tolerance", {"position", "orientation"});
-    if (tolerance.contains("position")) set.positionTolerance = readNumber(tolerance["position"], "tolerance.position");
+    if (tolerance.contains("position")) {
+      set.positionTolerance = readPositive(tolerance["position"], "tolerance.position");
+    }
     if (tolerance.contains("orientation")) {
-      set.orientationTolerance = readNumber(tolerance["orientation"], "tolerance.orientation");
+      set.orientationTolerance = readPositive(tolerance["orientation"], "tolerance.orientation");
     }
   }
-  if (document.contains("budgetMs")) set.budgetMs = readNumber(document["budgetMs"], "budgetMs");
+  if (document.contains("budgetMs")) set.budgetMs = readPositive(document["budgetMs"], "budgetMs");
   if (!document.contains("targets")) failField("targets", "missing");
   const Json& targets = requireArray(document["targets"], "targets");
   for (size_t i = 0; i < targets.size(); ++i) {

@@ -61,7 +61,10 @@ OptionField numberField(const char* key, T SolverOptions::*member) {
             } else if constexpr (std::is_same_v<T, bool>) {
               options.*member = readBool(value, path);
             } else {
-              options.*member = static_cast<T>(readInteger(value, path));
+              const int number = readInteger(value, path);
+              // Unsigned members (the seed) would wrap a negative number round silently.
+              if (std::is_unsigned_v<T> && number < 0) failField(path, "must be at least 0");
+              options.*member = static_cast<T>(number);
             }
           },
           [member](const SolverOptions& options) { return Json(options.*member); }};

@@ -71,6 +71,9 @@ export async function startBrowser() {
       page.consoleErrors = [];
       page.on('console', (m) => m.type() === 'error' && page.consoleErrors.push(m.text()));
       page.on('pageerror', (e) => page.consoleErrors.push(String(e.stack ?? e)));
+      // A missing asset (a KaTeX font, say) counts as an error too, with its URL.
+      page.on('response', (r) => r.status() >= 400 && page.consoleErrors.push(`HTTP ${r.status()} ${r.url()}`));
+      page.on('requestfailed', (r) => page.consoleErrors.push(`failed ${r.url()}: ${r.failure()?.errorText}`));
       await page.setViewportSize(viewport);
       await page.goto(url + path);
       await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
@@ -105,3 +108,16 @@ export function drawnFraction(page) {
 /** Waits for the next two animation frames (the page renders on demand in its frame loop). */
 export const frames = (page) =>
   page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+/** The canvas scaled down to 160×100, as RGBA bytes (to compare two renderings). */
+export function canvasPixels(page) {
+  return page.evaluate(() => {
+    const src = document.querySelector('#viewport canvas');
+    const c = document.createElement('canvas');
+    c.width = 160;
+    c.height = 100;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0, c.width, c.height);
+    return Array.from(g.getImageData(0, 0, c.width, c.height).data);
+  });
+}

@@ -88,6 +88,12 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       return api.scene();
     },
     plotData: () => plot.plotted(),
+    /** Page position (CSS px) of a world point, or of an effector's target when given its name: for tests. */
+    screenOf(point) {
+      const target = typeof point === 'string' ? app.targets.find((t) => t.effector === point) : null;
+      if (typeof point === 'string' && !target?.position) throw new Error(`target: none for "${point}"`);
+      return session.view.screenOf(target ? target.position : point);
+    },
   };
   window.ikplay = api;
   return api;

@@ -40,14 +40,38 @@ export class ChainEditor {
       else this.render();
     });
     app.addEventListener('select', () => this.render());
-    app.addEventListener('error', (e) => this.showError(e.detail));
+    app.addEventListener('error', (e) => this.#revealLink(e.detail) || this.showError(e.detail));
+  }
+
+  /**
+   * An error on a link that is not the selected one (say, a rename that clashes with another link's name): selects
+   * that link so the message appears at its field, not only in the banner. True when it did.
+   */
+  #revealLink(error) {
+    const m = /^links\[(\d+)\]/.exec(error?.path ?? '');
+    const valid = this.app.document.doc?.links ?? [];
+    if (!m || this.app.document.draft?.dh || valid.length !== this.#docLinks.length) return false;
+    const name = valid[Number(m[1])]?.name;
+    const index = this.app.scene?.links.findIndex((l) => l.name === name) ?? -1;
+    if (index < 0 || index === this.app.selected) return false;
+    this.app.select(index); // renders the link's form, with the error at its field
+    this.container.querySelector('.field-error')?.scrollIntoView({ block: 'nearest' });
+    return true;
   }
 
   get #docLinks() {
     return this.app.document.draft?.links ?? [];
   }
 
+  /**
+   * The draft's index of the link named `name` in the valid document. While links are only edited (not added or
+   * removed) the draft keeps the valid document's order, so a draft that renamed the link, or gave two links one
+   * name, still maps to the right entry.
+   */
   #docIndex(name) {
+    const valid = this.app.document.doc?.links ?? [];
+    const j = valid.findIndex((l) => l.name === name);
+    if (j >= 0 && valid.length === this.#docLinks.length) return j;
     return this.#docLinks.findIndex((l) => l.name === name);
   }
 

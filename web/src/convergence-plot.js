@@ -47,7 +47,13 @@ export class ConvergencePlot {
       cursor: { drag: { x: false, y: false } },
       scales: { x: { time: false }, y: { distr: 3, log: 10 } },
       axes: [
-        { ...axis, label: 'iteration', labelSize: 16, labelFont: '11px system-ui' },
+        {
+          ...axis,
+          label: 'iteration',
+          labelSize: 16,
+          labelFont: '11px system-ui',
+          incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000], // whole iterations only
+        },
         { ...axis, size: 52, values: (u, ticks) => ticks.map((t) => (t == null ? '' : t.toExponential(0))) },
       ],
       series: [

@@ -63,29 +63,7 @@ export class JacobianView {
     const sv = Array.from(report.singularValues);
     const svMax = Math.max(...sv, 1e-12);
     const inverseName =
-      report.inverseKind === 'damped'
-        ? ['Damped inverse ', tex(TEX.dls)]
-        : ['Pseudoinverse ', tex(TEX.pseudoinverse)];
-    this.container.replaceChildren(h('p', { class: 'hint' }, message));
-  }
-
-  /** Shows `report` (solver.jacobian()) for `scene` and its `targets`. */
-  show(report, scene, targets) {
-    this.report = report;
-    const rowInfo = jacobianRowLabels(targets);
-    const rowLabels = Array.from({ length: report.rows }, (_, r) => {
-      const info = rowInfo[r];
-      return info
-        ? { text: info.text, title: `${info.effector}: ${info.kind === 'v' ? 'linear' : 'angular'} velocity` }
-        : { text: `${r + 1}` };
-    });
-    const joints = scene.joints.map((j, i) => ({ text: `\u03b8${i + 1}`, title: `${j.name} (${j.type})` }));
-    const sv = Array.from(report.singularValues);
-    const svMax = Math.max(...sv, 1e-12);
-    const inverseName =
-      report.inverseKind === 'damped'
-        ? 'Damped inverse J\u1d40(JJ\u1d40+\u03bb\u00b2I)\u207b\u00b9'
-        : 'Pseudoinverse J\u207a = J\u1d40(JJ\u1d40)\u207b\u00b9';
+      report.inverseKind === 'damped' ? ['Damped inverse ', tex(TEX.dls)] : ['Pseudoinverse ', tex(TEX.pseudoinverse)];
     this.container.replaceChildren(
       h(
         'div',
@@ -106,7 +84,7 @@ export class JacobianView {
       h(
         'div',
         { class: 'singular-values', 'aria-label': 'singular values' },
-        h('div', { class: 'k' }, `singular values \u03c3 (${sv.length})`),
+        h('div', { class: 'k' }, 'singular values ', h('span', { class: 'greek' }, '\u03c3'), ` (${sv.length})`),
         ...sv.map((s, i) =>
           h(
             'div',

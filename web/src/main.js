@@ -49,7 +49,7 @@ const posePanel = new PosePanel($('pose-sliders'), app);
 const interpolation = new Interpolation($('interpolation'), app, scrubber);
 new ChainEditor($('chain-editor'), app);
 new DhTable($('dh-table'), app);
-const panel = new SolverPanel($('solver-panel'), ik);
+const panel = new SolverPanel($('solver-panel'), ik, $('solver-params'));
 const plot = new ConvergencePlot($('plot'));
 const jacobian = new JacobianView($('jacobian'));
 jacobian.clear(
@@ -125,12 +125,11 @@ const workspaceButton = h(
 workspaceButton.addEventListener('click', () => {
   const on = workspaceButton.getAttribute('aria-pressed') !== 'true';
   workspaceButton.setAttribute('aria-pressed', String(on));
-  view.setOverlay(
-    'workspace',
-    on
-      ? workspaceObject(sampleWorkspace(app.scene, Math.round(Math.min(6000, 120000 / Math.max(1, app.scene.dof)))))
-      : null,
-  );
+  const points = on
+    ? sampleWorkspace(app.scene, Math.round(Math.min(6000, 120000 / Math.max(1, app.scene.dof))))
+    : null;
+  workspaceButton.dataset.points = String(points ? points.length / 3 : 0);
+  view.setOverlay('workspace', points ? workspaceObject(points) : null);
 });
 const gizmoButton = h(
   'button',
@@ -167,14 +166,14 @@ app.addEventListener('mode', ({ detail: { mode } }) => {
   selectTab(MODE_TABS[mode]);
   gizmoButton.hidden = mode !== 'ik';
 });
-app.addEventListener('scene', ({ detail }) => {
+app.addEventListener('scene', () => {
   $('scene-name').textContent = app.doc.name ?? 'untitled scene';
   $('scene-about').textContent = presets[app.presetId]?.about ?? '';
   if (presets[app.presetId]) presetSelect.value = app.presetId;
   $('error-banner').hidden = true;
-  if (detail.structural) {
-    workspaceButton.setAttribute('aria-pressed', 'false');
-  }
+  // The view drops its overlays with every new scene (the cloud would be stale): the toggle follows.
+  workspaceButton.setAttribute('aria-pressed', 'false');
+  workspaceButton.dataset.points = '0';
 });
 app.addEventListener('error', ({ detail }) => {
   const banner = $('error-banner');

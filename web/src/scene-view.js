@@ -257,8 +257,15 @@ export class SceneView extends EventTarget {
     }
     figure.update(fk);
     if (figure.tag) {
-      const joint = this.scene.links.length > 1 ? this.scene.links.length - 1 : 0;
-      figure.tag.position.set(fk.links[joint * 7], fk.links[joint * 7 + 1], fk.links[joint * 7 + 2]);
+      // At the last joint (the elbow of a two-link arm), pushed outward from the root–effector line so that the
+      // tags of two mirrored solutions part, and clear of the frame labels of the arm itself.
+      const at = (packed, i) => new THREE.Vector3(packed[i * 7], packed[i * 7 + 1], packed[i * 7 + 2]);
+      const joint = at(fk.links, Math.max(0, this.scene.links.length - 1));
+      const root = at(fk.links, 0);
+      const mid = fk.effectors.length ? root.add(at(fk.effectors, 0)).multiplyScalar(0.5) : root;
+      const out = joint.clone().sub(mid);
+      if (out.lengthSq() < 1e-12) out.set(0, 0, 1);
+      figure.tag.position.copy(joint).addScaledVector(out.normalize(), this.size.reach * 0.12);
     }
     this.requestRender();
     return figure;

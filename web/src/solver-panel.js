@@ -23,7 +23,7 @@ const REST_KINDS = ['mid-limits', 'zero', 'start pose', 'custom'];
 
 /** Each method's update rule, typeset above its parameters. */
 const METHOD_TEX = {
-  analytic2: [TEX.annulus, String.raw`\cos(\pi - \theta_2) = \frac{L_1^2 + L_2^2 - (X^2 + Y^2)}{2L_1L_2}`],
+  analytic2: [String.raw`\cos(\pi - \theta_2) = \dfrac{L_1^2 + L_2^2 - (X^2 + Y^2)}{2L_1L_2}`],
   transpose: [TEX.transpose, String.raw`${TEX.bussAlpha}\quad\text{(Buss)}`],
   pinv: [String.raw`\dot\theta = J^{+}e`, TEX.pseudoinverse],
   'pinv-svd': [String.raw`\dot\theta = J^{+}e`, String.raw`J^{+} = V\Sigma^{+}U^{\mathsf T}`],
@@ -67,7 +67,7 @@ const CONTROLS = {
   maxJointStep: { args: [0, 1, 0.01], name: 'max joint step (0: off)' },
   maxTargetDistance: { args: [0, 2, 0.01], name: 'max target distance (0: off)' },
   nullspaceGain: { args: [0, 1, 0.01], name: 'gain \u03b1 (all joints)' },
-  restPoseKind: { args: [REST_KINDS], name: 'rest pose \u03b8_rest' },
+  restPoseKind: { args: [REST_KINDS], name: 'rest pose \u03b8\u1d63\u2091\u209b\u209c' },
   maxRestarts: { args: [0, 200, 1], name: 'random restarts' },
   timeBudgetMs: { args: [0, 50, 1], name: 'time budget ms (0: none)' },
   seed: { args: [0, 1000, 1], name: 'random seed' },
@@ -129,7 +129,8 @@ export function describeRun(run, scene, options) {
 }
 
 export class SolverPanel extends EventTarget {
-  constructor(container, ik) {
+  /** `container`: the transport and the status; `paramsContainer`: the update rule and the parameters. */
+  constructor(container, ik, paramsContainer = container) {
     super();
     this.ik = ik;
     this.defaults = ik.solverDefaults;
@@ -193,10 +194,8 @@ export class SolverPanel extends EventTarget {
       h('label', { class: 'rate' }, h('span', {}, 'rate'), rate, rateLabel),
       this.status,
       this.raceStatus,
-      this.formula,
-      this.annulus,
-      guiHost,
     );
+    paramsContainer.append(this.formula, this.annulus, guiHost);
     this.gui = new GUI({ container: guiHost, title: 'Solver' });
     this.gui.domElement.style.width = '100%';
     this.#build();
@@ -284,7 +283,7 @@ export class SolverPanel extends EventTarget {
       h(
         'p',
         { class: 'hint inset' },
-        'Moves joints toward \u03b8_rest without moving the effectors: visible only on redundant chains (more joints than goal rows).',
+        'Moves joints toward \u03b8\u1d63\u2091\u209b\u209c without moving the effectors: visible only on redundant chains (more joints than goal rows).',
       ),
     );
   }
@@ -292,7 +291,7 @@ export class SolverPanel extends EventTarget {
   #perJointTable(perJointGains) {
     const scene = this.context.scene;
     const details = h('details', { class: 'per-joint', open: perJointGains || this.params.restPoseKind === 'custom' });
-    details.append(h('summary', {}, 'per joint: gains \u03b1\u1d62 and rest pose \u03b8_rest'));
+    details.append(h('summary', {}, 'per joint: gains \u03b1\u1d62 and rest pose'));
     if (!scene?.dof) {
       details.append(h('p', { class: 'hint' }, 'No joints.'));
       return details;
@@ -344,7 +343,7 @@ export class SolverPanel extends EventTarget {
         h(
           'table',
           { class: 'per-joint-table' },
-          h('tr', {}, h('th', {}, 'joint'), h('th', {}, 'gain \u03b1\u1d62'), h('th', {}, '\u03b8_rest,\u1d62')),
+          h('tr', {}, h('th', {}, 'joint'), h('th', {}, 'gain \u03b1\u1d62'), h('th', {}, 'rest \u03b8\u1d62')),
           ...body,
         ),
       ),
@@ -378,7 +377,7 @@ export class SolverPanel extends EventTarget {
               this.#emit('change');
             },
           },
-          'Rest = start pose',
+          'Rest pose = start pose',
         ),
       ),
     );

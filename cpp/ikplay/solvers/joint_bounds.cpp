@@ -2,25 +2,41 @@
 #include "ikplay/solvers/joint_bounds.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ikplay {
 
 JointBounds jointBounds(const Model& model, bool enforced) {
   const double inf = std::numeric_limits<double>::infinity();
-  JointBounds bounds{std::vector<double>(model.dof(), -inf), std::vector<double>(model.dof(), inf)};
-  if (!enforced) return bounds;
+  JointBounds bounds{std::vector<double>(model.dof(), -inf), std::vector<double>(model.dof(), inf),
+                     std::vector<bool>(model.dof(), false)};
   for (int i = 0; i < model.dof(); ++i) {
-    const auto& limits = model.links[model.poseLinks()[i]].joint.limits;
-    if (!limits) continue;
-    bounds.lower[i] = limits->min;
-    bounds.upper[i] = limits->max;
+    const Joint& joint = model.links[model.poseLinks()[i]].joint;
+    bounds.revolute[i] = joint.type == JointType::Revolute;
+    if (!enforced || !joint.limits) continue;
+    bounds.lower[i] = joint.limits->min;
+    bounds.upper[i] = joint.limits->max;
   }
   return bounds;
 }
 
 double clampToBounds(const JointBounds& bounds, int joint, double value) {
   return std::min(std::max(value, bounds.lower[joint]), bounds.upper[joint]);
+}
+
+double projectToBounds(const JointBounds& bounds, int joint, double value) {
+  constexpr double kTurn = 6.283185307179586476925;
+  const double lower = bounds.lower[joint];
+  const double upper = bounds.upper[joint];
+  if (bounds.revolute[joint] && value > upper) {
+    const double wrapped = value - kTurn * std::ceil((value - upper) / kTurn);
+    if (wrapped >= lower) return wrapped;
+  } else if (bounds.revolute[joint] && value < lower) {
+    const double wrapped = value + kTurn * std::ceil((lower - value) / kTurn);
+    if (wrapped <= upper) return wrapped;
+  }
+  return std::min(std::max(value, lower), upper);
 }
 
 std::vector<double> midLimitPose(const Model& model) {

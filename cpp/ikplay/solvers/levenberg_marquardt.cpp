@@ -11,14 +11,17 @@ namespace ikplay {
 
 void LevenbergMarquardt::resize(int rows, int dof) {
   normal_.resize(dof, dof);
+  system_.resize(dof, dof);
   gradient_.resize(dof);
+  rhs_.resize(dof);
   step_.resize(dof);
   image_.resize(rows);
   ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(dof);
+  held_.resize(dof);
   trial_.pose.resize(dof);
   trial_.jacobian.resize(rows, dof);
   trial_.error.resize(rows);
-  mu_ = -1.0;
+  reset();
 }
 
 LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, const std::vector<Goal>& goals,
@@ -26,21 +29,52 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
                                                         LmPoint& point) {
   const int dof = model.dof();
   if (dof == 0 || point.error.size() == 0) return Outcome::Stalled;
-  normal_.noalias() = point.jacobian.transpose() * point.jacobian;
-  gradient_.noalias() = point.jacobian.transpose() * point.error;
+  // A rejected trial leaves the point where it was, so its normal equations still hold.
+  if (!normalCurrent_) {
+    normal_.noalias() = point.jacobian.transpose() * point.jacobian;
+    gradient_.noalias() = point.jacobian.transpose() * point.error;
+    normalCurrent_ = true;
+  }
   if (mu_ < 0.0) {
     mu_ = initialDamping * std::max(normal_.diagonal().maxCoeff(), 1e-12);
     nu_ = 2.0;
   }
-  normal_.diagonal().array() += mu_;
-  ldlt_.compute(normal_);
-  step_ = ldlt_.solve(gradient_);
-  for (int i = 0; i < dof; ++i) trial_.pose[i] = clampToBounds(bounds, i, point.pose[i] + step_[i]);
-  // The projected step, the one actually tried.
+  // (J^T J + mu I) h = J^T e with an active set: a joint whose step would leave its limits is held at the limit and
+  // the others are solved again without it. Clamping the step alone would leave them moving as if the held joint
+  // still moved, and the search crawled along the limit with ever larger damping.
+  std::fill(held_.begin(), held_.end(), false);
+  for (bool holding = true; holding;) {
+    system_ = normal_;
+    system_.diagonal().array() += mu_;
+    rhs_ = gradient_;
+    for (int i = 0; i < dof; ++i) {
+      if (held_[i]) rhs_.noalias() -= system_.col(i) * step_[i];
+    }
+    for (int i = 0; i < dof; ++i) {
+      if (!held_[i]) continue;
+      system_.row(i).setZero();
+      system_.col(i).setZero();
+      system_(i, i) = 1.0;
+      rhs_[i] = step_[i];
+    }
+    ldlt_.compute(system_);
+    step_ = ldlt_.solve(rhs_);
+    holding = false;
+    for (int i = 0; i < dof; ++i) {
+      if (held_[i]) continue;
+      const double wanted = point.pose[i] + step_[i];
+      trial_.pose[i] = projectToBounds(bounds, i, wanted);
+      if (trial_.pose[i] != wanted && trial_.pose[i] == clampToBounds(bounds, i, wanted)) {
+        held_[i] = true;
+        holding = true;
+        step_[i] = trial_.pose[i] - point.pose[i];
+      }
+    }
+  }
+  // step_ keeps a wrapped joint's motion without the whole turns, which is what the linear model predicts for.
   double stepNorm2 = 0.0;
   double poseNorm2 = 0.0;
   for (int i = 0; i < dof; ++i) {
-    step_[i] = trial_.pose[i] - point.pose[i];
     stepNorm2 += step_[i] * step_[i];
     poseNorm2 += point.pose[i] * point.pose[i];
   }
@@ -59,6 +93,7 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
     nu_ = 2.0;
     stackedJacobian(model, trial_.data, goals, trial_.jacobian);
     std::swap(point, trial_);
+    normalCurrent_ = false;
     return Outcome::Accepted;
   }
   mu_ *= nu_;

@@ -30,18 +30,26 @@ class LevenbergMarquardt {
 
   void resize(int rows, int dof);
   // Forget the damping (after a restart): the next iteration starts from initialDamping * max diag(J^T J).
-  void reset() { mu_ = -1.0; }
+  // Also call it whenever `point` was moved from outside.
+  void reset() {
+    mu_ = -1.0;
+    normalCurrent_ = false;
+  }
   // One trial step from `point`; on acceptance `point` moves (pose, kinematics, Jacobian and error).
   Outcome iterate(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds, double initialDamping,
                   LmPoint& point);
   double damping() const { return mu_ < 0.0 ? 0.0 : mu_; }
 
  private:
-  Eigen::MatrixXd normal_;
-  Eigen::VectorXd gradient_;
+  Eigen::MatrixXd normal_;    // J^T J at the point
+  Eigen::VectorXd gradient_;  // J^T e at the point
+  bool normalCurrent_ = false;
+  Eigen::MatrixXd system_;  // the damped normal equations with the held joints taken out
+  Eigen::VectorXd rhs_;
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  std::vector<bool> held_;  // joints held at a limit in this trial
   LmPoint trial_;
   double mu_ = -1.0;
   double nu_ = 2.0;

@@ -1,0 +1,5 @@
+#!/usr/bin/env bash
+# Solver benchmarks, native and WebAssembly, on the same targets; see bench/run.mjs (--n, --n-all, --out).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+exec node bench/run.mjs "$@"

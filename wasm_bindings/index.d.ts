@@ -118,6 +118,8 @@ export interface SolverOptions {
   seed?: number;
   stallIterations?: number;
   stallTolerance?: number;
+  restartIterations?: number;
+  restartTolerance?: number;
   recordTrace?: boolean;
 }
 export interface CreateSolverOptions extends SolverOptions {

@@ -18,22 +18,10 @@ double readPositive(const Json& value, const std::string& path) {
   return number;
 }
 
+// A set's target is a scene target; a position-only set ignores its quaternion.
 Goal readTarget(const Model& model, const Json& value, const std::string& path, bool positionOnly) {
-  requireObject(value, path);
-  rejectUnknownKeys(value, path, {"effector", "position", "quaternion"});
-  Goal goal;
-  if (value.contains("effector")) {
-    const std::string name = readString(value["effector"], path + ".effector");
-    goal.effector = model.findEffector(name);
-    if (goal.effector < 0) failField(path + ".effector", "unknown effector \"" + name + "\"");
-  }
-  if (value.contains("position")) goal.position = readVec3(value["position"], path + ".position");
-  if (value.contains("quaternion") && !positionOnly) {
-    const std::vector<double> q = readNumbers(value["quaternion"], path + ".quaternion");
-    if (q.size() != 4) failField(path + ".quaternion", "must hold 4 numbers [x, y, z, w]");
-    goal.orientation = glm::dquat(q[3], q[0], q[1], q[2]);
-  }
-  if (!goal.position && !goal.orientation) failField(path, "needs a position or a quaternion");
+  Goal goal = readGoal(model, value, path);
+  if (positionOnly && goal.position) goal.orientation.reset();
   return goal;
 }
 

@@ -9,28 +9,6 @@
 namespace ikplay {
 namespace {
 
-Goal readGoal(const Model& model, const Json& value, const std::string& path) {
-  requireObject(value, path);
-  rejectUnknownKeys(value, path, {"effector", "position", "quaternion", "weight", "enabled"});
-  if (model.effectors.empty()) failField(path, "the scene has no effectors");
-  Goal goal;
-  if (value.contains("effector")) {
-    const std::string name = readString(value["effector"], path + ".effector");
-    goal.effector = model.findEffector(name);
-    if (goal.effector < 0) failField(path + ".effector", "unknown effector \"" + name + "\"");
-  }
-  if (value.contains("position")) goal.position = readVec3(value["position"], path + ".position");
-  if (value.contains("quaternion")) {
-    const std::vector<double> q = readNumbers(value["quaternion"], path + ".quaternion");
-    if (q.size() != 4) failField(path + ".quaternion", "must hold 4 numbers [x, y, z, w]");
-    goal.orientation = glm::dquat(q[3], q[0], q[1], q[2]);
-  }
-  if (!goal.position && !goal.orientation) failField(path, "needs a position or a quaternion");
-  if (value.contains("weight")) goal.weight = readNumber(value["weight"], path + ".weight");
-  if (value.contains("enabled")) goal.enabled = readBool(value["enabled"], path + ".enabled");
-  return goal;
-}
-
 Json vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
 
 const char* limitsModeName(LimitsMode mode) {
@@ -118,6 +96,7 @@ const std::vector<OptionField>& optionFields() {
       numberField("seed", &SolverOptions::seed),
       numberField("stallIterations", &SolverOptions::stallIterations),
       numberField("stallTolerance", &SolverOptions::stallTolerance),
+      numberField("restartIterations", &SolverOptions::restartIterations),
       numberField("restartTolerance", &SolverOptions::restartTolerance),
       numberField("recordTrace", &SolverOptions::recordTrace),
   };
@@ -125,6 +104,28 @@ const std::vector<OptionField>& optionFields() {
 }
 
 }  // namespace
+
+Goal readGoal(const Model& model, const Json& value, const std::string& path) {
+  requireObject(value, path);
+  rejectUnknownKeys(value, path, {"effector", "position", "quaternion", "weight", "enabled"});
+  if (model.effectors.empty()) failField(path, "the scene has no effectors");
+  Goal goal;
+  if (value.contains("effector")) {
+    const std::string name = readString(value["effector"], path + ".effector");
+    goal.effector = model.findEffector(name);
+    if (goal.effector < 0) failField(path + ".effector", "unknown effector \"" + name + "\"");
+  }
+  if (value.contains("position")) goal.position = readVec3(value["position"], path + ".position");
+  if (value.contains("quaternion")) {
+    const std::vector<double> q = readNumbers(value["quaternion"], path + ".quaternion");
+    if (q.size() != 4) failField(path + ".quaternion", "must hold 4 numbers [x, y, z, w]");
+    goal.orientation = glm::dquat(q[3], q[0], q[1], q[2]);
+  }
+  if (!goal.position && !goal.orientation) failField(path, "needs a position or a quaternion");
+  if (value.contains("weight")) goal.weight = readNumber(value["weight"], path + ".weight");
+  if (value.contains("enabled")) goal.enabled = readBool(value["enabled"], path + ".enabled");
+  return goal;
+}
 
 std::vector<Goal> parseGoals(const Model& model, const std::string& json, const std::string& field) {
   const Json document = parseJsonText(json, field);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ikplay/goals.hpp"
 #include "ikplay/model.hpp"
 
 namespace ikplay {
@@ -29,5 +30,7 @@ bool readBool(const Json& value, const std::string& path);
 std::string readString(const Json& value, const std::string& path);
 // Throws for the first key of `object` not in `allowed`.
 void rejectUnknownKeys(const Json& object, const std::string& path, const std::vector<std::string>& allowed);
+// One target: `{ "effector", "position", "quaternion", "weight", "enabled" }` (defined in goals_json.cpp).
+Goal readGoal(const Model& model, const Json& value, const std::string& path);
 
 }  // namespace ikplay

@@ -88,21 +88,13 @@ export async function startBrowser() {
 }
 
 /** Fraction of canvas pixels that differ from the clear colour: more than a few percent means something is drawn. */
-export function drawnFraction(page) {
-  return page.evaluate(() => {
-    const src = document.querySelector('#viewport canvas');
-    const c = document.createElement('canvas');
-    c.width = 160;
-    c.height = 100;
-    const g = c.getContext('2d');
-    g.drawImage(src, 0, 0, c.width, c.height);
-    const { data } = g.getImageData(0, 0, c.width, c.height);
-    const [r0, g0, b0] = [0x12, 0x16, 0x1c];
-    let drawn = 0;
-    for (let i = 0; i < data.length; i += 4)
-      if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 30) drawn++;
-    return drawn / (data.length / 4);
-  });
+export async function drawnFraction(page) {
+  const data = await canvasPixels(page);
+  const [r0, g0, b0] = [0x12, 0x16, 0x1c];
+  let drawn = 0;
+  for (let i = 0; i < data.length; i += 4)
+    if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 30) drawn++;
+  return drawn / (data.length / 4);
 }
 
 /** Waits for the next two animation frames (the page renders on demand in its frame loop). */

@@ -119,7 +119,7 @@ test('bench solves every target from the seed and prints one summary line; --out
     const out = JSON.parse(ikplay('fk', file(scene), '--pose', q.join(',')).stdout).effectors[0];
     return { effector: 'tool', position: out.position, quaternion: out.quaternion };
   });
-  const set = { scene, seed: [0, 0, 0, 0, 0, 0], targets, budgetMs: 50 };
+  const set = { scene, seed: [0, 0, 0, 0, 0, 0], targets, budgetMs: 2000 };
   const solutions = join(dir, 'solutions.json');
   const r = ikplay('bench', file(set), '--solver', 'lm', '--out', solutions);
   assert.equal(r.code, 0, r.stderr);

@@ -83,6 +83,7 @@ void checkOptions(const SolverOptions& options, const Model& model) {
   if (options.maxIterations < 1) throw InvalidInput("solver.maxIterations: must be at least 1");
   if (options.maxRestarts < 0) throw InvalidInput("solver.maxRestarts: must be at least 0");
   if (options.stallIterations < 1) throw InvalidInput("solver.stallIterations: must be at least 1");
+  if (options.restartIterations < 1) throw InvalidInput("solver.restartIterations: must be at least 1");
   const size_t dof = static_cast<size_t>(model.dof());
   if (options.nullspaceGains.size() > 1 && options.nullspaceGains.size() != dof) {
     throw InvalidInput("solver.nullspaceGains: must be one number or one per joint (" + std::to_string(dof) + ")");
@@ -150,8 +151,9 @@ struct IkSolver::State {
   SolveStatus status = SolveStatus::Running;
   std::vector<GoalError> errors;
   double windowError = 0.0;  // the error where the current stall window began
-  int stalledFor = 0;        // iterations into the window
+  int stalledFor = 0;        // iterations into the window (lm: accepted trials)
   bool stalled = false;
+  bool accepted = false;  // lm: the last trial was taken
   std::vector<double> closestPose;
   double closestError = 0.0;
   std::vector<TraceEntry> trace;
@@ -213,7 +215,32 @@ struct IkSolver::State {
     forwardKinematics(model, point.pose, point.data);
     if (usesJacobian(options.method)) stackedJacobian(model, point.data, goals, point.jacobian);
     stackedError(point.data, goals, point.error);
-    errors = goalErrors(point.data, goals);
+    updateErrors();
+  }
+
+  // The per-goal errors, read off the stacked error where it holds them (a goal of weight 0 has zero rows there),
+  // rather than computing every orientation error twice per trial; filled in place, so iterating does not allocate.
+  void updateErrors() {
+    errors.resize(goals.size());
+    int row = 0;
+    for (size_t i = 0; i < goals.size(); ++i) {
+      const Goal& goal = goals[i];
+      if (!goal.enabled || goal.weight == 0.0) {
+        errors[i] = goalError(point.data, goal);
+        row += goalRows(goal);
+        continue;
+      }
+      const double scale = 1.0 / std::sqrt(goal.weight);
+      errors[i] = GoalError{};
+      if (goal.position) {
+        errors[i].position = scale * point.error.segment<3>(row).norm();
+        row += 3;
+      }
+      if (goal.orientation) {
+        errors[i].orientation = scale * point.error.segment<3>(row).norm();
+        row += 3;
+      }
+    }
   }
 
   void restart(const std::vector<double>& pose) {
@@ -337,13 +364,15 @@ struct IkSolver::State {
     }
     const auto outcome = lm.iterate(model, goals, bounds, options.damping, point);
     damping = lm.damping();
-    if (outcome == LevenbergMarquardt::Outcome::Accepted) errors = goalErrors(point.data, goals);
+    accepted = outcome == LevenbergMarquardt::Outcome::Accepted;
+    if (accepted) updateErrors();
     if (outcome != LevenbergMarquardt::Outcome::Stalled && !stalled) {
       return SolveStatus::Running;
     }
     if (restarts >= options.maxRestarts) return SolveStatus::Unreachable;
     ++restarts;
     restarted = true;
+    accepted = false;
     for (int i = 0; i < model.dof(); ++i) {
       point.pose[i] = random.uniform(restartBounds.lower[i], restartBounds.upper[i]);
     }
@@ -382,12 +411,12 @@ struct IkSolver::State {
       case SolverMethod::Ccd:
         cyclicCoordinateDescentSweep(model, goals, bounds, point.pose, point.data);
         stackedError(point.data, goals, point.error);
-        errors = goalErrors(point.data, goals);
+        updateErrors();
         break;
       case SolverMethod::Fabrik:
         fabrikIteration(model, goals, bounds, point.pose, point.data);
         stackedError(point.data, goals, point.error);
-        errors = goalErrors(point.data, goals);
+        updateErrors();
         break;
       default:
         if (!jacobianStep()) stop = SolveStatus::Singular;
@@ -398,14 +427,16 @@ struct IkSolver::State {
       closestError = error;
       closestPose = point.pose;
     }
-    // Progress is judged over windows of stallIterations: a window that ends above (1 - stallTolerance) times the
-    // error it started with has stalled.
+    // Progress is judged over windows of stallIterations (lm: restartIterations accepted trials): a window that ends
+    // above (1 - stallTolerance) (lm: restartTolerance) times the error it started with has stalled.
     // Within tolerance the error no longer has to fall: only the null-space motion is still settling.
+    const bool countsTrials = options.method == SolverMethod::Lm;
     if (reached()) {
       stalledFor = 0;
       windowError = error;
-    } else if (++stalledFor >= options.stallIterations) {
-      const double tolerance = options.method == SolverMethod::Lm ? options.restartTolerance : options.stallTolerance;
+    } else if ((!countsTrials || accepted) &&
+               ++stalledFor >= (countsTrials ? options.restartIterations : options.stallIterations)) {
+      const double tolerance = countsTrials ? options.restartTolerance : options.stallTolerance;
       stalled = error > windowError * (1.0 - tolerance);
       windowError = error;
       stalledFor = 0;

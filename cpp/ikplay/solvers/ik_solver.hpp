@@ -76,11 +76,14 @@ struct SolverOptions {
   int maxRestarts = 100;   // lm: restarts from a random pose within the limits after a stall
   std::uint64_t seed = 1;  // the restarts' random generator (deterministic)
   // Progress is judged over windows of stallIterations: a window whose error falls by less than the fraction
-  // stallTolerance has stalled (the search ends unreachable); lm restarts instead, already when a window falls by
-  // less than restartTolerance, since a fresh start is cheaper than crawling.
+  // stallTolerance has stalled (the search ends unreachable). lm restarts instead, already when a window of
+  // restartIterations accepted trials falls by less than restartTolerance, since a fresh start is cheaper than
+  // crawling: a search bound for a solution gains far more than that, one bound for a limit or a local minimum
+  // does not. Its rejected trials only raise the damping, so they do not count.
   int stallIterations = 10;
   double stallTolerance = 1e-6;
-  double restartTolerance = 0.3;
+  int restartIterations = 3;
+  double restartTolerance = 0.1;
   bool recordTrace = false;  // solve() records a TraceEntry per iteration
 };
 

@@ -8,6 +8,39 @@
 #include "ikplay/jacobian.hpp"
 
 namespace ikplay {
+namespace {
+
+// Solves a x = b for a symmetric positive definite `a` by Cholesky, overwriting the lower triangle of `a` with the
+// factor and `b` with x; false when `a` is not numerically positive definite. Plain loops: at the 6 or 7 joints of an
+// arm, Eigen's dynamic-size LDLT spent more time in its pivoting and block bookkeeping than in arithmetic.
+bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
+  const int n = static_cast<int>(a.rows());
+  for (int j = 0; j < n; ++j) {
+    double pivot = a(j, j);
+    for (int k = 0; k < j; ++k) pivot -= a(j, k) * a(j, k);
+    if (!(pivot > 0.0)) return false;
+    pivot = std::sqrt(pivot);
+    a(j, j) = pivot;
+    for (int i = j + 1; i < n; ++i) {
+      double sum = a(i, j);
+      for (int k = 0; k < j; ++k) sum -= a(i, k) * a(j, k);
+      a(i, j) = sum / pivot;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    double sum = b[i];
+    for (int k = 0; k < i; ++k) sum -= a(i, k) * b[k];
+    b[i] = sum / a(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double sum = b[i];
+    for (int k = i + 1; k < n; ++k) sum -= a(k, i) * b[k];
+    b[i] = sum / a(i, i);
+  }
+  return true;
+}
+
+}  // namespace
 
 void LevenbergMarquardt::resize(int rows, int dof) {
   normal_.resize(dof, dof);
@@ -16,7 +49,6 @@ void LevenbergMarquardt::resize(int rows, int dof) {
   rhs_.resize(dof);
   step_.resize(dof);
   image_.resize(rows);
-  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(dof);
   held_.resize(dof);
   trial_.pose.resize(dof);
   trial_.jacobian.resize(rows, dof);
@@ -31,8 +63,11 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
   if (dof == 0 || point.error.size() == 0) return Outcome::Stalled;
   // A rejected trial leaves the point where it was, so its normal equations still hold.
   if (!normalCurrent_) {
-    normal_.noalias() = point.jacobian.transpose() * point.jacobian;
-    gradient_.noalias() = point.jacobian.transpose() * point.error;
+    // Column dot products: a dynamic-size product of 7 or more columns went through Eigen's blocked GEMM.
+    for (int j = 0; j < dof; ++j) {
+      for (int i = j; i < dof; ++i) normal_(i, j) = normal_(j, i) = point.jacobian.col(i).dot(point.jacobian.col(j));
+      gradient_[j] = point.jacobian.col(j).dot(point.error);
+    }
     normalCurrent_ = true;
   }
   if (mu_ < 0.0) {
@@ -57,8 +92,13 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
       system_(i, i) = 1.0;
       rhs_[i] = step_[i];
     }
-    ldlt_.compute(system_);
-    step_ = ldlt_.solve(rhs_);
+    if (!choleskySolve(system_, rhs_)) {
+      // Only a damping lost in rounding against J^T J does this: raise it as for a failed trial.
+      mu_ *= nu_;
+      nu_ *= 2.0;
+      return mu_ < 1e20 ? Outcome::Rejected : Outcome::Stalled;
+    }
+    step_ = rhs_;
     holding = false;
     for (int i = 0; i < dof; ++i) {
       if (held_[i]) continue;
@@ -89,7 +129,8 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
   if (actual > 0.0) {
     // A projection can make the prediction useless; the damping then stays as it is (rho = 1/2).
     const double rho = predicted > 0.0 ? actual / predicted : 0.5;
-    mu_ *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+    const double t = 2.0 * rho - 1.0;
+    mu_ *= std::max(1.0 / 3.0, 1.0 - t * t * t);
     nu_ = 2.0;
     stackedJacobian(model, trial_.data, goals, trial_.jacobian);
     std::swap(point, trial_);

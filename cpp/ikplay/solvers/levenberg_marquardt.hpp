@@ -44,11 +44,10 @@ class LevenbergMarquardt {
   Eigen::MatrixXd normal_;    // J^T J at the point
   Eigen::VectorXd gradient_;  // J^T e at the point
   bool normalCurrent_ = false;
-  Eigen::MatrixXd system_;  // the damped normal equations with the held joints taken out
-  Eigen::VectorXd rhs_;
+  Eigen::MatrixXd system_;  // the damped normal equations with the held joints taken out; then their factor
+  Eigen::VectorXd rhs_;     // their right-hand side; then the step
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
   std::vector<bool> held_;  // joints held at a limit in this trial
   LmPoint trial_;
   double mu_ = -1.0;

@@ -153,7 +153,10 @@ void Model::checkPose(const std::vector<double>& pose, const std::string& field)
          "must have " + std::to_string(dof()) + " values (one per moving joint), got " + std::to_string(pose.size()));
   }
   for (size_t i = 0; i < pose.size(); ++i) {
-    if (!std::isfinite(pose[i])) fail(field + "[" + std::to_string(i) + "]", "must be finite");
+    // The same bound as every other length and angle: beyond it FK overflows or loses all precision.
+    if (!std::isfinite(pose[i]) || std::abs(pose[i]) > kMaxMagnitude) {
+      fail(field + "[" + std::to_string(i) + "]", "must be finite and at most 1e9 in magnitude");
+    }
   }
 }
 

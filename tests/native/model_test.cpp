@@ -107,7 +107,13 @@ TEST(Model, CheckPoseRejectsWrongLengthAndNonFiniteValues) {
     model.checkPose({0.1, NAN}, "goal.pose");
     ADD_FAILURE();
   } catch (const InvalidInput& error) {
-    EXPECT_EQ(std::string(error.what()), "goal.pose[1]: must be finite");
+    EXPECT_EQ(std::string(error.what()), "goal.pose[1]: must be finite and at most 1e9 in magnitude");
+  }
+  try {
+    model.checkPose({1e308, 0.0});
+    ADD_FAILURE();
+  } catch (const InvalidInput& error) {
+    EXPECT_EQ(std::string(error.what()), "pose[0]: must be finite and at most 1e9 in magnitude");
   }
 }
 

@@ -72,6 +72,8 @@ for (const [label, scene, message] of badScenes()) {
 test('fk: a pose of the wrong length, a non-number pose value and a missing file exit 2', () => {
   expectBadInput(ikplay('fk', file(twoLink()), '--pose', '1,2,3'), /^ikplay: pose: /);
   expectBadInput(ikplay('fk', file(twoLink()), '--pose', '1,abc'), /^ikplay: --pose\[1\]: /);
+  expectBadInput(ikplay('fk', file(twoLink()), '--pose', '1e308,0'), /^ikplay: pose\[0\]: must be finite/);
+  expectBadInput(ikplay('fk', file(twoLink()), '--pose'), /^ikplay: --pose: needs a value/);
   expectBadInput(ikplay('fk', join(dir, 'missing.json')), /^ikplay: scene: cannot read .*no such file/);
   expectBadInput(ikplay('fk'), /^ikplay: fk: expected one SCENE.json/);
   expectBadInput(ikplay('fk', file(twoLink()), '--bogus'), /^ikplay: unknown option --bogus/);

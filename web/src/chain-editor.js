@@ -1,9 +1,22 @@
 // Building chains: the tree of links (click to select, as in the view), the selected link's arc (attachment
 // transform and joint articulation), adding children and effectors, removing and renaming.
 import * as THREE from 'three';
+import { sphericalJointLinks, universalJointLinks } from 'ikplay';
 import { h, numberField, setPath, markErrors, formatNumber } from './elements.js';
+import { complexJoints, childrenOf, axisName } from './kinematics.js';
 
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+/** A universal joint's second axis after the first (x → y → z → x). */
+const NEXT_AXIS = { x: 'y', y: 'z', z: 'x' };
+const JOINT_KINDS = {
+  revolute: 'revolute \u00b7 1 DOF',
+  prismatic: 'prismatic \u00b7 1 DOF',
+  fixed: 'fixed \u00b7 0 DOF',
+  spherical: 'spherical \u00b7 3 DOF',
+  universal: 'universal \u00b7 2 DOF',
+};
+const BADGES = { revolute: 'R', prismatic: 'P', fixed: 'F' };
+const DOF = { revolute: 1, prismatic: 1, fixed: 0 };
 
 function uniqueName(taken, stem) {
   for (let i = 1; ; i++) if (!taken.has(`${stem}${i}`)) return `${stem}${i}`;
@@ -93,31 +106,65 @@ export class ChainEditor {
 
   #outline(scene) {
     const depth = [];
-    const items = scene.links.map((link, i) => {
-      depth[i] = link.parent < 0 ? 0 : depth[link.parent] + 1;
-      const badge = { revolute: 'R', prismatic: 'P', fixed: 'F' }[link.joint.type];
+    const { groupOf, groups } = complexJoints(scene);
+    const { children } = childrenOf(scene);
+    const selectedGroup = groupOf[this.app.selected];
+    const items = [
+      h(
+        'li',
+        { class: 'tree-root', title: 'the root node: the only node placed in world coordinates' },
+        h('span', { class: 'badge root' }, 'W'),
+        h('span', { class: 'frame-name' }, 'K0'),
+        h('span', { class: 'link-name' }, 'root node'),
+        h('span', { class: 'node-tag' }, 'world'),
+      ),
+    ];
+    scene.links.forEach((link, i) => {
+      depth[i] = link.parent < 0 ? 1 : depth[link.parent] + (groupOf[link.parent] && groupOf[link.parent] === groupOf[i] ? 0 : 1);
+      const group = groupOf[i];
+      if (group && group.tail !== i) return; // a complex joint is one row, at its last link (which carries the body)
+      const type = group ? 'complex' : link.joint.type;
+      const badge = group ? group.kind : BADGES[link.joint.type];
+      const dof = group ? group.dof : DOF[link.joint.type];
+      const selected = group ? group === selectedGroup : i === this.app.selected;
       const effectors = scene.effectors
         .filter((e) => e.link === i)
-        .map((e) => h('span', { class: 'eff-badge', title: 'effector' }, `\u25ce ${e.name}`));
-      return h(
-        'li',
-        {},
+        .map((e) => h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`));
+      const leaf = children[i].length === 0;
+      items.push(
         h(
-          'button',
-          {
-            class: `tree-item${i === this.app.selected ? ' selected' : ''}`,
-            style: `padding-left:${0.5 + Math.min(depth[i], 12) * 0.9}rem`,
-            'aria-pressed': String(i === this.app.selected),
-            dataset: { link: String(i) },
-            onclick: () => this.app.select(i),
-          },
-          h('span', { class: `badge ${link.joint.type}`, title: link.joint.type }, badge),
-          h('span', { class: 'frame-name' }, `K${i + 1}`),
-          h('span', { class: 'link-name' }, link.name),
-          ...effectors,
+          'li',
+          {},
+          h(
+            'button',
+            {
+              class: `tree-item${selected ? ' selected' : ''}`,
+              style: `padding-left:${0.5 + Math.min(depth[i], 12) * 0.9}rem`,
+              'aria-pressed': String(selected),
+              dataset: { link: String(i), ...(group ? { group: group.kind, dof: String(dof) } : {}) },
+              onclick: () => this.app.select(i),
+            },
+            h(
+              'span',
+              {
+                class: `badge ${type}`,
+                title: group
+                  ? `${group.name} joint: ${group.dof} revolute joints on zero-length links`
+                  : link.joint.type,
+              },
+              badge,
+            ),
+            h('span', { class: 'frame-name' }, group ? `K${group.head + 1}\u2013${i + 1}` : `K${i + 1}`),
+            h('span', { class: 'link-name' }, link.name),
+            leaf ? h('span', { class: 'node-tag', title: 'a leaf node: no child' }, 'leaf') : '',
+            ...effectors,
+            h('span', { class: 'dof', title: 'degrees of freedom of this joint' }, `${dof} DOF`),
+          ),
         ),
       );
     });
+    const leaves = scene.links.filter((_, i) => children[i].length === 0).length;
+    const complexCount = groups.length ? ` \u00b7 ${groups.length} complex` : '';
     return h(
       'section',
       { class: 'card' },
@@ -127,16 +174,28 @@ export class ChainEditor {
         'Links',
         h(
           'small',
-          {},
-          `${scene.links.length} links \u00b7 ${scene.dof} DOF \u00b7 ${scene.effectors.length} effectors`,
+          { dataset: { summary: '' } },
+          `${scene.links.length} arcs \u00b7 ${leaves} leaves${complexCount} \u00b7 ${scene.dof} DOF \u00b7 ${scene.effectors.length} effectors`,
         ),
       ),
       h(
         'p',
         { class: 'hint' },
-        'A tree of links; each hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.',
+        'A tree of nodes joined by arcs; each link hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.',
       ),
       h('ul', { class: 'tree' }, items),
+      h(
+        'p',
+        { class: 'legend' },
+        ...[
+          ['revolute', 'R', 'revolute'],
+          ['prismatic', 'P', 'prismatic'],
+          ['fixed', 'F', 'fixed'],
+          ['complex', 'S', 'spherical'],
+          ['complex', 'U', 'universal'],
+        ].map(([cls, b, text]) => h('span', {}, h('span', { class: `badge ${cls}` }, b), ` ${text}`)),
+        h('span', { class: 'eff-badge' }, '\u25ce effector: the free end'),
+      ),
     );
   }
 
@@ -178,6 +237,18 @@ export class ChainEditor {
     if (!link)
       return h('section', { class: 'card' }, h('p', { class: 'hint' }, `Link ${name} is not in the document.`));
     const base = `links[${k}]`;
+    const group = complexJoints(scene).groupOf[index];
+    const groupNote = group
+      ? h(
+          'p',
+          { class: 'hint group-note' },
+          h('span', { class: 'badge complex' }, group.kind),
+          ` Part of the ${group.name} joint ${scene.links[group.tail].name} (${group.dof} DOF): revolute joints about ${group.links
+            .map((m) => axisName(scene.links[m].joint.axis))
+            .join(', then ')}, with zero-length links between them (K${group.head + 1}\u2013K${group.tail + 1}).`,
+        )
+      : '';
+    const removeName = group ? scene.links[group.head].name : name;
     const edit = (value, path) => this.app.edit((doc) => setPath(doc, path, value), { key: path });
     const vector = (path, values, labels) =>
       h(
@@ -224,6 +295,7 @@ export class ChainEditor {
         `K${index + 1} \u00b7 ${name}`,
         h('small', {}, link.parent ? `child of ${link.parent}` : 'on the root K0'),
       ),
+      groupNote,
       h(
         'div',
         { class: 'field' },
@@ -279,19 +351,38 @@ export class ChainEditor {
       h(
         'div',
         { class: 'button-row' },
-        h('button', { class: 'danger', onclick: () => this.#remove(name) }, `Remove ${name} and its subtree`),
+        h(
+          'button',
+          { class: 'danger', onclick: () => this.#remove(removeName) },
+          group ? `Remove the ${group.name} joint ${name} and its subtree` : `Remove ${name} and its subtree`,
+        ),
       ),
     );
   }
 
   #addRow(parentName) {
     const o = this.addOptions;
-    const select = (key, values, label) =>
+    const select = (key, values, label, labels = {}, attrs = {}) =>
       h(
         'select',
-        { 'aria-label': label, dataset: { add: key }, onchange: (e) => (o[key] = e.target.value) },
-        ...values.map((v) => h('option', { value: v, selected: v === o[key] }, v)),
+        {
+          'aria-label': label,
+          dataset: { add: key },
+          ...attrs,
+          onchange: (e) => {
+            o[key] = e.target.value;
+            if (key === 'type') this.render(); // the axis choice depends on the kind of joint
+          },
+        },
+        ...values.map((v) => h('option', { value: v, selected: v === o[key] }, labels[v] ?? v)),
       );
+    const axisLabels =
+      o.type === 'universal'
+        ? Object.fromEntries(Object.entries(NEXT_AXIS).map(([a, b]) => [a, `${a} then ${b}`]))
+        : o.type === 'spherical'
+          ? { x: 'x, y, z', y: 'x, y, z', z: 'x, y, z' }
+          : {};
+    const complex = o.type === 'spherical' || o.type === 'universal';
     return h(
       'div',
       { class: 'add-row' },
@@ -299,8 +390,13 @@ export class ChainEditor {
       h(
         'div',
         { class: 'add-grid' },
-        h('label', {}, h('span', {}, 'joint'), select('type', ['revolute', 'prismatic', 'fixed'], 'new joint type')),
-        h('label', {}, h('span', {}, 'axis'), select('axis', ['x', 'y', 'z'], 'new joint axis')),
+        h('label', {}, h('span', {}, 'joint'), select('type', Object.keys(JOINT_KINDS), 'new joint type', JOINT_KINDS)),
+        h(
+          'label',
+          {},
+          h('span', {}, o.type === 'universal' ? 'axes' : 'axis'),
+          select('axis', ['x', 'y', 'z'], 'new joint axis', axisLabels, { disabled: o.type === 'spherical' || o.type === 'fixed' }),
+        ),
         h('label', {}, h('span', {}, 'along'), select('direction', ['x', 'y', 'z'], 'offset direction')),
         h(
           'label',
@@ -316,6 +412,13 @@ export class ChainEditor {
           }),
         ),
       ),
+      complex
+        ? h(
+            'p',
+            { class: 'hint' },
+            `A complex joint: ${o.type === 'spherical' ? 3 : 2} one-DOF revolute joints with zero-length links between them, as the lecture models an n-DOF joint.`,
+          )
+        : '',
       h(
         'div',
         { class: 'button-row' },
@@ -346,14 +449,14 @@ export class ChainEditor {
     const { type, axis } = this.addOptions;
     // The new link sits at the end of the parent's body: its effector offset when it has one, else `length` along.
     const xyz = parentName ? this.#offset() : [0, 0, 0];
+    const origin = { xyz, rpy: [0, 0, 0] };
+    let added;
+    if (type === 'spherical') added = sphericalJointLinks(name, parentName, origin);
+    else if (type === 'universal') added = universalJointLinks(name, parentName, origin, AXES[axis], AXES[NEXT_AXIS[axis]]);
+    else added = [{ name, parent: parentName, origin, joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] } }];
     const ok = this.app.edit((doc) => {
       doc.links ??= [];
-      doc.links.push({
-        name,
-        parent: parentName,
-        origin: { xyz, rpy: [0, 0, 0] },
-        joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] },
-      });
+      doc.links.push(...added);
     });
     if (ok) this.app.select(this.app.scene.links.findIndex((l) => l.name === name));
   }

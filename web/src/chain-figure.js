@@ -16,6 +16,8 @@ export const COLORS = {
   fixed: 0x6b7786,
   limit: 0xff5a5a,
   effector: 0xffa53a,
+  path: 0xc98a2e,
+  current: 0xffd166,
 };
 
 const standard = (color, extra = {}) =>
@@ -81,7 +83,10 @@ export class ChainFigure extends THREE.Group {
       fixed: mat(COLORS.fixed),
       limit: mat(COLORS.limit),
       effector: mat(ghost ? color : COLORS.effector),
+      path: mat(COLORS.path),
+      current: mat(COLORS.current),
     };
+    this.emphasis = { path: new Set(), current: -1 };
     this.bones = []; // { mesh, from: link index or -1 (root), to: link index, toEffector: effector index, owner }
     this.joints = []; // per link: { sphere, glyph, rail }
     this.effectorMarks = [];
@@ -218,10 +223,30 @@ export class ChainFigure extends THREE.Group {
   /** Colours the bones of link `index` (its body: the bones to its children and effectors) as selected. */
   setSelected(index) {
     this.selected = index;
+    this.#paint();
+  }
+
+  /**
+   * Emphasis for teaching (the depth-first traversal, a factor of the FK product): the joints of `path` (link
+   * indices on the transform stack) in amber, `current` brighter and larger.
+   */
+  setEmphasis(path, current = -1) {
+    this.emphasis = { path: new Set(path), current };
+    this.#paint();
+  }
+
+  #paint() {
+    const { path, current } = this.emphasis;
+    const index = this.selected;
     for (const { mesh, owner } of this.bones)
       mesh.material = owner === index && index >= 0 ? this.materials.selected : this.materials.bone;
     this.joints.forEach((joint, i) => {
-      joint.sphere.material = i === index ? this.materials.selected : this.materials.bone;
+      let m = this.materials.bone;
+      if (i === current) m = this.materials.current;
+      else if (path.has(i)) m = this.materials.path;
+      else if (i === index) m = this.materials.selected;
+      joint.sphere.material = m;
+      joint.sphere.scale.setScalar(this.radius * (i === current ? 1.9 : path.has(i) ? 1.45 : 1.15));
     });
   }
 

@@ -2,7 +2,7 @@
 // competitor, elbow solutions), the plot, the Jacobian tables, the manipulability ellipsoid and the HUD.
 import { SolverRunner } from './solver-runner.js';
 import { OVERLAY_COLORS } from './scene-view.js';
-import { twoLinkGeometry, annulusObject, ellipsoidObject } from './overlays.js';
+import { twoLinkGeometry, annulusObject, ellipsoidObject, solutionCount } from './overlays.js';
 import { jacobianRowLabels } from './jacobian-view.js';
 
 const GHOSTS = 6;
@@ -29,6 +29,7 @@ export class IkSession {
     app.addEventListener('targets', () => {
       this.view.setTargets(this.app.targets, this.view.activeTarget, this.app.mode === 'ik');
       this.runner.setTargets(this.app.targets);
+      this.#solutionCase();
     });
     view.addEventListener('target-move', (e) => {
       const { index, ...value } = e.detail;
@@ -99,6 +100,14 @@ export class IkSession {
     const geometry = this.app.mode === 'ik' && this.options.annulus ? twoLink : null;
     this.view.setOverlay('annulus', geometry ? annulusObject(geometry) : null);
     this.annulus = geometry ? { inner: Math.abs(geometry.L1 - geometry.L2), outer: geometry.L1 + geometry.L2 } : null;
+    this.twoLink = twoLink;
+    this.#solutionCase();
+  }
+
+  /** The two-link arm's solution count for its target, in words beside the annulus. */
+  #solutionCase() {
+    const target = this.app.targets.find((t) => t.enabled !== false && t.position);
+    this.panel.showSolutionCase(this.twoLink && target ? solutionCount(this.twoLink, target.position) : null);
   }
 
   step() {

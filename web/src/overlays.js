@@ -31,6 +31,34 @@ export function twoLinkGeometry(scene, fk) {
   return { L1, L2, shoulder, normal: n1 };
 }
 
+/**
+ * The lecture's cases for a two-link arm and a target point: no solution outside the annulus (or off the arm's
+ * plane), one on its boundary (arm stretched or folded), two inside (elbow up and down), infinitely many at the
+ * shoulder when L1 = L2. Boundaries count within 0.5 % of the reach. { count, word, text, r }.
+ */
+export function solutionCount({ L1, L2, shoulder, normal }, target) {
+  const v = new THREE.Vector3(...target).sub(shoulder);
+  const off = Math.abs(v.dot(normal));
+  const r = v.projectOnPlane(normal).length();
+  const inner = Math.abs(L1 - L2);
+  const outer = L1 + L2;
+  const tol = Math.max(1e-9, 0.005 * outer);
+  const f = (x) => Number(x.toFixed(3));
+  if (off > tol)
+    return { count: 0, r, word: 'No solution:', text: `the target is ${f(off)} off the arm\u2019s plane, which is all it can reach.` };
+  if (inner <= tol && r <= tol)
+    return { count: Infinity, r, word: 'Infinitely many solutions:', text: 'L1 = L2 and the target is at the shoulder, so \u03b81 is free.' };
+  if (r > outer + tol)
+    return { count: 0, r, word: 'No solution:', text: `outside the annulus (r > L1 + L2 = ${f(outer)}); the closest approach is the arm stretched toward it.` };
+  if (r < inner - tol)
+    return { count: 0, r, word: 'No solution:', text: `inside the hole (r < |L1 \u2212 L2| = ${f(inner)}); the closest approach is the arm folded.` };
+  if (r >= outer - tol)
+    return { count: 1, r, word: 'One solution:', text: 'on the outer boundary, the arm fully stretched (\u03b82 = 0).' };
+  if (r <= inner + tol)
+    return { count: 1, r, word: 'One solution:', text: 'on the inner boundary, the arm folded back (\u03b82 = \u03c0).' };
+  return { count: 2, r, word: 'Two solutions:', text: 'inside the annulus: elbow up and elbow down, mirror images about the line to the target.' };
+}
+
 /** The ring |L1 − L2| ≤ r ≤ L1 + L2 in the arm's plane, with its edges drawn. */
 export function annulusObject({ L1, L2, shoulder, normal }) {
   const group = new THREE.Group();

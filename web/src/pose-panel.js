@@ -1,5 +1,6 @@
 // Forward kinematics: the pose vector as one slider per joint, and the world frames it gives.
 import { h, formatNumber } from './elements.js';
+import { complexJoints } from './kinematics.js';
 
 /** The slider range of a joint: its limits, or a full turn (revolute) or ±1 (prismatic) without them. */
 export function jointRange(joint) {
@@ -21,6 +22,7 @@ export class PosePanel {
     const { scene } = this.app;
     this.vector = h('code', { class: 'pose-vector' });
     const list = h('div', { class: 'sliders' });
+    const { groupOf } = complexJoints(scene);
     this.rows = scene.joints.map((joint, i) => {
       const [lo, hi] = jointRange(joint);
       const slider = h('input', {
@@ -43,7 +45,19 @@ export class PosePanel {
           class: 'slider-row',
           title: `${joint.name}: ${joint.type}${joint.limits ? `, limits [${joint.limits.map((v) => formatNumber(v, 3)).join(', ')}]` : ', continuous'}`,
         },
-        h('span', { class: 'joint-name' }, h('b', {}, `\u03b8${i + 1}`), ` ${joint.name}`),
+        h(
+          'span',
+          { class: 'joint-name' },
+          groupOf[joint.link]
+            ? h(
+                'span',
+                { class: 'badge complex', title: `${groupOf[joint.link].name} joint: ${groupOf[joint.link].dof} DOF` },
+                groupOf[joint.link].kind,
+              )
+            : '',
+          h('b', {}, `\u03b8${i + 1}`),
+          ` ${joint.name}`,
+        ),
         slider,
         value,
       );

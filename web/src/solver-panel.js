@@ -146,6 +146,7 @@ export class SolverPanel extends EventTarget {
     this.raceStatus = h('div', { class: 'status race' });
     this.formula = h('div', { class: 'formula', 'aria-label': 'update rule' });
     this.annulus = h('div', { class: 'formula annulus', hidden: true });
+    this.solutionCase = h('div', { class: 'solution-case', role: 'status', dataset: { solutionCase: '' } });
     this.playButton = h(
       'button',
       { dataset: { action: 'play' }, onclick: () => this.#emit('play-toggle') },
@@ -438,6 +439,19 @@ export class SolverPanel extends EventTarget {
         {},
         tex(String.raw`${f(Math.abs(L1 - L2))} \le r \le ${f(L1 + L2)}\quad (L_1 = ${f(L1)},\ L_2 = ${f(L2)})`),
       ),
+      this.solutionCase,
+    );
+  }
+
+  /** The number of solutions for the target where it is now, in words (see solutionCount). */
+  showSolutionCase(c) {
+    if (!c) return this.solutionCase.replaceChildren();
+    this.solutionCase.dataset.count = String(c.count);
+    this.solutionCase.className = `solution-case ${c.count === 0 ? 'none' : c.count === 1 ? 'one' : 'many'}`;
+    this.solutionCase.replaceChildren(
+      h('span', { class: 'muted' }, `target r = ${formatNumber(c.r, 3)}: `),
+      h('b', {}, c.word),
+      ` ${c.text}`,
     );
   }
 

@@ -1,0 +1,421 @@
+// Forward kinematics as the lecture writes it: the selected frame K_n in world coordinates is the product
+// T0 · (A1 J1(θ)) · … · (An Jn(θ)) of the transforms on the arcs from the root; each factor shows its attachment A_i
+// and articulation J_i, the world matrix follows the pose live, and an optional step-through walks the tree depth
+// first with its stack of transforms (push on the way down, pop on the way up).
+import { h } from './elements.js';
+import { tex } from './math.js';
+import { chainProduct, attachmentMatrix, complexJoints, traversal, axisName, isIdentity, childrenOf } from './kinematics.js';
+
+const MAX_FACTORS = 7; // longer chains show their first and last factors around an expander
+const STEP_MS = 900;
+
+const fixed = (v, digits) => {
+  const s = v.toFixed(digits);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+};
+
+/** A 4×4 matrix as a bracketed table; every cell carries its full-precision value in data-value. */
+function matrixTable(m, digits, attrs = {}) {
+  return h(
+    'table',
+    { class: 'mat4', ...attrs },
+    ...[0, 1, 2, 3].map((r) =>
+      h(
+        'tr',
+        {},
+        ...[0, 1, 2, 3].map((c) =>
+          h('td', { class: c === 3 && r < 3 ? 'pos' : '', dataset: { value: String(m[r * 4 + c]) } }, fixed(m[r * 4 + c], digits)),
+        ),
+      ),
+    ),
+  );
+}
+
+function updateTable(table, m, digits) {
+  table.querySelectorAll('td').forEach((td, i) => {
+    td.dataset.value = String(m[i]);
+    td.textContent = fixed(m[i], digits);
+  });
+}
+
+const K = (i) => `K_{${i + 1}}`;
+const T = (i) => `T_{${i + 1}}`;
+
+export class FkPanel {
+  constructor(container, app, view) {
+    this.container = container;
+    this.app = app;
+    this.view = view;
+    this.pinned = null; // factor shown in the detail: 'root' or a link index; null: the selected link's own arc
+    this.preview = null; // the factor under the pointer
+    this.expanded = false;
+    this.walk = null; // { events, at, timer }
+    app.addEventListener('scene', (e) => {
+      if (e.detail.structural) (this.stopWalk(), (this.expanded = false), (this.pinned = null));
+      this.render();
+    });
+    app.addEventListener('select', () => ((this.pinned = null), this.render()));
+    app.addEventListener('pose', () => this.refresh());
+  }
+
+  /** The frame shown: the selected link, else the first effector's link (the free end), else the last link. */
+  get index() {
+    const { scene, selected } = this.app;
+    if (!scene?.links.length) return -1;
+    if (selected >= 0 && selected < scene.links.length) return selected;
+    return scene.effectors[0]?.link ?? scene.links.length - 1;
+  }
+
+  #thetaTex(link) {
+    const j = link.joint.poseIndex;
+    return j >= 0 ? String.raw`\theta_{${j + 1}}` : '';
+  }
+
+  /** TeX of the factor on the arc to link `i`: A_i J_i(θ_j), without A when it is the identity, J when fixed. */
+  #factorTex(i) {
+    const link = this.app.scene.links[i];
+    const moving = link.joint.type !== 'fixed';
+    const attach = !isIdentity(attachmentMatrix(link));
+    const A = `A_{${i + 1}}`;
+    const J = `J_{${i + 1}}(${this.#thetaTex(link)})`;
+    if (!moving) return A;
+    return attach ? String.raw`\left(${A}\,${J}\right)` : J;
+  }
+
+
+  render() {
+    const { scene } = this.app;
+    const index = this.index;
+    if (!scene || index < 0) return this.container.replaceChildren(h('p', { class: 'hint' }, 'No links yet.'));
+    const { groupOf } = complexJoints(scene);
+    const product = chainProduct(scene, this.app.pose, index);
+    this.product = product;
+    const options = scene.links.map((l, i) =>
+      h('option', { value: String(i), selected: i === index }, `K${i + 1} \u00b7 ${l.name}`),
+    );
+    const picker = h(
+      'select',
+      {
+        class: 'inline',
+        'aria-label': 'frame shown',
+        dataset: { fk: 'frame' },
+        onchange: (e) => this.app.select(Number(e.target.value)),
+      },
+      ...options,
+    );
+    // The product, factor by factor (buttons: hover or click for the factor's A and J).
+    const factorButton = (key, source, title) =>
+      h(
+        'button',
+        {
+          class: `factor${this.#active() === key ? ' active' : ''}`,
+          title,
+          dataset: { factor: String(key) },
+          onmouseenter: () => this.#setPreview(key),
+          onmouseleave: () => this.#setPreview(null),
+          onfocus: () => this.#setPreview(key),
+          onblur: () => this.#setPreview(null),
+          onclick: () => this.#pin(key),
+        },
+        tex(source),
+      );
+    const parts = [factorButton('root', 'T_0', 'T0: the root node\u2019s position and orientation in the world')];
+    const factors = product.factors;
+    const shown =
+      this.expanded || factors.length <= MAX_FACTORS
+        ? factors
+        : [...factors.slice(0, 2), null, ...factors.slice(-3)];
+    for (let n = 0; n < shown.length; n++) {
+      const f = shown[n];
+      parts.push(h('span', { class: 'dot' }, '\u00b7'));
+      if (!f) {
+        parts.push(
+          h(
+            'button',
+            { class: 'factor more', title: 'show every factor', onclick: () => ((this.expanded = true), this.render()) },
+            `\u22ef ${factors.length - 5} more`,
+          ),
+        );
+        continue;
+      }
+      const link = scene.links[f.link];
+      const group = groupOf[f.link];
+      const button = factorButton(
+        f.link,
+        this.#factorTex(f.link),
+        `${T(f.link).replace(/[{}_]/g, '')}: the arc to K${f.link + 1} \u00b7 ${link.name}`,
+      );
+      if (group) {
+        button.classList.add('in-group');
+        if (group.head === f.link) button.classList.add('group-start');
+        if (group.tail === f.link) button.classList.add('group-end');
+        button.title += ` (part of the ${group.name} joint ${scene.links[group.tail].name}, ${group.dof} DOF)`;
+      }
+      parts.push(button);
+    }
+    this.worldTable = matrixTable(product.world, 4, { dataset: { fk: 'world' }, 'aria-label': 'world matrix' });
+    this.detail = h('div', { class: 'fk-detail' });
+    const leaf = childrenOf(scene).children[index].length === 0;
+    this.container.replaceChildren(
+      h(
+        'h3',
+        {},
+        'Forward kinematics',
+        h('small', {}, leaf ? 'leaf node' : `${childrenOf(scene).children[index].length} child arcs`),
+        picker,
+      ),
+      h(
+        'div',
+        { class: 'fk-product', dataset: { fk: 'product' } },
+        tex(String.raw`{}^{W}T_{${K(index)}} =`),
+        ...parts,
+      ),
+      h(
+        'p',
+        { class: 'hint' },
+        'One factor per arc from the root node K0: ',
+        tex(String.raw`T_i = A_i\,J_i(\theta)`),
+        ', the attachment to the parent, then the joint articulation. Hover or click a factor.',
+      ),
+      h(
+        'div',
+        { class: 'fk-mats' },
+        h(
+          'div',
+          { class: 'mat-box' },
+          h('div', { class: 'k' }, tex(String.raw`${K(index)}`), ' in world \u00b7 live'),
+          h(
+            'div',
+            { class: 'mat-row' },
+            this.worldTable,
+            h(
+              'div',
+              { class: 'mat-note' },
+              `Columns 1\u20133: the axes of K${index + 1} in world coordinates; column 4 (amber): its origin. Equals the core\u2019s forward kinematics.`,
+            ),
+          ),
+        ),
+        this.detail,
+      ),
+      this.#walkBox(),
+    );
+    this.#renderDetail();
+  }
+
+  /** Live numbers: the world matrix and the factor detail follow the pose. */
+  refresh() {
+    if (!this.worldTable || this.index < 0) return;
+    this.product = chainProduct(this.app.scene, this.app.pose, this.index);
+    updateTable(this.worldTable, this.product.world, 4);
+    this.#renderDetail();
+  }
+
+  #active() {
+    return this.preview ?? this.pinned ?? this.index;
+  }
+
+  #setPreview(key) {
+    this.preview = key;
+    this.#renderDetail();
+    this.#emphasize();
+  }
+
+  #pin(key) {
+    this.pinned = this.pinned === key ? null : key;
+    this.container.querySelectorAll('.factor').forEach((b) => b.classList.toggle('active', b.dataset.factor === String(this.#active())));
+    this.#renderDetail();
+  }
+
+  #renderDetail() {
+    if (!this.detail || !this.product) return;
+    const { scene } = this.app;
+    const key = this.#active();
+    for (const b of this.container.querySelectorAll('.fk-product .factor'))
+      b.classList.toggle('active', b.dataset.factor === String(key));
+    // Every factor's matrix on its button, for checking the product (full precision).
+    for (const f of this.product.factors) {
+      const b = this.container.querySelector(`.fk-product .factor[data-factor="${f.link}"]`);
+      if (b) b.dataset.matrix = JSON.stringify(f.T);
+    }
+    const rootButton = this.container.querySelector('.fk-product .factor[data-factor="root"]');
+    if (rootButton) rootButton.dataset.matrix = JSON.stringify(this.product.root);
+    if (key === 'root') {
+      const p = scene.root.position.map((v) => fixed(v, 3)).join(', ');
+      this.detail.replaceChildren(
+        h(
+          'div',
+          { class: 'mat-box' },
+          h('div', { class: 'k' }, tex('T_0'), ' root node'),
+          matrixTable(this.product.root, 3),
+          h('div', { class: 'mat-note' }, `placed at (${p}) in the world`),
+        ),
+      );
+      return;
+    }
+    const f = this.product.factors.find((x) => x.link === key) ?? this.product.factors.at(-1);
+    const link = scene.links[f.link];
+    const { type, axis, poseIndex } = link.joint;
+    const [x, y, z] = link.origin.position.map((v) => fixed(v, 3));
+    const attachNote = isIdentity(f.A) ? 'identity: a zero-length link' : `origin: move (${x}, ${y}, ${z})${Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12 ? '' : ', then rotate'}`;
+    const theta = poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${type === 'prismatic' ? '' : ' rad'}` : '';
+    const jointNote =
+      type === 'revolute'
+        ? `rotation about ${axisName(axis)} by ${theta}`
+        : type === 'prismatic'
+          ? `translation along ${axisName(axis)} by ${theta}`
+          : 'fixed joint: identity';
+    this.detail.replaceChildren(
+      h(
+        'div',
+        { class: 'mat-box' },
+        h('div', { class: 'k' }, tex(`A_{${f.link + 1}}`), ' attachment'),
+        matrixTable(f.A, 3, { dataset: { fk: 'attachment' } }),
+        h('div', { class: 'mat-note' }, attachNote),
+      ),
+      h(
+        'div',
+        { class: 'mat-box' },
+        h('div', { class: 'k' }, tex(`J_{${f.link + 1}}(${this.#thetaTex(link)})`), ' articulation'),
+        matrixTable(f.J, 3, { dataset: { fk: 'articulation' } }),
+        h('div', { class: 'mat-note' }, jointNote),
+      ),
+    );
+  }
+
+  // ---- the depth-first traversal, step by step
+
+  #walkBox() {
+    this.walkEl = h('div', { class: 'walk', dataset: { fk: 'walk' } });
+    this.walkButton = h(
+      'button',
+      {
+        dataset: { action: 'traverse' },
+        title: 'walk the tree depth first, pushing a transform on the way down and popping it on the way up',
+        onclick: () => (this.walk ? this.stopWalk() : this.startWalk()),
+      },
+      this.walk ? 'Close traversal' : 'Traverse the tree (depth first)',
+    );
+    const box = h('div', {}, h('div', { class: 'button-row' }, this.walkButton), this.walkEl);
+    if (this.walk) this.#renderWalk();
+    return box;
+  }
+
+  startWalk() {
+    this.walk = { events: traversal(this.app.scene), at: 0, timer: null };
+    this.walkButton.textContent = 'Close traversal';
+    this.#renderWalk();
+  }
+
+  stopWalk() {
+    if (!this.walk) return;
+    clearInterval(this.walk.timer);
+    this.walk = null;
+    if (this.walkEl) this.walkEl.replaceChildren();
+    if (this.walkButton) this.walkButton.textContent = 'Traverse the tree (depth first)';
+    this.#emphasize();
+  }
+
+  #stepWalk(delta) {
+    const w = this.walk;
+    if (!w) return;
+    w.at = Math.max(0, Math.min(w.events.length - 1, w.at + delta));
+    if (w.at === w.events.length - 1 && w.timer) this.#togglePlay();
+    this.#renderWalk();
+  }
+
+  #togglePlay() {
+    const w = this.walk;
+    if (w.timer) {
+      clearInterval(w.timer);
+      w.timer = null;
+    } else {
+      if (w.at === w.events.length - 1) w.at = 0;
+      w.timer = setInterval(() => this.#stepWalk(1), STEP_MS);
+    }
+    this.#renderWalk();
+  }
+
+  #renderWalk() {
+    const w = this.walk;
+    const { scene } = this.app;
+    const e = w.events[w.at];
+    const name = (i) => (i < 0 ? 'the root node K0' : `K${i + 1} \u00b7 ${scene.links[i].name}`);
+    const productTex = (stack) => {
+      const ts = stack.map(T);
+      const shown = ts.length > 6 ? [...ts.slice(0, 2), String.raw`\cdots`, ...ts.slice(-2)] : ts;
+      return ['T_0', ...shown].join(String.raw`\,`);
+    };
+    let caption;
+    if (e.op === 'start') caption = ['Start at the root node K0: the stack holds ', tex('T_0'), ', its place in the world.'];
+    else if (e.op === 'end') caption = ['Every node visited; the stack is back to ', tex('T_0'), '.'];
+    else if (e.op === 'push')
+      caption = [
+        `Down the arc to ${name(e.node)}: push `,
+        tex(T(e.node)),
+        '; ',
+        tex(`${K(e.node)} = ${productTex(e.stack)}`),
+        e.leaf ? '. A leaf node: back up next.' : '.',
+      ];
+    else
+      caption = [
+        `Back up from ${name(e.node)}: pop `,
+        tex(T(e.node)),
+        `; continue at ${name(e.back)}.`,
+      ];
+    const top = e.stack.length ? e.stack[e.stack.length - 1] : -1;
+    const rows = [...e.stack].reverse();
+    const visible = rows.length > 6 ? [...rows.slice(0, 5), null, rows.at(-1)] : rows;
+    const stackList = h(
+      'ol',
+      { class: 'fk-stack', 'aria-label': 'transform stack', dataset: { depth: String(e.stack.length) } },
+      ...visible.map((i) =>
+        i === null
+          ? h('li', { class: 'muted' }, `\u22ef ${rows.length - 6} more`)
+          : h('li', { class: i === top ? 'top' : '' }, tex(T(i)), ` ${scene.links[i].name}`),
+      ),
+      h('li', { class: `root${top < 0 ? ' top' : ''}` }, tex('T_0'), ' root'),
+    );
+    this.walkEl.replaceChildren(
+      h(
+        'div',
+        { class: 'walk-body' },
+        h(
+          'div',
+          { class: 'walk-stack' },
+          h('div', { class: 'k' }, `stack \u00b7 depth ${e.stack.length + 1}`),
+          stackList,
+        ),
+        h(
+          'div',
+          { class: 'walk-text' },
+          h('div', { class: 'k' }, `step ${w.at} / ${w.events.length - 1} \u00b7 ${e.op === 'start' || e.op === 'end' ? e.op : e.op}`),
+          h('p', { class: 'walk-caption', dataset: { op: e.op } }, ...caption),
+          h(
+            'div',
+            { class: 'button-row' },
+            h('button', { 'aria-label': 'previous step', disabled: w.at === 0, onclick: () => this.#stepWalk(-1) }, '\u2039'),
+            h(
+              'button',
+              { class: 'primary', dataset: { action: 'walk-step' }, disabled: w.at === w.events.length - 1, onclick: () => this.#stepWalk(1) },
+              'Step \u203a',
+            ),
+            h('button', { dataset: { action: 'walk-play' }, onclick: () => this.#togglePlay() }, w.timer ? '\u275a\u275a Pause' : '\u25b6 Play'),
+          ),
+        ),
+      ),
+    );
+    this.#emphasize();
+  }
+
+  /** The view's emphasis: the traversal's stack (current node brightest), else the factor under the pointer. */
+  #emphasize() {
+    const figure = this.view.figure;
+    if (!figure) return;
+    if (this.walk) {
+      const e = this.walk.events[this.walk.at];
+      figure.setEmphasis(e.stack, e.op === 'push' ? e.node : -1);
+    } else if (typeof this.preview === 'number') figure.setEmphasis([], this.preview);
+    else figure.setEmphasis([], -1);
+    this.view.requestRender();
+  }
+}

@@ -3,6 +3,7 @@
 # Emscripten's link step runs acorn from Debian's node modules, which the system Node does not search by itself.
 set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs)
 
+set(IKPLAY_WASM_OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/dist CACHE PATH "Where the module is written (the package loads it from dist/)")
 file(GLOB IKPLAY_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(ikplay_wasm ${IKPLAY_BINDING_SOURCES})
 target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
@@ -10,7 +11,7 @@ target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
 target_compile_options(ikplay_wasm PRIVATE -fexceptions)
 set_target_properties(ikplay_wasm PROPERTIES
   OUTPUT_NAME ikplay_core SUFFIX ".mjs"
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/dist)
+  RUNTIME_OUTPUT_DIRECTORY ${IKPLAY_WASM_OUTPUT_DIR})
 target_link_options(ikplay_wasm PRIVATE
   --bind -fexceptions
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createIkplayCore

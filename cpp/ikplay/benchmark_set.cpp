@@ -136,6 +136,12 @@ std::vector<BenchmarkSolution> runBenchmarkSet(const BenchmarkSet& set, SolverOp
   std::vector<BenchmarkSolution> solutions;
   if (set.targets.empty()) return solutions;
   IkSolver solver(set.model, set.targets[0], options, set.seed);
+  // Untimed warm-up on the first targets, so the times measure the solver rather than a WebAssembly engine still
+  // compiling its optimised code (V8 starts on a baseline compiler) or cold caches.
+  for (size_t i = 0; i < std::min<size_t>(set.targets.size(), 200); ++i) {
+    solver.setGoals(set.targets[i]);
+    solver.solve();
+  }
   using Clock = std::chrono::steady_clock;
   for (const std::vector<Goal>& goals : set.targets) {
     solver.setGoals(goals);  // validates and resets: outside the timed region

@@ -208,7 +208,7 @@ test('null-space gains per joint and the rest pose are edited in the solver pane
   assert.equal(result.status, 'converged', 'the bias keeps the goal');
   await page.click('[data-action=one-gain]');
   assert.equal((await ikplay(() => window.ikplay.scene())).solver.nullspaceGains, 0.2);
-  assert.equal(await page.locator('.katex').first().isVisible(), true, 'formulas are typeset');
+  assert.equal(await page.locator('#panel-solver .katex').first().isVisible(), true, 'formulas are typeset');
   await page.screenshot({ path: `${artifacts}nullspace-1280x800.png` });
   assert.deepEqual(page.consoleErrors, []);
 });

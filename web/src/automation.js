@@ -88,6 +88,8 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       return api.scene();
     },
     plotData: () => plot.plotted(),
+    /** World frames of every link and effector at the pose shown (the core's forward kinematics). */
+    frames: () => app.scene.frames(app.pose),
     /** Page position (CSS px) of a world point, or of an effector's target when given its name: for tests. */
     screenOf(point) {
       const target = typeof point === 'string' ? app.targets.find((t) => t.effector === point) : null;

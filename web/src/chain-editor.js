@@ -120,7 +120,10 @@ export class ChainEditor {
       ),
     ];
     scene.links.forEach((link, i) => {
-      depth[i] = link.parent < 0 ? 1 : depth[link.parent] + (groupOf[link.parent] && groupOf[link.parent] === groupOf[i] ? 0 : 1);
+      depth[i] =
+        link.parent < 0
+          ? 1
+          : depth[link.parent] + (groupOf[link.parent] && groupOf[link.parent] === groupOf[i] ? 0 : 1);
       const group = groupOf[i];
       if (group && group.tail !== i) return; // a complex joint is one row, at its last link (which carries the body)
       const type = group ? 'complex' : link.joint.type;
@@ -129,7 +132,9 @@ export class ChainEditor {
       const selected = group ? group === selectedGroup : i === this.app.selected;
       const effectors = scene.effectors
         .filter((e) => e.link === i)
-        .map((e) => h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`));
+        .map((e) =>
+          h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`),
+        );
       const leaf = children[i].length === 0;
       items.push(
         h(
@@ -395,7 +400,9 @@ export class ChainEditor {
           'label',
           {},
           h('span', {}, o.type === 'universal' ? 'axes' : 'axis'),
-          select('axis', ['x', 'y', 'z'], 'new joint axis', axisLabels, { disabled: o.type === 'spherical' || o.type === 'fixed' }),
+          select('axis', ['x', 'y', 'z'], 'new joint axis', axisLabels, {
+            disabled: o.type === 'spherical' || o.type === 'fixed',
+          }),
         ),
         h('label', {}, h('span', {}, 'along'), select('direction', ['x', 'y', 'z'], 'offset direction')),
         h(
@@ -452,8 +459,10 @@ export class ChainEditor {
     const origin = { xyz, rpy: [0, 0, 0] };
     let added;
     if (type === 'spherical') added = sphericalJointLinks(name, parentName, origin);
-    else if (type === 'universal') added = universalJointLinks(name, parentName, origin, AXES[axis], AXES[NEXT_AXIS[axis]]);
-    else added = [{ name, parent: parentName, origin, joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] } }];
+    else if (type === 'universal')
+      added = universalJointLinks(name, parentName, origin, AXES[axis], AXES[NEXT_AXIS[axis]]);
+    else
+      added = [{ name, parent: parentName, origin, joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] } }];
     const ok = this.app.edit((doc) => {
       doc.links ??= [];
       doc.links.push(...added);

@@ -4,7 +4,15 @@
 // first with its stack of transforms (push on the way down, pop on the way up).
 import { h } from './elements.js';
 import { tex } from './math.js';
-import { chainProduct, attachmentMatrix, complexJoints, traversal, axisName, isIdentity, childrenOf } from './kinematics.js';
+import {
+  chainProduct,
+  attachmentMatrix,
+  complexJoints,
+  traversal,
+  axisName,
+  isIdentity,
+  childrenOf,
+} from './kinematics.js';
 
 const MAX_FACTORS = 7; // longer chains show their first and last factors around an expander
 const STEP_MS = 900;
@@ -24,7 +32,11 @@ function matrixTable(m, digits, attrs = {}) {
         'tr',
         {},
         ...[0, 1, 2, 3].map((c) =>
-          h('td', { class: c === 3 && r < 3 ? 'pos' : '', dataset: { value: String(m[r * 4 + c]) } }, fixed(m[r * 4 + c], digits)),
+          h(
+            'td',
+            { class: c === 3 && r < 3 ? 'pos' : '', dataset: { value: String(m[r * 4 + c]) } },
+            fixed(m[r * 4 + c], digits),
+          ),
         ),
       ),
     ),
@@ -82,7 +94,6 @@ export class FkPanel {
     return attach ? String.raw`\left(${A}\,${J}\right)` : J;
   }
 
-
   render() {
     const { scene } = this.app;
     const index = this.index;
@@ -122,9 +133,7 @@ export class FkPanel {
     const parts = [factorButton('root', 'T_0', 'T0: the root node\u2019s position and orientation in the world')];
     const factors = product.factors;
     const shown =
-      this.expanded || factors.length <= MAX_FACTORS
-        ? factors
-        : [...factors.slice(0, 2), null, ...factors.slice(-3)];
+      this.expanded || factors.length <= MAX_FACTORS ? factors : [...factors.slice(0, 2), null, ...factors.slice(-3)];
     for (let n = 0; n < shown.length; n++) {
       const f = shown[n];
       parts.push(h('span', { class: 'dot' }, '\u00b7'));
@@ -132,7 +141,11 @@ export class FkPanel {
         parts.push(
           h(
             'button',
-            { class: 'factor more', title: 'show every factor', onclick: () => ((this.expanded = true), this.render()) },
+            {
+              class: 'factor more',
+              title: 'show every factor',
+              onclick: () => ((this.expanded = true), this.render()),
+            },
             `\u22ef ${factors.length - 5} more`,
           ),
         );
@@ -164,12 +177,7 @@ export class FkPanel {
         h('small', {}, leaf ? 'leaf node' : `${childrenOf(scene).children[index].length} child arcs`),
         picker,
       ),
-      h(
-        'div',
-        { class: 'fk-product', dataset: { fk: 'product' } },
-        tex(String.raw`{}^{W}T_{${K(index)}} =`),
-        ...parts,
-      ),
+      h('div', { class: 'fk-product', dataset: { fk: 'product' } }, tex(String.raw`{}^{W}T_{${K(index)}} =`), ...parts),
       h(
         'p',
         { class: 'hint' },
@@ -222,7 +230,9 @@ export class FkPanel {
 
   #pin(key) {
     this.pinned = this.pinned === key ? null : key;
-    this.container.querySelectorAll('.factor').forEach((b) => b.classList.toggle('active', b.dataset.factor === String(this.#active())));
+    this.container
+      .querySelectorAll('.factor')
+      .forEach((b) => b.classList.toggle('active', b.dataset.factor === String(this.#active())));
     this.#renderDetail();
   }
 
@@ -256,8 +266,11 @@ export class FkPanel {
     const link = scene.links[f.link];
     const { type, axis, poseIndex } = link.joint;
     const [x, y, z] = link.origin.position.map((v) => fixed(v, 3));
-    const attachNote = isIdentity(f.A) ? 'identity: a zero-length link' : `origin: move (${x}, ${y}, ${z})${Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12 ? '' : ', then rotate'}`;
-    const theta = poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${type === 'prismatic' ? '' : ' rad'}` : '';
+    const attachNote = isIdentity(f.A)
+      ? 'identity: a zero-length link'
+      : `origin: move (${x}, ${y}, ${z})${Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12 ? '' : ', then rotate'}`;
+    const theta =
+      poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${type === 'prismatic' ? '' : ' rad'}` : '';
     const jointNote =
       type === 'revolute'
         ? `rotation about ${axisName(axis)} by ${theta}`
@@ -275,7 +288,12 @@ export class FkPanel {
       h(
         'div',
         { class: 'mat-box' },
-        h('div', { class: 'k' }, tex(`J_{${f.link + 1}}(${this.#thetaTex(link)})`), ' articulation'),
+        h(
+          'div',
+          { class: 'k' },
+          tex(type === 'fixed' ? `J_{${f.link + 1}} = I` : `J_{${f.link + 1}}(${this.#thetaTex(link)})`),
+          ' articulation',
+        ),
         matrixTable(f.J, 3, { dataset: { fk: 'articulation' } }),
         h('div', { class: 'mat-note' }, jointNote),
       ),
@@ -346,7 +364,8 @@ export class FkPanel {
       return ['T_0', ...shown].join(String.raw`\,`);
     };
     let caption;
-    if (e.op === 'start') caption = ['Start at the root node K0: the stack holds ', tex('T_0'), ', its place in the world.'];
+    if (e.op === 'start')
+      caption = ['Start at the root node K0: the stack holds ', tex('T_0'), ', its place in the world.'];
     else if (e.op === 'end') caption = ['Every node visited; the stack is back to ', tex('T_0'), '.'];
     else if (e.op === 'push')
       caption = [
@@ -356,12 +375,7 @@ export class FkPanel {
         tex(`${K(e.node)} = ${productTex(e.stack)}`),
         e.leaf ? '. A leaf node: back up next.' : '.',
       ];
-    else
-      caption = [
-        `Back up from ${name(e.node)}: pop `,
-        tex(T(e.node)),
-        `; continue at ${name(e.back)}.`,
-      ];
+    else caption = [`Back up from ${name(e.node)}: pop `, tex(T(e.node)), `; continue at ${name(e.back)}.`];
     const top = e.stack.length ? e.stack[e.stack.length - 1] : -1;
     const rows = [...e.stack].reverse();
     const visible = rows.length > 6 ? [...rows.slice(0, 5), null, rows.at(-1)] : rows;
@@ -388,18 +402,35 @@ export class FkPanel {
         h(
           'div',
           { class: 'walk-text' },
-          h('div', { class: 'k' }, `step ${w.at} / ${w.events.length - 1} \u00b7 ${e.op === 'start' || e.op === 'end' ? e.op : e.op}`),
+          h(
+            'div',
+            { class: 'k' },
+            `step ${w.at} / ${w.events.length - 1} \u00b7 ${e.op === 'start' || e.op === 'end' ? e.op : e.op}`,
+          ),
           h('p', { class: 'walk-caption', dataset: { op: e.op } }, ...caption),
           h(
             'div',
             { class: 'button-row' },
-            h('button', { 'aria-label': 'previous step', disabled: w.at === 0, onclick: () => this.#stepWalk(-1) }, '\u2039'),
             h(
               'button',
-              { class: 'primary', dataset: { action: 'walk-step' }, disabled: w.at === w.events.length - 1, onclick: () => this.#stepWalk(1) },
+              { 'aria-label': 'previous step', disabled: w.at === 0, onclick: () => this.#stepWalk(-1) },
+              '\u2039',
+            ),
+            h(
+              'button',
+              {
+                class: 'primary',
+                dataset: { action: 'walk-step' },
+                disabled: w.at === w.events.length - 1,
+                onclick: () => this.#stepWalk(1),
+              },
               'Step \u203a',
             ),
-            h('button', { dataset: { action: 'walk-play' }, onclick: () => this.#togglePlay() }, w.timer ? '\u275a\u275a Pause' : '\u25b6 Play'),
+            h(
+              'button',
+              { dataset: { action: 'walk-play' }, onclick: () => this.#togglePlay() },
+              w.timer ? '\u275a\u275a Pause' : '\u25b6 Play',
+            ),
           ),
         ),
       ),

@@ -5,16 +5,23 @@ export class Hud {
   constructor(container) {
     this.container = container;
     this.fields = {};
-    for (const key of ['mode', 'status', 'iteration', 'error', 'ms']) {
+    for (const key of ['mode', 'status', 'iteration', 'error', 'ms', 'solutions']) {
       this.fields[key] = h('b', {});
       container.append(
         h(
           'div',
-          { class: `hud-${key}` },
+          { class: `hud-${key}`, hidden: key === 'solutions' },
           h(
             'span',
             {},
-            { mode: 'mode', status: 'status', iteration: 'iteration', error: 'error', ms: 'solver ms/frame' }[key],
+            {
+              mode: 'mode',
+              status: 'status',
+              iteration: 'iteration',
+              error: 'error',
+              ms: 'solver ms/frame',
+              solutions: 'solutions',
+            }[key],
           ),
           this.fields[key],
         ),
@@ -22,8 +29,12 @@ export class Hud {
     }
   }
 
-  set({ mode, status, iteration, error, ms }) {
+  set({ mode, status, iteration, error, ms, solutions }) {
     const f = this.fields;
+    if (solutions !== undefined) {
+      f.solutions.parentElement.hidden = !solutions;
+      f.solutions.textContent = solutions ?? '';
+    }
     if (mode !== undefined) f.mode.textContent = mode;
     if (status !== undefined) {
       f.status.textContent = status;

@@ -107,7 +107,10 @@ export class IkSession {
   /** The two-link arm's solution count for its target, in words beside the annulus. */
   #solutionCase() {
     const target = this.app.targets.find((t) => t.enabled !== false && t.position);
-    this.panel.showSolutionCase(this.twoLink && target ? solutionCount(this.twoLink, target.position) : null);
+    const c = this.twoLink && target ? solutionCount(this.twoLink, target.position) : null;
+    this.panel.showSolutionCase(c);
+    const words = { 0: 'none (outside)', 1: 'one (boundary)', 2: 'two (inside)', Infinity: 'infinitely many' };
+    this.hud.set({ solutions: c && this.app.mode === 'ik' ? words[c.count] : null });
   }
 
   step() {

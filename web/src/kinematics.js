@@ -125,8 +125,7 @@ export function childrenOf(scene) {
 }
 
 const ZERO_ORIGIN = (link) =>
-  Math.hypot(...link.origin.position) < 1e-12 &&
-  Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12;
+  Math.hypot(...link.origin.position) < 1e-12 && Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12;
 
 /**
  * Complex joints: a revolute joint followed by one or two revolute joints on zero-length links (no offset, no

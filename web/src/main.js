@@ -18,7 +18,7 @@ import { IkSession } from './ik-session.js';
 import { installAutomation } from './automation.js';
 import { readUrlState } from './url-state.js';
 import { saveFile, openFile, shareLink } from './file-io.js';
-import { sampleWorkspace, workspaceObject } from './overlays.js';
+import { sampleWorkspace, workspaceObject, dextrousMask, planeNormal } from './overlays.js';
 import { h } from './elements.js';
 import { typesetAll } from './math.js';
 
@@ -120,18 +120,54 @@ const workspaceButton = h(
     class: 'toggle',
     'aria-pressed': 'false',
     dataset: { toggle: 'workspace' },
-    title: 'reachable workspace: effector positions of random poses within the limits',
+    title:
+      'reachable workspace: where the effector can get (FK of random poses within the limits); gold: the dextrous part, reached in any orientation',
   },
   'Workspace',
 );
+const workspaceLegend = h('div', { class: 'workspace-legend', hidden: true, dataset: { legend: 'workspace' } });
 workspaceButton.addEventListener('click', () => {
   const on = workspaceButton.getAttribute('aria-pressed') !== 'true';
   workspaceButton.setAttribute('aria-pressed', String(on));
-  const points = on
-    ? sampleWorkspace(app.scene, Math.round(Math.min(6000, 120000 / Math.max(1, app.scene.dof))))
-    : null;
-  workspaceButton.dataset.points = String(points ? points.length / 3 : 0);
-  view.setOverlay('workspace', points ? workspaceObject(points) : null);
+  workspaceLegend.hidden = !on;
+  if (!on) {
+    workspaceButton.dataset.points = '0';
+    return view.setOverlay('workspace', null);
+  }
+  const scene = app.scene;
+  const normal = planeNormal(scene);
+  // Spatial chains need more samples per cell for the orientation estimate.
+  const count = Math.round(Math.min(normal ? 6000 : 12000, (normal ? 120000 : 200000) / Math.max(1, scene.dof)));
+  const { points, dirs } = sampleWorkspace(scene, count, { directions: true });
+  const mask = dextrousMask(points, dirs, view.size.reach, normal, scene.effectors.length);
+  const dextrous = mask.reduce((a, b) => a + b, 0);
+  workspaceButton.dataset.points = String(points.length / 3);
+  workspaceButton.dataset.dextrous = String(dextrous);
+  view.setOverlay('workspace', workspaceObject(points, mask));
+  const pct = Math.round((100 * dextrous) / Math.max(1, points.length / 3));
+  workspaceLegend.replaceChildren(
+    h(
+      'div',
+      {},
+      h('i', { class: 'swatch reachable' }),
+      h('b', {}, 'Reachable'),
+      ' workspace: every point the effector can reach.',
+    ),
+    h(
+      'div',
+      {},
+      h('i', { class: 'swatch dextrous' }),
+      h('b', {}, 'Dextrous'),
+      ` workspace: reachable in any orientation${normal ? ' of the arm\u2019s plane' : ''}. `,
+      h(
+        'span',
+        { class: 'muted' },
+        dextrous
+          ? `Estimated: cells where the sampled orientations vary widely (${pct}% of ${points.length / 3} samples).`
+          : `None found in ${points.length / 3} samples: no point is reached in every orientation.`,
+      ),
+    ),
+  );
 });
 const gizmoButton = h(
   'button',
@@ -156,6 +192,7 @@ $('view-tools').append(
     'Fit',
   ),
 );
+$('viewport').append(workspaceLegend);
 
 // ---- app events that the shell reflects
 app.addEventListener('mode', ({ detail: { mode } }) => {
@@ -176,6 +213,7 @@ app.addEventListener('scene', () => {
   // The view drops its overlays with every new scene (the cloud would be stale): the toggle follows.
   workspaceButton.setAttribute('aria-pressed', 'false');
   workspaceButton.dataset.points = '0';
+  workspaceLegend.hidden = true;
 });
 app.addEventListener('error', ({ detail }) => {
   const banner = $('error-banner');

@@ -45,18 +45,53 @@ export function solutionCount({ L1, L2, shoulder, normal }, target) {
   const tol = Math.max(1e-9, 0.005 * outer);
   const f = (x) => Number(x.toFixed(3));
   if (off > tol)
-    return { count: 0, r, word: 'No solution:', text: `the target is ${f(off)} off the arm\u2019s plane, which is all it can reach.` };
+    return {
+      count: 0,
+      r,
+      word: 'No solution:',
+      text: `the target is ${f(off)} off the arm\u2019s plane, which is all it can reach.`,
+    };
   if (inner <= tol && r <= tol)
-    return { count: Infinity, r, word: 'Infinitely many solutions:', text: 'L1 = L2 and the target is at the shoulder, so \u03b81 is free.' };
+    return {
+      count: Infinity,
+      r,
+      word: 'Infinitely many solutions:',
+      text: 'L1 = L2 and the target is at the shoulder, so \u03b81 is free.',
+    };
   if (r > outer + tol)
-    return { count: 0, r, word: 'No solution:', text: `outside the annulus (r > L1 + L2 = ${f(outer)}); the closest approach is the arm stretched toward it.` };
+    return {
+      count: 0,
+      r,
+      word: 'No solution:',
+      text: `outside the annulus (r > L1 + L2 = ${f(outer)}); the closest approach is the arm stretched toward it.`,
+    };
   if (r < inner - tol)
-    return { count: 0, r, word: 'No solution:', text: `inside the hole (r < |L1 \u2212 L2| = ${f(inner)}); the closest approach is the arm folded.` };
+    return {
+      count: 0,
+      r,
+      word: 'No solution:',
+      text: `inside the hole (r < |L1 \u2212 L2| = ${f(inner)}); the closest approach is the arm folded.`,
+    };
   if (r >= outer - tol)
-    return { count: 1, r, word: 'One solution:', text: 'on the outer boundary, the arm fully stretched (\u03b82 = 0).' };
+    return {
+      count: 1,
+      r,
+      word: 'One solution:',
+      text: 'on the outer boundary, the arm fully stretched (\u03b82 = 0).',
+    };
   if (r <= inner + tol)
-    return { count: 1, r, word: 'One solution:', text: 'on the inner boundary, the arm folded back (\u03b82 = \u03c0).' };
-  return { count: 2, r, word: 'Two solutions:', text: 'inside the annulus: elbow up and elbow down, mirror images about the line to the target.' };
+    return {
+      count: 1,
+      r,
+      word: 'One solution:',
+      text: 'on the inner boundary, the arm folded back (\u03b82 = \u03c0).',
+    };
+  return {
+    count: 2,
+    r,
+    word: 'Two solutions:',
+    text: 'inside the annulus: elbow up and elbow down, mirror images about the line to the target.',
+  };
 }
 
 /** The ring |L1 − L2| ≤ r ≤ L1 + L2 in the arm's plane, with its edges drawn. */
@@ -171,25 +206,121 @@ export function ellipsoidObject(report, rowOffset, center, scale) {
   return group;
 }
 
-/** Samples `count` poses uniformly within the limits and returns the effectors' FK positions (Float32Array). */
-export function sampleWorkspace(scene, count) {
+/**
+ * Samples `count` poses uniformly within the limits: the effectors' FK positions (Float32Array, xyz per point) and
+ * their tool directions (the effector offset, or the link's z axis without one, turned into the world).
+ */
+export function sampleWorkspace(scene, count, { directions = false } = {}) {
   const ranges = scene.joints.map((j) => j.limits ?? (j.type === 'prismatic' ? [-1, 1] : [-Math.PI, Math.PI]));
   const ne = scene.effectors.length;
   const points = new Float32Array(count * ne * 3);
+  const dirs = directions ? new Float32Array(count * ne * 3) : null;
+  const tools = scene.effectors.map((e) => {
+    const v = new THREE.Vector3(...e.offset);
+    return v.lengthSq() > 1e-18 ? v.normalize() : new THREE.Vector3(0, 0, 1);
+  });
   const pose = new Float64Array(scene.dof);
+  const q = new THREE.Quaternion();
+  const d = new THREE.Vector3();
   for (let s = 0; s < count; s++) {
     ranges.forEach(([lo, hi], i) => (pose[i] = lo + Math.random() * (hi - lo)));
     const { effectors } = scene.forwardKinematics(pose);
-    for (let e = 0; e < ne; e++) points.set(effectors.subarray(e * 7, e * 7 + 3), (s * ne + e) * 3);
+    for (let e = 0; e < ne; e++) {
+      points.set(effectors.subarray(e * 7, e * 7 + 3), (s * ne + e) * 3);
+      if (dirs) {
+        q.set(effectors[e * 7 + 3], effectors[e * 7 + 4], effectors[e * 7 + 5], effectors[e * 7 + 6]);
+        d.copy(tools[e]).applyQuaternion(q);
+        dirs.set([d.x, d.y, d.z], (s * ne + e) * 3);
+      }
+    }
   }
-  return points;
+  return directions ? { points, dirs } : points;
 }
 
-export function workspaceObject(points, color = 0x7fd1ff) {
+/** The common normal of a planar chain's joint axes (all revolute and parallel at the default pose), else null. */
+export function planeNormal(scene) {
+  const moving = scene.links.map((l, i) => [l, i]).filter(([l]) => l.joint.type !== 'fixed');
+  if (!moving.length || moving.some(([l]) => l.joint.type !== 'revolute')) return null;
+  const fk = scene.forwardKinematics(scene.defaultPose());
+  const axes = moving.map(([l, i]) =>
+    new THREE.Vector3(...l.joint.axis)
+      .normalize()
+      .applyQuaternion(new THREE.Quaternion(...fk.links.subarray(i * 7 + 3, i * 7 + 7))),
+  );
+  return axes.every((a) => Math.abs(a.dot(axes[0])) > 0.999) ? axes[0] : null;
+}
+
+const OCTANTS = [
+  [1, 0, 0],
+  [-1, 0, 0],
+  [0, 1, 0],
+  [0, -1, 0],
+  [0, 0, 1],
+  [0, 0, -1],
+  ...[-1, 1].flatMap((x) => [-1, 1].flatMap((y) => [-1, 1].map((z) => [x, y, z].map((v) => v / Math.sqrt(3))))),
+];
+
+/**
+ * An estimate of the dextrous workspace (points the effector reaches in any orientation): the samples are binned in
+ * cells of the workspace, and a cell counts when its samples' tool directions cover nearly every direction — 10 of 12
+ * sectors of the arm's plane for a planar chain, 12 of 14 directions in space; points alternate between the
+ * `effectors` as sampleWorkspace writes them. Returns a mask per point.
+ */
+export function dextrousMask(points, dirs, reach, normal, effectors = 1) {
+  const n = points.length / 3;
+  const cell = reach / (normal ? 8 : 5);
+  const bins = normal ? 12 : 14;
+  const need = normal ? 10 : 12;
+  const u = new THREE.Vector3();
+  const w = new THREE.Vector3();
+  if (normal) {
+    u.set(1, 0, 0).projectOnPlane(normal);
+    if (u.lengthSq() < 1e-6) u.set(0, 1, 0).projectOnPlane(normal);
+    u.normalize();
+    w.crossVectors(normal, u);
+  }
+  const cells = new Map();
+  const keys = new Array(n);
+  for (let i = 0; i < n; i++) {
+    // Cells per effector: each effector's orientations count on their own.
+    const key = `${i % effectors}:${[0, 1, 2].map((c) => Math.floor(points[i * 3 + c] / cell)).join(',')}`;
+    keys[i] = key;
+    const [x, y, z] = [dirs[i * 3], dirs[i * 3 + 1], dirs[i * 3 + 2]];
+    let bin;
+    if (normal) {
+      const a = Math.atan2(x * w.x + y * w.y + z * w.z, x * u.x + y * u.y + z * u.z);
+      bin = Math.min(bins - 1, Math.floor(((a + Math.PI) / (2 * Math.PI)) * bins));
+    } else {
+      let best = -2;
+      OCTANTS.forEach(([ox, oy, oz], b) => {
+        const dot = ox * x + oy * y + oz * z;
+        if (dot > best) ((best = dot), (bin = b));
+      });
+    }
+    let mask = cells.get(key) ?? 0;
+    cells.set(key, mask | (1 << bin));
+  }
+  const dextrous = new Map();
+  for (const [key, mask] of cells) {
+    let bits = 0;
+    for (let m = mask; m; m &= m - 1) bits++;
+    dextrous.set(key, bits >= need);
+  }
+  return Uint8Array.from(keys, (k) => (dextrous.get(k) ? 1 : 0));
+}
+
+export const WORKSPACE_COLORS = { reachable: 0x7fd1ff, dextrous: 0xffd166 };
+
+export function workspaceObject(points, mask = null) {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(points, 3));
+  const colors = new Float32Array(points.length);
+  const a = new THREE.Color(WORKSPACE_COLORS.reachable);
+  const b = new THREE.Color(WORKSPACE_COLORS.dextrous);
+  for (let i = 0; i < points.length / 3; i++) (mask?.[i] ? b : a).toArray(colors, i * 3);
+  geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
   return new THREE.Points(
     geometry,
-    new THREE.PointsMaterial({ color, size: 2, sizeAttenuation: false, transparent: true, opacity: 0.55 }),
+    new THREE.PointsMaterial({ vertexColors: true, size: 2, sizeAttenuation: false, transparent: true, opacity: 0.6 }),
   );
 }

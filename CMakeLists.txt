@@ -37,7 +37,7 @@ if(EMSCRIPTEN)
   # such a throw still reaches the binding's catch, unwinding those frames without landing pads.
   set_source_files_properties(
     cpp/ikplay/scene.cpp cpp/ikplay/json_fields.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
-    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp cpp/ikplay/goals.cpp
+    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp
     PROPERTIES COMPILE_OPTIONS -fexceptions)
 endif()
 

@@ -528,9 +528,13 @@ SolveResult IkSolver::solve() {
   const bool timed = s.options.timeBudgetMs > 0.0;
   const auto budget =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(s.options.timeBudgetMs));
+  // The clock is read every few iterations: in WebAssembly each reading is a call out to JS, which cost about a
+  // tenth of a short solve when it was read every iteration.
+  constexpr int kClockEvery = 4;
   while (s.status == SolveStatus::Running) {
     s.iterate();
-    if (timed && s.status == SolveStatus::Running && Clock::now() - started >= budget) {
+    if (timed && s.status == SolveStatus::Running && s.iteration % kClockEvery == 0 &&
+        Clock::now() - started >= budget) {
       s.status = s.endOfSearch(SolveStatus::Timeout);
     }
   }

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // The `ikplay` command line: batch forward kinematics and IK over scene files, on the WebAssembly build.
 import { readFileSync, writeFileSync } from 'node:fs';
+import { setFlagsFromString } from 'node:v8';
 import { loadIkplay } from './node.mjs';
 
 const USAGE = `usage: ikplay fk SCENE.json [--pose v1,v2,...]
@@ -131,6 +132,9 @@ const commands = {
 };
 
 async function main(argv) {
+  // Batch work: compile the module with V8's optimising compiler up front instead of tiering up while solving,
+  // which otherwise puts compile pauses into the first solves' times.
+  setFlagsFromString('--no-liftoff');
   const [command, ...rest] = argv;
   if (command === undefined || command === '--help' || command === '-h') {
     process.stdout.write(`${USAGE}\n`);

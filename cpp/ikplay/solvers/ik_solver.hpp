@@ -79,11 +79,13 @@ struct SolverOptions {
   // stallTolerance has stalled (the search ends unreachable). lm restarts instead, already when a window of
   // restartIterations accepted trials falls by less than restartTolerance, since a fresh start is cheaper than
   // crawling: a search bound for a solution gains far more than that, one bound for a limit or a local minimum
-  // does not. Its rejected trials only raise the damping, so they do not count.
+  // does not. Its rejected trials only raise the damping, so they do not count. restartTolerance 0.03 rather than
+  // 0.1: on PUMA 560 a window falling by 3-10 % was more often still bound for a solution than for a limit, and
+  // restarting it cost more (mean iterations per target 25.7 -> 24.3, restarts 1.13 -> 0.93; UR5, iiwa unchanged).
   int stallIterations = 10;
   double stallTolerance = 1e-6;
   int restartIterations = 3;
-  double restartTolerance = 0.1;
+  double restartTolerance = 0.03;
   bool recordTrace = false;  // solve() records a TraceEntry per iteration
 };
 

@@ -1,5 +1,6 @@
 // Shared set-up for the browser tests: a static server over the built playground (web/dist) and headless Chromium
 // launched as TOOLCHAIN.md says, with console errors collected per page.
+import { before, after } from 'node:test';
 import { createServer } from 'node:http';
 import { readFile, mkdtemp, mkdir, rm } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
@@ -85,6 +86,16 @@ export async function startBrowser() {
       await rm(profile, { recursive: true, force: true });
     },
   };
+}
+
+/** Starts the server and Chromium before a file's tests (handing them to `onStart`) and closes both after. */
+export function usePlayground(onStart) {
+  let browser;
+  before(async () => {
+    browser = await startBrowser();
+    await onStart(browser);
+  });
+  after(() => browser?.close());
 }
 
 /** Fraction of canvas pixels that differ from the clear colour: more than a few percent means something is drawn. */

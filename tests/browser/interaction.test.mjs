@@ -1,20 +1,18 @@
 // The playground's interactions beyond the spec's list: dragging a target through the gizmo with the mouse, the
 // race of two solvers, the workspace cloud, Save and Open, frame labels on long chains, null-space settings, an
 // error on an unselected link, and the README screenshot (written only with UPDATE_SCREENSHOTS=1).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile, mkdir } from 'node:fs/promises';
 import { fileURLToPath } from 'node:url';
-import { startBrowser, drawnFraction, frames, artifacts, canvasPixels } from './harness.mjs';
+import { usePlayground, drawnFraction, frames, artifacts, canvasPixels } from './harness.mjs';
 
 let browser;
 let page;
-
-before(async () => {
-  browser = await startBrowser();
+usePlayground(async (started) => {
+  browser = started;
   page = await browser.open();
 });
-after(() => browser?.close());
 
 const ikplay = (fn, ...args) => page.evaluate(fn, ...args);
 

@@ -1,17 +1,15 @@
 // The playground in headless Chromium: loading, presets, building a chain through the UI, stepping a solver, the
 // two-link solutions, DH validation at the field, sharing by URL, and window.ikplay.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { startBrowser, drawnFraction, frames, artifacts } from './harness.mjs';
+import { usePlayground, drawnFraction, frames, artifacts } from './harness.mjs';
 
 let browser;
 let page;
-
-before(async () => {
-  browser = await startBrowser();
+usePlayground(async (started) => {
+  browser = started;
   page = await browser.open();
 });
-after(() => browser?.close());
 
 const ikplay = (fn, ...args) => page.evaluate(fn, ...args);
 

@@ -1,18 +1,16 @@
 // The lecture made visible: the forward-kinematics product of a selected frame (checked number by number against the
 // core's frames), the depth-first traversal with its stack, complex joints added through the chain editor, and the
 // two-link arm's solution count as the target moves. Screenshots at 1280×800 and 390×844.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { startBrowser, frames, artifacts } from './harness.mjs';
+import { usePlayground, frames, artifacts } from './harness.mjs';
 
 let browser;
 let page;
-
-before(async () => {
-  browser = await startBrowser();
+usePlayground(async (started) => {
+  browser = started;
   page = await browser.open();
 });
-after(() => browser?.close());
 
 const ikplay = (fn, ...args) => page.evaluate(fn, ...args);
 

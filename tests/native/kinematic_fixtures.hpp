@@ -12,6 +12,19 @@
 
 namespace ikplay::fixtures {
 
+// The example from the format's specification.
+inline const char* kTwoLinkArm = R"({
+  "format": "ikplay-scene", "version": 1, "name": "two-link arm",
+  "root": { "position": [0, 0, 0], "quaternion": [0, 0, 0, 1] },
+  "links": [
+    { "name": "upper", "parent": null, "origin": { "xyz": [0, 0, 0], "rpy": [0, 0, 0] },
+      "joint": { "type": "revolute", "axis": [0, 0, 1], "limits": [-3.14, 3.14], "value": 0.3 } },
+    { "name": "fore", "parent": "upper", "origin": { "xyz": [1, 0, 0], "rpy": [0, 0, 0] },
+      "joint": { "type": "revolute", "axis": [0, 0, 1] } }
+  ],
+  "effectors": [ { "name": "hand", "link": "fore", "offset": [0.7, 0, 0] } ]
+})";
+
 inline Model loadRobot(const std::string& file) {
   std::ifstream in(std::string(IKPLAY_BENCH_ROBOTS_DIR) + "/" + file);
   std::stringstream text;

@@ -19,6 +19,7 @@
 #include "ikplay/goals_json.hpp"
 #include "ikplay/scene.hpp"
 #include "ikplay/solvers/ik_solver.hpp"
+#include "kinematic_fixtures.hpp"
 
 namespace ikplay {
 namespace {
@@ -438,20 +439,13 @@ class Mutator {
 // ---------------------------------------------------------------------------------------------------------------
 // The valid inputs that get mutated.
 
+// The format's example scene with targets and solver sections.
 Json twoLinkScene() {
-  return Json::parse(R"({
-    "format": "ikplay-scene", "version": 1, "name": "two-link arm",
-    "root": { "position": [0, 0, 0], "quaternion": [0, 0, 0, 1] },
-    "links": [
-      { "name": "upper", "parent": null, "origin": { "xyz": [0, 0, 0], "rpy": [0, 0, 0] },
-        "joint": { "type": "revolute", "axis": [0, 0, 1], "limits": [-3.14, 3.14], "value": 0.3 } },
-      { "name": "fore", "parent": "upper", "origin": { "xyz": [1, 0, 0], "rpy": [0, 0, 0] },
-        "joint": { "type": "revolute", "axis": [0, 0, 1] } }
-    ],
-    "effectors": [ { "name": "hand", "link": "fore", "offset": [0.7, 0, 0] } ],
-    "targets": [ { "effector": "hand", "position": [1.2, 0.6, 0], "weight": 1, "enabled": true } ],
-    "solver": { "method": "analytic2", "maxIterations": 20, "positionTolerance": 1e-6 }
-  })");
+  Json scene = Json::parse(fixtures::kTwoLinkArm);
+  scene["targets"] =
+      Json::parse(R"([ { "effector": "hand", "position": [1.2, 0.6, 0], "weight": 1, "enabled": true } ])");
+  scene["solver"] = Json::parse(R"({ "method": "analytic2", "maxIterations": 20, "positionTolerance": 1e-6 })");
+  return scene;
 }
 
 // Children listed before parents, prismatic and fixed joints, two effectors solved together.

@@ -7,24 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "ikplay/forward_kinematics.hpp"
+#include "kinematic_fixtures.hpp"
 
 namespace ikplay {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// The example from the format's specification.
-const char* kTwoLinkArm = R"({
-  "format": "ikplay-scene", "version": 1, "name": "two-link arm",
-  "root": { "position": [0, 0, 0], "quaternion": [0, 0, 0, 1] },
-  "links": [
-    { "name": "upper", "parent": null, "origin": { "xyz": [0, 0, 0], "rpy": [0, 0, 0] },
-      "joint": { "type": "revolute", "axis": [0, 0, 1], "limits": [-3.14, 3.14], "value": 0.3 } },
-    { "name": "fore", "parent": "upper", "origin": { "xyz": [1, 0, 0], "rpy": [0, 0, 0] },
-      "joint": { "type": "revolute", "axis": [0, 0, 1] } }
-  ],
-  "effectors": [ { "name": "hand", "link": "fore", "offset": [0.7, 0, 0] } ]
-})";
 
 const char* kDhArm = R"({
   "format": "ikplay-scene", "version": 1, "name": "dh arm",
@@ -56,7 +44,7 @@ void expectSameKinematics(const Model& a, const Model& b, const std::vector<doub
 }
 
 TEST(Scene, TheSpecificationsExampleReadsAsWritten) {
-  const Scene scene = parseScene(kTwoLinkArm);
+  const Scene scene = parseScene(fixtures::kTwoLinkArm);
   EXPECT_EQ(scene.name, "two-link arm");
   ASSERT_EQ(scene.links.size(), 2u);
   EXPECT_EQ(scene.links[0].parent, "");
@@ -76,7 +64,7 @@ TEST(Scene, TheSpecificationsExampleReadsAsWritten) {
 }
 
 TEST(Scene, RootPoseMovesTheWholeTreeAndItsQuaternionIsNormalised) {
-  Json json = Json::parse(kTwoLinkArm);
+  Json json = Json::parse(fixtures::kTwoLinkArm);
   json["root"] = {{"position", {1, 2, 3}}, {"quaternion", {0, 0, 2, 2}}};  // 90 degrees about z, not unit length
   const Scene scene = parseScene(json.dump());
   EXPECT_NEAR(glm::length(scene.rootQuaternion), 1.0, 1e-15);
@@ -85,7 +73,7 @@ TEST(Scene, RootPoseMovesTheWholeTreeAndItsQuaternionIsNormalised) {
 }
 
 TEST(Scene, WrittenLinksSceneReadsBackToTheSameModelAndKeepsReservedSections) {
-  Json json = Json::parse(kTwoLinkArm);
+  Json json = Json::parse(fixtures::kTwoLinkArm);
   json["root"] = {{"position", {0.1, 1.0 / 3.0, -2e-7}}, {"quaternion", {0.1, 0.2, 0.3, 0.9}}};
   json["links"][1]["origin"]["rpy"] = {0.1, 2.0 / 3.0, -1e-300};
   json["links"][1]["joint"]["type"] = "prismatic";
@@ -124,7 +112,7 @@ TEST(Scene, WrittenDhSceneReadsBackToTheSameModel) {
 }
 
 TEST(Scene, LinksMayComeBeforeTheirParentsAndThePoseKeepsTheScenesOrder) {
-  Json json = Json::parse(kTwoLinkArm);
+  Json json = Json::parse(fixtures::kTwoLinkArm);
   json["links"][1]["joint"]["value"] = -0.5;
   Json reversed = json;
   reversed["links"] = {json["links"][1], json["links"][0]};
@@ -137,7 +125,7 @@ TEST(Scene, LinksMayComeBeforeTheirParentsAndThePoseKeepsTheScenesOrder) {
 }
 
 TEST(Scene, CheckPoseRejectsAPoseOfTheWrongLength) {
-  const Model model = buildModel(parseScene(kTwoLinkArm));
+  const Model model = buildModel(parseScene(fixtures::kTwoLinkArm));
   try {
     model.checkPose({0.1, 0.2, 0.3});
     ADD_FAILURE() << "no error";
@@ -171,12 +159,12 @@ TEST_P(SceneBadInput, FailsWithAMessageThatNamesTheFieldAndLeavesParsingUsable) 
     const std::string message = error.what();
     EXPECT_EQ(message.substr(0, input.message.size()), input.message) << message;
   }
-  const Model model = buildModel(parseScene(kTwoLinkArm));
+  const Model model = buildModel(parseScene(fixtures::kTwoLinkArm));
   EXPECT_EQ(model.dof(), 2);
 }
 
 std::vector<BadInput> badInputs() {
-  const char* arm = kTwoLinkArm;
+  const char* arm = fixtures::kTwoLinkArm;
   const char* dh = kDhArm;
   return {
       {"InvalidJson", "{\n  \"format\": \"ikplay-scene\",\n  \"version\" 1\n}",

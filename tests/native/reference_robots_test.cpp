@@ -1,4 +1,4 @@
-// The reference robots in shared/robots: their published end-effector poses are the oracle for DH import and FK.
+// The reference robots in tests/data/robots: their published end-effector poses are the oracle for DH import and FK.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -475,7 +475,7 @@ Json treeScene() {
   })");
 }
 
-// A robot file of shared/robots (convention, joints, tool) as the `dh` section of a scene.
+// A robot file of tests/data/robots (convention, joints, tool) as the `dh` section of a scene.
 Json dhScene(const std::string& file, const Json& targets, const Json& solver) {
   const Json robot = Json::parse(readFile(std::string(IKPLAY_ROBOTS_DIR) + "/" + file));
   Json dh = {{"convention", robot["convention"]}, {"joints", robot["joints"]}};

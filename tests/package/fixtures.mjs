@@ -1,7 +1,7 @@
-// Scenes shared by the package tests: the reference robots from ../shared/robots and small hand-made chains.
+// Scenes shared by the package tests: the reference robots (tests/data/robots) and small hand-made chains.
 import { readFileSync } from 'node:fs';
 
-const robotsDir = new URL('../../../shared/robots/', import.meta.url);
+const robotsDir = new URL('../data/robots/', import.meta.url);
 
 /** A reference robot file (PUMA 560, Panda) with its published FK cases. */
 export function robot(file) {

@@ -1,44 +1,15 @@
 // Forward kinematics two ways: the flat parent-before-child loop and the lecture's stack traversal.
 #include "ikplay/forward_kinematics.hpp"
 
-#include <cmath>
+#include "ikplay/joints/joint_type.hpp"
 
 namespace ikplay {
 namespace {
 
-// The arc of link `i`: attachment transform followed by the joint's motion at its pose value.
+// The arc of link `i`: attachment transform followed by the joint's motion at its pose values.
 Transform arc(const Model& model, int i, const std::vector<double>& pose) {
   const Link& link = model.links[i];
-  const double q = link.poseIndex >= 0 ? pose[link.poseIndex] : 0.0;
-  return link.origin * jointMotion(link.joint, q);
-}
-
-// The flat loop's step: the parent frame times the arc, with the joint's motion applied to the product in place.
-// Revolute motion turns about an axis through the frame's origin, so it changes only the rotation, and about z (every
-// DH joint) it only mixes the first two columns: a third of the work of composing two full transforms.
-Transform linkFrame(const Transform& parent, const Link& link, double q) {
-  Transform frame = parent * link.origin;
-  const glm::dvec3& axis = link.joint.axis;
-  switch (link.joint.type) {
-    case JointType::Revolute:
-      if (axis.x == 0.0 && axis.y == 0.0) {
-        const double c = std::cos(q);
-        const double s = axis.z * std::sin(q);  // axis.z is +-1: the axis is normalised
-        const glm::dvec3 x = frame.rotation[0];
-        const glm::dvec3 y = frame.rotation[1];
-        frame.rotation[0] = c * x + s * y;
-        frame.rotation[1] = c * y - s * x;
-      } else {
-        frame.rotation = frame.rotation * axisAngleRotation(axis, q);
-      }
-      break;
-    case JointType::Prismatic:
-      frame.translation += frame.rotation * (q * axis);
-      break;
-    case JointType::Fixed:
-      break;
-  }
-  return frame;
+  return link.poseCount > 0 ? link.origin * jointMotion(link.joint, &pose[link.poseIndex]) : link.origin;
 }
 
 void placeEffectors(const Model& model, KinematicsData& data) {
@@ -52,32 +23,19 @@ void placeEffectors(const Model& model, KinematicsData& data) {
 
 }  // namespace
 
-Transform jointMotion(const Joint& joint, double q) {
-  switch (joint.type) {
-    case JointType::Revolute:
-      return {axisAngleRotation(joint.axis, q), glm::dvec3(0.0)};
-    case JointType::Prismatic:
-      return translation(q * joint.axis);
-    case JointType::Fixed:
-      break;
-  }
-  return Transform{};
-}
-
 void forwardKinematics(const Model& model, const std::vector<double>& pose, KinematicsData& data) {
-  model.checkPose(pose);
   const int n = static_cast<int>(model.links.size());
   data.links.resize(n);
   for (int i = 0; i < n; ++i) {
     const Link& link = model.links[i];
-    const double q = link.poseIndex >= 0 ? pose[link.poseIndex] : 0.0;
-    data.links[i] = linkFrame(link.parent < 0 ? model.root : data.links[link.parent], link, q);
+    Transform& frame = data.links[i];
+    frame = (link.parent < 0 ? model.root : data.links[link.parent]) * link.origin;
+    if (link.poseCount > 0) jointTypeInfo(link.joint.type).moveFrame(frame, link.joint, &pose[link.poseIndex]);
   }
   placeEffectors(model, data);
 }
 
 void forwardKinematicsTraversal(const Model& model, const std::vector<double>& pose, KinematicsData& data) {
-  model.checkPose(pose);
   const int n = static_cast<int>(model.links.size());
   data.links.resize(n);
 

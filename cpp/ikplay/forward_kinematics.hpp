@@ -13,14 +13,13 @@ struct KinematicsData {
   std::vector<Transform> effectors;  // world frame of each effector (its link's rotation, at the offset)
 };
 
-// Motion of one joint at value q, as a transform in the link's frame after its origin.
-Transform jointMotion(const Joint& joint, double q);
-
-// The fast path: one loop over the parent-before-child link array.
+// The fast path: one loop over the parent-before-child link array. Needs a pose of model.dof() finite values
+// (Model::checkPose, done where the pose entered the library); fills data.links and data.effectors.
 void forwardKinematics(const Model& model, const std::vector<double>& pose, KinematicsData& data);
 
 // The lecture's traversal: depth first with an explicit stack of transforms, pushed on the way down and popped on the
-// way back up. No recursion, so a 100,000-link chain works. Gives the same result as forwardKinematics.
+// way back up. No recursion, so a 100,000-link chain works. Gives the same result as forwardKinematics; the same
+// precondition.
 void forwardKinematicsTraversal(const Model& model, const std::vector<double>& pose, KinematicsData& data);
 
 }  // namespace ikplay

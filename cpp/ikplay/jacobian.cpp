@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ikplay/joints/joint_type.hpp"
+
 namespace ikplay {
 namespace {
 
@@ -12,17 +14,16 @@ namespace {
 void writeEffectorColumns(const Model& model, const KinematicsData& data, int effector, double scale, int linear,
                           int angular, Eigen::MatrixXd& jacobian) {
   const glm::dvec3 point = data.effectors[effector].translation;
+  JointColumn columns[kMaxJointValues];
   for (int link = model.effectors[effector].link; link >= 0; link = model.links[link].parent) {
     const Link& arc = model.links[link];
-    if (arc.poseIndex < 0) continue;
-    const Transform& frame = data.links[link];
-    // The joint's motion leaves its own axis fixed, so the axis in the moved frame is the world axis.
-    const glm::dvec3 axis = frame.rotation * arc.joint.axis;
-    const bool revolute = arc.joint.type == JointType::Revolute;
-    const glm::dvec3 velocity = revolute ? glm::cross(axis, point - frame.translation) : axis;
-    for (int k = 0; k < 3; ++k) {
-      if (linear >= 0) jacobian(linear + k, arc.poseIndex) = scale * velocity[k];
-      if (angular >= 0) jacobian(angular + k, arc.poseIndex) = revolute ? scale * axis[k] : 0.0;
+    if (arc.poseCount == 0) continue;
+    jointTypeInfo(arc.joint.type).columns(arc.joint, data.links[link], point, columns);
+    for (int v = 0; v < arc.poseCount; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        if (linear >= 0) jacobian(linear + k, arc.poseIndex + v) = scale * columns[v].linear[k];
+        if (angular >= 0) jacobian(angular + k, arc.poseIndex + v) = scale * columns[v].angular[k];
+      }
     }
   }
 }

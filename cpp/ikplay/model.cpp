@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "ikplay/joints/joint_type.hpp"
+
 namespace ikplay {
 namespace {
 
@@ -32,18 +34,6 @@ void checkOrigin(const Transform& origin, const std::string& field) {
 
 }  // namespace
 
-const char* jointTypeName(JointType type) {
-  switch (type) {
-    case JointType::Revolute:
-      return "revolute";
-    case JointType::Prismatic:
-      return "prismatic";
-    case JointType::Fixed:
-      return "fixed";
-  }
-  return "unknown";
-}
-
 int Model::addLink(const std::string& name, int parent, const Transform& origin, const Joint& joint,
                    const std::string& field) {
   if (name.empty()) fail(field + ".name", "must be a non-empty string");
@@ -52,14 +42,16 @@ int Model::addLink(const std::string& name, int parent, const Transform& origin,
     fail(field + ".parent", "must be -1 or the index of an earlier link, got " + std::to_string(parent));
   }
   checkOrigin(origin, field + ".origin");
-  Link link{name, parent, origin, joint, -1};
+  const JointTypeInfo& type = jointTypeInfo(joint.type);
+  Link link{name, parent, origin, joint, -1, 0};
   if (!inRange(joint.axis)) fail(field + ".joint.axis", kRangeProblem);
   const double axisLength = glm::length(joint.axis);
   if (axisLength > 0.0) {
     link.joint.axis = joint.axis / axisLength;
-  } else if (joint.type != JointType::Fixed) {
+  } else if (type.values > 0) {
     fail(field + ".joint.axis", "must be a non-zero 3-vector");
   }
+  if (!inRange(joint.pitch)) fail(field + ".joint.pitch", kRangeProblem);
   if (joint.limits) {
     if (!inRange(joint.limits->min) || !inRange(joint.limits->max)) fail(field + ".joint.limits", kRangeProblem);
     if (joint.limits->min > joint.limits->max) fail(field + ".joint.limits", "min must not exceed max");
@@ -67,34 +59,42 @@ int Model::addLink(const std::string& name, int parent, const Transform& origin,
   if (!inRange(joint.value)) fail(field + ".joint.value", kRangeProblem);
 
   const int index = static_cast<int>(links.size());
-  if (joint.type != JointType::Fixed) {
+  if (type.values > 0) {
     link.poseIndex = dof();
-    poseLinks_.push_back(index);
+    link.poseCount = type.values;
+    poseLinks_.insert(poseLinks_.end(), type.values, index);
   }
   links.push_back(link);
   linkNames_.emplace(name, index);
   return index;
 }
 
-int Model::addSphericalJoint(const std::string& name, int parent, const Transform& origin) {
+int Model::addSphericalJoint(const std::string& name, int parent, const Transform& origin,
+                             std::optional<JointLimits> limits, const std::string& field) {
   Joint joint;
   joint.type = JointType::Revolute;
+  joint.limits = limits;
   joint.axis = {1.0, 0.0, 0.0};
-  const int first = addLink(name + ".1", parent, origin, joint);
+  const int first = addLink(name + ".1", parent, origin, joint, field);
   joint.axis = {0.0, 1.0, 0.0};
-  const int second = addLink(name + ".2", first, Transform{}, joint);
+  const int second = addLink(name + ".2", first, Transform{}, joint, field);
   joint.axis = {0.0, 0.0, 1.0};
-  return addLink(name, second, Transform{}, joint);
+  const int last = addLink(name, second, Transform{}, joint, field);
+  complexJoints.push_back({name, "spherical", {first, second, last}});
+  return last;
 }
 
 int Model::addUniversalJoint(const std::string& name, int parent, const Transform& origin, const glm::dvec3& axis1,
-                             const glm::dvec3& axis2) {
+                             const glm::dvec3& axis2, std::optional<JointLimits> limits, const std::string& field) {
   Joint joint;
   joint.type = JointType::Revolute;
+  joint.limits = limits;
   joint.axis = axis1;
-  const int first = addLink(name + ".1", parent, origin, joint);
+  const int first = addLink(name + ".1", parent, origin, joint, field);
   joint.axis = axis2;
-  return addLink(name, first, Transform{}, joint);
+  const int last = addLink(name, first, Transform{}, joint, field);
+  complexJoints.push_back({name, "universal", {first, last}});
+  return last;
 }
 
 int Model::addEffector(const std::string& name, int link, const glm::dvec3& offset, const std::string& field) {
@@ -121,9 +121,10 @@ int Model::findEffector(const std::string& name) const {
 }
 
 std::vector<double> Model::defaultPose() const {
-  std::vector<double> pose;
-  pose.reserve(poseLinks_.size());
-  for (int link : poseLinks_) pose.push_back(links[link].joint.value);
+  std::vector<double> pose(poseLinks_.size(), 0.0);
+  for (const Link& link : links) {
+    if (link.poseCount > 0) pose[link.poseIndex] = link.joint.value;
+  }
   return pose;
 }
 
@@ -135,16 +136,17 @@ void Model::orderPose(const std::vector<int>& order) {
     if (link < 0 || link >= static_cast<int>(links.size())) {
       fail("orderPose", "link index " + std::to_string(link) + " out of range");
     }
-    if (links[link].joint.type != JointType::Fixed && !taken[link]) {
+    if (links[link].poseCount > 0 && !taken[link]) {
       taken[link] = true;
-      poseLinks.push_back(link);
+      poseLinks.insert(poseLinks.end(), links[link].poseCount, link);
     }
   }
-  for (int link : poseLinks_) {
-    if (!taken[link]) poseLinks.push_back(link);
+  for (size_t i = 0; i < poseLinks_.size(); i += links[poseLinks_[i]].poseCount) {
+    const int link = poseLinks_[i];
+    if (!taken[link]) poseLinks.insert(poseLinks.end(), links[link].poseCount, link);
   }
   poseLinks_ = std::move(poseLinks);
-  for (int i = 0; i < dof(); ++i) links[poseLinks_[i]].poseIndex = i;
+  for (int i = dof() - 1; i >= 0; --i) links[poseLinks_[i]].poseIndex = i;
 }
 
 void Model::checkPose(const std::vector<double>& pose, const std::string& field) const {

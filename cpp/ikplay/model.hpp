@@ -19,21 +19,22 @@ class InvalidInput : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-enum class JointType { Revolute, Prismatic, Fixed };
-
-const char* jointTypeName(JointType type);
+// The joint types; what each one does lives in joints/ (joint_type.hpp), in this order.
+enum class JointType { Revolute, Prismatic, Helical, Fixed };
 
 struct JointLimits {
   double min = 0.0;
   double max = 0.0;
 };
 
-// The articulation of an arc: motion about (revolute) or along (prismatic) `axis`, in the link's frame after origin.
+// The articulation of an arc: motion about (revolute), along (prismatic) or about and along (helical) `axis`, in the
+// link's frame after origin.
 struct Joint {
   JointType type = JointType::Fixed;
   glm::dvec3 axis{0.0, 0.0, 1.0};     // unit length (normalised when built)
-  std::optional<JointLimits> limits;  // a revolute joint without limits is continuous
-  double value = 0.0;                 // the joint's value in the scene's default pose
+  std::optional<JointLimits> limits;  // applies to each of its values; a revolute joint without limits is continuous
+  double value = 0.0;                 // the joint's (first) value in the scene's default pose
+  double pitch = 0.0;                 // helical: translation along the axis per radian turned
 };
 
 struct Link {
@@ -41,7 +42,16 @@ struct Link {
   int parent = -1;   // index into Model::links, -1 for a link attached to the root
   Transform origin;  // the fixed transform to the attachment point on the parent
   Joint joint;
-  int poseIndex = -1;  // index of this joint's value in the pose vector, -1 for a fixed joint
+  int poseIndex = -1;  // index of this joint's first value in the pose vector, -1 for a fixed joint
+  int poseCount = 0;   // how many pose values the joint takes (its type's `values`): poseIndex .. poseIndex + count - 1
+};
+
+// A complex (multi-DOF) joint built as the lecture builds it, a sequence of 1-DOF revolute joints on zero-length
+// links; recorded so that nothing has to guess the group back from the links.
+struct ComplexJoint {
+  std::string name;        // the last link's name; the others are "<name>.1", "<name>.2"
+  std::string kind;        // "spherical" or "universal"
+  std::vector<int> links;  // link indices, parent first
 };
 
 // A named point on a link: where IK goals act and what FK reports.
@@ -60,6 +70,7 @@ class Model {
   Transform root;  // pose of the root in world coordinates
   std::vector<Link> links;
   std::vector<Effector> effectors;
+  std::vector<ComplexJoint> complexJoints;
 
   // Builders validate their arguments and throw InvalidInput naming `field` (e.g. "links[2]") on error.
   // `parent` is a link index or -1; a child must be added after its parent.
@@ -69,22 +80,26 @@ class Model {
   // "complex" joints). The last link created carries `name`; intermediate ones are "<name>.1", "<name>.2".
   // Spherical: R = Rx(q1) Ry(q2) Rz(q3), each about the frame the previous one left (intrinsic x-y-z, as
   // glm::eulerAngleXYZ). Universal: about axis1, then about axis2 as carried by the first rotation.
-  int addSphericalJoint(const std::string& name, int parent, const Transform& origin);
+  // `limits` apply to each of the joint's angles.
+  int addSphericalJoint(const std::string& name, int parent, const Transform& origin,
+                        std::optional<JointLimits> limits = std::nullopt, const std::string& field = "link");
   int addUniversalJoint(const std::string& name, int parent, const Transform& origin, const glm::dvec3& axis1,
-                        const glm::dvec3& axis2);
+                        const glm::dvec3& axis2, std::optional<JointLimits> limits = std::nullopt,
+                        const std::string& field = "link");
   int addEffector(const std::string& name, int link, const glm::dvec3& offset, const std::string& field = "effector");
 
   int dof() const { return static_cast<int>(poseLinks_.size()); }
   int findLink(const std::string& name) const;      // -1 when absent
   int findEffector(const std::string& name) const;  // -1 when absent
-  // Link index of the joint at each pose index.
+  // Link index of the joint that owns each pose value.
   const std::vector<int>& poseLinks() const { return poseLinks_; }
   // The joints' `value`s as a pose.
   std::vector<double> defaultPose() const;
   // Renumbers the pose so joints come in the order of `links` (link indices, e.g. the scene's order when it listed
   // children before parents); links not named keep their relative order after those named.
   void orderPose(const std::vector<int>& links);
-  // Throws InvalidInput ("pose: ...") unless `pose` has dof() finite values.
+  // Throws InvalidInput ("pose: ...") unless `pose` has dof() finite values. Algorithms do not check (they run per
+  // iteration, in code built without exceptions): callers check once, where a pose enters the library.
   void checkPose(const std::vector<double>& pose, const std::string& field = "pose") const;
 
  private:

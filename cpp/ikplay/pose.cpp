@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "ikplay/joints/joint_type.hpp"
+
 namespace ikplay {
 
 std::vector<double> interpolatePose(const Model& model, const std::vector<double>& from, const std::vector<double>& to,
@@ -14,7 +16,7 @@ std::vector<double> interpolatePose(const Model& model, const std::vector<double
   std::vector<double> pose(from.size());
   for (size_t i = 0; i < from.size(); ++i) {
     const Joint& joint = model.links[model.poseLinks()[i]].joint;
-    if (joint.type == JointType::Revolute && !joint.limits) {
+    if (jointTypeInfo(joint.type).periodic && !joint.limits) {
       // A continuous joint's angles are equal modulo 2 pi: take the difference in (-pi, pi].
       double difference = std::remainder(to[i] - from[i], 2.0 * kPi);
       if (difference <= -kPi) difference += 2.0 * kPi;

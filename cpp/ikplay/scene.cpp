@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "ikplay/joints/joint_type.hpp"
+
 namespace ikplay {
 namespace {
 
@@ -217,13 +219,18 @@ JointLimits readLimits(const Json& value, const std::string& path) {
   return {v[0], v[1]};
 }
 
-JointType readJointType(const Json& value, const std::string& path, bool allowFixed) {
-  const std::string allowed = allowFixed ? "revolute, prismatic, fixed" : "revolute, prismatic";
+// A joint type of the registry (joints/), or one of the scene's complex joints (expanded by buildModel).
+JointType readJointType(const Json& value, const std::string& path, bool dh, std::string* complex) {
+  const std::string allowed = dh ? "revolute, prismatic" : jointTypeNames() + ", spherical, universal";
   if (!value.is_string()) fail(path, "must be a string (one of " + allowed + "), got " + describe(value));
   const std::string& name = value.get_ref<const std::string&>();
-  if (name == "revolute") return JointType::Revolute;
-  if (name == "prismatic") return JointType::Prismatic;
-  if (name == "fixed" && allowFixed) return JointType::Fixed;
+  const std::optional<JointType> type = jointTypeFromName(name);
+  if (dh && type && (*type == JointType::Revolute || *type == JointType::Prismatic)) return *type;
+  if (!dh && type) return *type;
+  if (!dh && (name == "spherical" || name == "universal")) {
+    *complex = name;
+    return JointType::Revolute;
+  }
   fail(path, "unknown joint type " + quoted(name) + " (allowed: " + allowed + ")");
 }
 
@@ -251,14 +258,27 @@ LinkSpec readLink(const Json& value, const std::string& path) {
   if (const Json* origin = object.find("origin")) readXyzRpy(*origin, object.path("origin"), link.xyz, link.rpy);
   // A link without a joint section is rigidly attached.
   if (const Json* jointValue = object.find("joint")) {
-    const Object joint(*jointValue, object.path("joint"), {"type", "axis", "limits", "value"});
-    link.type = readJointType(joint.require("type", "one of revolute, prismatic, fixed"), joint.path("type"), true);
-    if (const Json* axis = joint.find("axis")) {
-      link.axis = readVec3(*axis, joint.path("axis"));
-      if (link.type != JointType::Fixed && glm::length(link.axis) == 0.0) {
-        fail(joint.path("axis"), "must be a non-zero 3-vector");
+    const Object joint(*jointValue, object.path("joint"), {"type", "axis", "axis2", "pitch", "limits", "value"});
+    link.type = readJointType(joint.require("type", "one of " + jointTypeNames() + ", spherical, universal"),
+                              joint.path("type"), false, &link.complex);
+    const auto nonZeroAxis = [&](const char* key, glm::dvec3& axis) {
+      if (const Json* value = joint.find(key)) {
+        axis = readVec3(*value, joint.path(key));
+        if (link.type != JointType::Fixed && glm::length(axis) == 0.0)
+          fail(joint.path(key), "must be a non-zero 3-vector");
       }
-    }
+    };
+    nonZeroAxis("axis", link.axis);
+    const auto onlyFor = [&](const char* key, bool allowed, const char* types) {
+      if (joint.find(key) && !allowed) fail(joint.path(key), std::string("only ") + types + " joints have it");
+    };
+    onlyFor("axis", link.complex != "spherical", "non-spherical");
+    onlyFor("axis2", link.complex == "universal", "universal");
+    onlyFor("pitch", link.type == JointType::Helical, "helical");
+    onlyFor("value", link.complex.empty(), "1-DOF");
+    nonZeroAxis("axis2", link.axis2);
+    if (link.type == JointType::Helical)
+      link.pitch = readNumber(joint.require("pitch", "a number"), joint.path("pitch"));
     if (const Json* limits = joint.find("limits")) link.limits = readLimits(*limits, joint.path("limits"));
     if (const Json* v = joint.find("value")) link.value = readNumber(*v, joint.path("value"));
   }
@@ -284,7 +304,7 @@ DhChain readDh(const Json& value) {
   for (size_t i = 0; i < joints.size(); ++i) {
     const Object row(joints[i], element(object.path("joints"), i), {"type", "a", "alpha", "d", "theta", "limits"});
     DhJoint joint;
-    if (const Json* type = row.find("type")) joint.type = readJointType(*type, row.path("type"), false);
+    if (const Json* type = row.find("type")) joint.type = readJointType(*type, row.path("type"), true, nullptr);
     joint.a = readNumber(row.require("a", "a number"), row.path("a"));
     joint.alpha = readNumber(row.require("alpha", "a number"), row.path("alpha"));
     if (const Json* d = row.find("d")) joint.d = readNumber(*d, row.path("d"));
@@ -338,6 +358,7 @@ void addLinks(const std::vector<LinkSpec>& specs, Model& model) {
   enum class State { Waiting, OnWalk, Placed };
   std::vector<State> state(n, State::Waiting);
   std::vector<int> modelIndex(n, -1);
+  std::vector<std::vector<int>> linksOf(n);  // the model links each scene link became
   std::vector<int> walk;
   for (size_t start = 0; start < n; ++start) {
     walk.clear();
@@ -353,17 +374,31 @@ void addLinks(const std::vector<LinkSpec>& specs, Model& model) {
     }
     for (auto k = walk.rbegin(); k != walk.rend(); ++k) {
       const LinkSpec& spec = specs[*k];
-      Joint joint;
-      joint.type = spec.type;
-      joint.axis = spec.axis;
-      joint.limits = spec.limits;
-      joint.value = spec.value.value_or(0.0);
       const int parent = parentOf[*k] < 0 ? -1 : modelIndex[parentOf[*k]];
-      modelIndex[*k] = model.addLink(spec.name, parent, fromXyzRpy(spec.xyz, spec.rpy), joint, element("links", *k));
+      const Transform origin = fromXyzRpy(spec.xyz, spec.rpy);
+      const size_t before = model.links.size();
+      if (spec.complex == "spherical") {
+        modelIndex[*k] = model.addSphericalJoint(spec.name, parent, origin, spec.limits, element("links", *k));
+      } else if (spec.complex == "universal") {
+        modelIndex[*k] = model.addUniversalJoint(spec.name, parent, origin, spec.axis, spec.axis2, spec.limits,
+                                                 element("links", *k));
+      } else {
+        Joint joint;
+        joint.type = spec.type;
+        joint.axis = spec.axis;
+        joint.limits = spec.limits;
+        joint.value = spec.value.value_or(0.0);
+        joint.pitch = spec.pitch;
+        modelIndex[*k] = model.addLink(spec.name, parent, origin, joint, element("links", *k));
+      }
+      for (size_t link = before; link < model.links.size(); ++link) linksOf[*k].push_back(static_cast<int>(link));
       state[*k] = State::Placed;
     }
   }
-  model.orderPose(modelIndex);
+  // The pose in the scene's order; a complex joint's values in the order of its links.
+  std::vector<int> order;
+  for (const std::vector<int>& links : linksOf) order.insert(order.end(), links.begin(), links.end());
+  model.orderPose(order);
 }
 
 Json vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
@@ -466,7 +501,10 @@ std::string writeScene(const Scene& scene) {
   } else {
     Json links = Json::array();
     for (const LinkSpec& spec : scene.links) {
-      Json joint = {{"type", jointTypeName(spec.type)}, {"axis", vec3(spec.axis)}};
+      Json joint = {{"type", spec.complex.empty() ? jointTypeName(spec.type) : spec.complex}};
+      if (spec.complex != "spherical") joint["axis"] = vec3(spec.axis);
+      if (spec.complex == "universal") joint["axis2"] = vec3(spec.axis2);
+      if (spec.type == JointType::Helical) joint["pitch"] = spec.pitch;
       if (spec.limits) joint["limits"] = limits(*spec.limits);
       if (spec.value) joint["value"] = *spec.value;
       links.push_back({{"name", spec.name},

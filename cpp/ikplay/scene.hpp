@@ -20,6 +20,11 @@ struct LinkSpec {
   glm::dvec3 axis{0.0, 0.0, 1.0};  // as written (not normalised)
   std::optional<JointLimits> limits;
   std::optional<double> value;
+  double pitch = 0.0;  // helical
+  // A complex joint ("spherical": Rx Ry Rz; "universal": about axis, then axis2), built by Model's builders as
+  // 1-DOF revolute joints on zero-length links and recorded in Model::complexJoints; empty for a 1-DOF joint.
+  std::string complex;
+  glm::dvec3 axis2{0.0, 1.0, 0.0};
 };
 
 struct EffectorSpec {

@@ -35,6 +35,7 @@ struct RawLink {
   JointType type;
   glm::dvec3 axis;
   int poseIndex;
+  double pitch;  // helical
 };
 
 struct RandomTree {
@@ -47,7 +48,7 @@ struct RandomTree {
 
 RandomTree randomTree(std::mt19937& random, int size) {
   std::uniform_real_distribution<double> length(-1.0, 1.0), angle(-kPi, kPi);
-  std::uniform_int_distribution<int> type(0, 2);
+  std::uniform_int_distribution<int> type(0, 3);  // revolute, prismatic, helical, fixed
   const auto vector = [&] { return glm::dvec3(length(random), length(random), length(random)); };
   RandomTree tree;
   tree.rootPosition = vector();
@@ -62,7 +63,8 @@ RandomTree randomTree(std::mt19937& random, int size) {
                           {angle(random), angle(random), angle(random)},
                           joint,
                           vector() + glm::dvec3(0.0, 0.0, 2.0),
-                          poseIndex});
+                          poseIndex,
+                          length(random)});
     if (i % 3 == 0) tree.effectors.emplace_back(i, vector());
   }
   return tree;
@@ -76,6 +78,7 @@ Model buildModel(const RandomTree& tree) {
     Joint joint;
     joint.type = raw.type;
     joint.axis = raw.axis;
+    if (raw.type == JointType::Helical) joint.pitch = raw.pitch;
     model.addLink("link" + std::to_string(i), raw.parent, fromXyzRpy(raw.xyz, raw.rpy), joint);
   }
   for (size_t i = 0; i < tree.effectors.size(); ++i) {
@@ -97,6 +100,10 @@ glm::dmat4 oracleWorld(const RandomTree& tree, int i, const std::vector<double>&
   if (link.type == JointType::Revolute) local = glm::rotate(local, pose[link.poseIndex], link.axis);
   if (link.type == JointType::Prismatic) {
     local = glm::translate(local, pose[link.poseIndex] * glm::normalize(link.axis));
+  }
+  if (link.type == JointType::Helical) {  // a screw: the turn and the advance along the same axis commute
+    local = glm::translate(local, link.pitch * pose[link.poseIndex] * glm::normalize(link.axis));
+    local = glm::rotate(local, pose[link.poseIndex], link.axis);
   }
   return parent * local;
 }
@@ -173,14 +180,14 @@ TEST(ForwardKinematics, EffectorSitsAtTheOffsetInItsLinksFrameWithTheLinksRotati
   EXPECT_NEAR(glm::length(data.effectors[0].rotation[0] - glm::dvec3(0.0, 1.0, 0.0)), 0.0, 1e-15);
 }
 
-TEST(ForwardKinematics, RejectsAPoseOfTheWrongLength) {
+// Forward kinematics runs per iteration and does not check; the pose check at the input boundary does.
+TEST(ForwardKinematics, ThePoseCheckRejectsAPoseOfTheWrongLength) {
   Model model;
   Joint joint;
   joint.type = JointType::Revolute;
   model.addLink("arm", -1, Transform{}, joint);
-  KinematicsData data;
-  EXPECT_THROW(forwardKinematics(model, {}, data), InvalidInput);
-  EXPECT_THROW(forwardKinematicsTraversal(model, {0.0, 1.0}, data), InvalidInput);
+  EXPECT_THROW(model.checkPose({}), InvalidInput);
+  EXPECT_THROW(model.checkPose({0.0, 1.0}), InvalidInput);
 }
 
 constexpr int kLongChain = 100000;

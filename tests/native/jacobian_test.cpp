@@ -33,10 +33,10 @@ Eigen::MatrixXd finiteDifferenceJacobian(const Model& model, const std::vector<d
   return jacobian;
 }
 
-TEST(Jacobian, MatchesFiniteDifferencesOnRandomTreesWithRevoluteAndPrismaticJoints) {
+TEST(Jacobian, MatchesFiniteDifferencesOnRandomTreesWithRevolutePrismaticAndHelicalJoints) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
-    const Model model = fixtures::randomTree(rng, 12, false);
+    const Model model = fixtures::randomTree(rng, 12, false, true);
     const std::vector<double> pose = fixtures::randomPose(model, rng);
     KinematicsData data;
     forwardKinematics(model, pose, data);

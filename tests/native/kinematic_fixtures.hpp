@@ -49,8 +49,9 @@ inline Model planarArm(const std::vector<double>& lengths, bool limited = false)
   return model;
 }
 
-// A random branching tree of revolute, prismatic and fixed joints with an effector on every leaf.
-inline Model randomTree(std::mt19937& rng, int links, bool limited) {
+// A random branching tree of revolute, prismatic and fixed joints (and helical ones when `helical`) with an effector
+// on every leaf.
+inline Model randomTree(std::mt19937& rng, int links, bool limited, bool helical = false) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::uniform_int_distribution<int> kind(0, 9);
   Model model;
@@ -60,6 +61,10 @@ inline Model randomTree(std::mt19937& rng, int links, bool limited) {
     Joint joint;
     const int k = kind(rng);
     joint.type = k < 7 ? JointType::Revolute : (k < 9 ? JointType::Prismatic : JointType::Fixed);
+    if (helical && k >= 5 && k < 7) {
+      joint.type = JointType::Helical;
+      joint.pitch = 0.2 * unit(rng);
+    }
     joint.axis = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)));
     if (limited && joint.type != JointType::Fixed) joint.limits = JointLimits{-2.0, 2.0};
     const Transform origin =

@@ -187,7 +187,7 @@ std::vector<BadInput> badInputs() {
                [](Json& j) {
                  j["links"][1]["joint"]["axes"] = {0, 0, 1};
                }),
-       "links[1].joint.axes: unknown key (allowed: type, axis, limits, value)"},
+       "links[1].joint.axes: unknown key (allowed: type, axis, axis2, pitch, limits, value)"},
       {"UnknownDhRowKey", changed(dh, [](Json& j) { j["dh"]["joints"][1]["offset"] = 0; }),
        "dh.joints[1].offset: unknown key (allowed: type, a, alpha, d, theta, limits)"},
       {"ZeroAxis",
@@ -263,7 +263,8 @@ std::vector<BadInput> badInputs() {
       {"MissingJointType", changed(arm, [](Json& j) { j["links"][0]["joint"].erase("type"); }),
        "links[0].joint.type: missing"},
       {"UnknownJointType", changed(arm, [](Json& j) { j["links"][1]["joint"]["type"] = "ball"; }),
-       "links[1].joint.type: unknown joint type \"ball\" (allowed: revolute, prismatic, fixed)"},
+       "links[1].joint.type: unknown joint type \"ball\" (allowed: revolute, prismatic, helical, fixed, spherical, "
+       "universal)"},
       {"FixedDhRow", changed(dh, [](Json& j) { j["dh"]["joints"][0]["type"] = "fixed"; }),
        "dh.joints[0].type: unknown joint type \"fixed\" (allowed: revolute, prismatic)"},
       {"UnknownDhConvention", changed(dh, [](Json& j) { j["dh"]["convention"] = "distal"; }),

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "ikplay/joints/joint_type.hpp"
+
 namespace ikplay {
 namespace {
 
@@ -21,7 +23,27 @@ void AxisAlignment::add(const glm::dvec3& axis, const glm::dvec3& from, const gl
   sine += weight * glm::dot(axis, glm::cross(from, to));
 }
 
-double AxisAlignment::angle() const { return std::atan2(sine, cosine); }
+void AxisAlignment::addAxial(double gap, double weight) {
+  axialGap += weight * gap;
+  axialWeight += weight;
+}
+
+double AxisAlignment::angle(double pitch) const {
+  double phi = std::atan2(sine, cosine);
+  if (pitch == 0.0 || axialWeight == 0.0) return phi;
+  // Minimise -(c cos phi + s sin phi) + W (pitch phi)^2 / 2 - pitch A phi; its second derivative is positive near
+  // the rotation's optimum, and the quadratic term only adds to it.
+  for (int i = 0; i < 20; ++i) {
+    const double slope =
+        cosine * std::sin(phi) - sine * std::cos(phi) + axialWeight * pitch * pitch * phi - pitch * axialGap;
+    const double curvature = cosine * std::cos(phi) + sine * std::sin(phi) + axialWeight * pitch * pitch;
+    if (!(curvature > 0.0)) break;
+    const double change = slope / curvature;
+    phi -= change;
+    if (std::abs(change) < 1e-14) break;
+  }
+  return phi;
+}
 
 void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
                                   std::vector<double>& pose, KinematicsData& data) {
@@ -38,7 +60,9 @@ void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& g
       const Transform& effector = data.effectors[goal.effector];
       if (goal.position) {
         alignment.add(axis, effector.translation - frame.translation, *goal.position - frame.translation, goal.weight);
-        slide += goal.weight * glm::dot(*goal.position - effector.translation, axis);
+        const double gap = glm::dot(*goal.position - effector.translation, axis);
+        alignment.addAxial(gap, goal.weight);
+        slide += goal.weight * gap;
         slideWeight += goal.weight;
       }
       if (goal.orientation) {
@@ -47,8 +71,8 @@ void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& g
       }
     }
     double& q = pose[arc.poseIndex];
-    if (arc.joint.type == JointType::Revolute) {
-      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle());
+    if (jointTypeInfo(arc.joint.type).angular) {
+      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle(arc.joint.pitch));
     } else if (slideWeight > 0.0) {
       q = clampToBounds(bounds, arc.poseIndex, q + slide / slideWeight);
     }

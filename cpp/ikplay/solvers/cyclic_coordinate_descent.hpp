@@ -11,17 +11,23 @@
 namespace ikplay {
 
 // The objective of turning vectors `from` toward `to` about a unit axis by phi is c cos(phi) + s sin(phi) + const,
-// so the best angle of several weighted pairs together is atan2(s, c).
+// so the best angle of several weighted pairs together is atan2(s, c). A screw (helical joint, `pitch` per radian)
+// also advances the points by pitch * phi along the axis, which adds W (a - pitch phi)^2 / 2 for the along-axis gaps a
+// (`addAxial`); that minimum is found by Newton's method from the pure rotation's angle.
 struct AxisAlignment {
   double cosine = 0.0;
   double sine = 0.0;
+  double axialWeight = 0.0;  // W
+  double axialGap = 0.0;     // sum of weight * a
   void add(const glm::dvec3& axis, const glm::dvec3& from, const glm::dvec3& to, double weight);
-  double angle() const;
+  void addAxial(double gap, double weight);
+  double angle(double pitch = 0.0) const;
 };
 
-// One sweep over every joint that moves an enabled goal, leaf to root. A revolute joint turns to best align the
-// effector's position (relative to the joint) and frame axes with their goals, a prismatic one slides by the mean
-// along-axis position error; both clamped to `bounds`. `data` holds the kinematics of `pose` before and after.
+// One sweep over every joint that moves an enabled goal, leaf to root. A joint that turns (revolute, helical) turns
+// to best align the effector's position (relative to the joint) and frame axes with their goals, one that slides
+// (prismatic) slides by the mean along-axis position error; both clamped to `bounds`. `data` holds the kinematics of
+// `pose` before and after.
 void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
                                   std::vector<double>& pose, KinematicsData& data);
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "ikplay/joints/joint_type.hpp"
 #include "ikplay/solvers/cyclic_coordinate_descent.hpp"
 
 namespace ikplay {
@@ -45,12 +46,14 @@ void solveGoal(const Model& model, const Goal& goal, const JointBounds& bounds, 
     const glm::dvec3 origin = data.links[chain[j]].translation;
     const glm::dvec3 axis = data.links[chain[j]].rotation * arc.joint.axis;
     double& q = pose[arc.poseIndex];
-    if (arc.joint.type == JointType::Revolute) {
+    if (jointTypeInfo(arc.joint.type).angular) {
       AxisAlignment alignment;
       for (int m = j + 1; m <= k; ++m) {
-        alignment.add(axis, chainPoint(chain, m, data, goal.effector) - origin, points[m] - origin, 1.0);
+        const glm::dvec3 current = chainPoint(chain, m, data, goal.effector);
+        alignment.add(axis, current - origin, points[m] - origin, 1.0);
+        alignment.addAxial(glm::dot(points[m] - current, axis), 1.0);
       }
-      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle());
+      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle(arc.joint.pitch));
     } else {
       double slide = 0.0;
       for (int m = j + 1; m <= k; ++m) slide += glm::dot(points[m] - chainPoint(chain, m, data, goal.effector), axis);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ikplay/joints/joint_type.hpp"
+
 namespace ikplay {
 
 JointBounds jointBounds(const Model& model, bool enforced) {
@@ -13,7 +15,7 @@ JointBounds jointBounds(const Model& model, bool enforced) {
                      std::vector<bool>(model.dof(), false)};
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.links[model.poseLinks()[i]].joint;
-    bounds.revolute[i] = joint.type == JointType::Revolute;
+    bounds.periodic[i] = jointTypeInfo(joint.type).periodic;
     if (!enforced || !joint.limits) continue;
     bounds.lower[i] = joint.limits->min;
     bounds.upper[i] = joint.limits->max;
@@ -29,10 +31,10 @@ double projectToBounds(const JointBounds& bounds, int joint, double value) {
   constexpr double kTurn = 6.283185307179586476925;
   const double lower = bounds.lower[joint];
   const double upper = bounds.upper[joint];
-  if (bounds.revolute[joint] && value > upper) {
+  if (bounds.periodic[joint] && value > upper) {
     const double wrapped = value - kTurn * std::ceil((value - upper) / kTurn);
     if (wrapped >= lower) return wrapped;
-  } else if (bounds.revolute[joint] && value < lower) {
+  } else if (bounds.periodic[joint] && value < lower) {
     const double wrapped = value + kTurn * std::ceil((lower - value) / kTurn);
     if (wrapped <= upper) return wrapped;
   }
@@ -46,6 +48,16 @@ std::vector<double> midLimitPose(const Model& model) {
     if (limits) pose[i] = 0.5 * (limits->min + limits->max);
   }
   return pose;
+}
+
+JointBounds samplingBounds(const Model& model) {
+  JointBounds bounds = jointBounds(model, true);
+  for (int i = 0; i < model.dof(); ++i) {
+    const JointLimits range = jointRange(model.links[model.poseLinks()[i]].joint);
+    bounds.lower[i] = range.min;
+    bounds.upper[i] = range.max;
+  }
+  return bounds;
 }
 
 }  // namespace ikplay

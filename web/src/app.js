@@ -1,7 +1,6 @@
 // The playground's state: the scene document (with undo history and the URL), the pose shown, the mode, the
 // selected link and target. Panels listen to its events: 'scene', 'pose', 'mode', 'select', 'error'.
 import { SceneDocument } from './scene-document.js';
-import { History } from './history.js';
 import { writeUrlState } from './url-state.js';
 import { presets, targetsAt, goalPose, startPose } from './presets/index.js';
 
@@ -13,7 +12,6 @@ export class App extends EventTarget {
     this.ik = ik;
     this.view = view;
     this.document = new SceneDocument(ik, CORE_KEYS);
-    this.history = new History();
     this.mode = 'fk';
     this.selected = -1;
     this.pose = new Float64Array(0);
@@ -56,61 +54,36 @@ export class App extends EventTarget {
 
   /** Replaces the whole document (a preset, a file, a URL, automation). Throws when it does not load. */
   loadDocument(doc, { frame = true, pose = null, record = true } = {}) {
-    this.#pendingFrame = frame;
-    this.#pendingPose = pose;
-    if (!this.document.set(doc, { replace: true })) {
-      this.#pendingFrame = false;
-      const message = this.document.error.text;
-      if (this.document.doc) this.document.revert();
-      throw new Error(message);
-    }
-    if (record) this.history.record(this.doc);
-    return this.scene;
+    return this.document.replace(doc, { frame, pose, record });
   }
-
-  #pendingFrame = false;
-  #pendingPose = null;
-  #recordKey = null;
-  #recordTime = 0;
 
   /**
    * Edits the document through `mutate(draft)`. Consecutive edits with the same `key` within a second are one
    * undo step (typing in a field). Returns whether the edit loaded.
    */
   edit(mutate, { key = null } = {}) {
-    const ok = this.document.edit(mutate);
-    if (ok) {
-      const now = performance.now();
-      const coalesce = key && key === this.#recordKey && now - this.#recordTime < 1000;
-      if (coalesce) this.history.replaceTop(this.doc);
-      else this.history.record(this.doc);
-      this.#recordKey = key;
-      this.#recordTime = now;
-    }
-    return ok;
+    return this.document.edit(mutate, { key });
   }
 
   undo() {
-    const doc = this.history.undo();
-    if (doc) this.document.set(doc, { history: true });
+    this.document.undo();
   }
 
   redo() {
-    const doc = this.history.redo();
-    if (doc) this.document.set(doc, { history: true });
+    this.document.redo();
   }
 
-  #sceneChanged({ structural, replace }) {
+  /** `frame`: fit the view to the new scene; `pose`: the pose to show when the pose vector is new. */
+  #sceneChanged(detail) {
+    const { structural, replace, frame = false, pose = null } = detail;
     const scene = this.scene;
-    if (this.#syncTargets({ structural, replace })) return; // reloaded with targets for new effectors
+    if (this.#syncTargets(detail)) return; // reloaded with targets for new effectors
     if (structural || replace || this.pose.length !== scene.dof) {
-      this.pose = this.#pendingPose ? Float64Array.from(this.#pendingPose) : scene.defaultPose();
-      this.#pendingPose = null;
+      this.pose = pose ? Float64Array.from(pose) : scene.defaultPose();
       if (this.selected >= scene.links.length) this.selected = -1;
     }
     const fk = scene.forwardKinematics(this.pose);
-    this.view.setScene(scene, fk, { frame: this.#pendingFrame });
-    this.#pendingFrame = false;
+    this.view.setScene(scene, fk, { frame });
     this.view.updatePose(fk, this.pose);
     this.view.figure.setSelected(this.selected);
     this.#emit('scene', { structural: structural || replace });
@@ -118,22 +91,23 @@ export class App extends EventTarget {
     this.saveUrl();
   }
 
-  /** Adds a target for each effector without one and drops targets of removed effectors; true if it reloaded. */
+  /**
+   * Adds a target for each effector without one and drops targets of removed effectors; true if it reloaded. Part
+   * of the change being made (with its `detail`), so not an undo step of its own.
+   */
   #syncTargets(detail) {
-    const doc = this.document.doc;
+    const current = this.targets;
     const names = new Set(this.scene.effectors.map((e) => e.name));
-    const targets = (doc.targets ?? []).filter((t) => names.has(t.effector));
+    const targets = structuredClone(current.filter((t) => names.has(t.effector)));
     const missing = this.scene.effectors.filter((e) => !targets.some((t) => t.effector === e.name));
-    if (!missing.length && targets.length === (doc.targets ?? []).length) return false;
+    if (!missing.length && targets.length === current.length) return false;
     const frames = this.scene.frames(this.pose.length === this.scene.dof ? this.pose : undefined).effectors;
     const reach = Math.max(0.2, ...frames.map((f) => Math.hypot(...f.position)));
     for (const e of missing) {
       const p = frames.find((f) => f.name === e.name).position;
       targets.push({ effector: e.name, position: p.map((v, i) => +(v + (i === 2 ? 0.15 : -0.1) * reach).toFixed(4)) });
     }
-    const next = structuredClone(doc);
-    next.targets = targets;
-    this.document.set(next, detail);
+    this.document.edit((doc) => (doc.targets = targets), { ...detail, record: false });
     return true;
   }
 
@@ -162,15 +136,20 @@ export class App extends EventTarget {
 
   /** Changes a target in the document without an undo step per drag event (the drag end records one). */
   setTargetValue(index, value, { record = false } = {}) {
-    const doc = this.document.doc;
-    const target = doc.targets[index];
+    const targets = structuredClone(this.targets);
+    const target = targets[index];
     if (!target) return;
-    if (value.position) target.position = value.position.map((v) => +v.toFixed(6));
-    if (value.quaternion) target.quaternion = value.quaternion.map((v) => +v.toFixed(8));
+    if (value.position) target.position = Array.from(value.position, (v) => +v.toFixed(6));
+    if (value.quaternion) target.quaternion = Array.from(value.quaternion, (v) => +v.toFixed(8));
     if (value.enabled !== undefined) target.enabled = value.enabled;
-    this.document.draft = structuredClone(doc);
-    if (record) this.history.record(doc);
+    this.document.setTargets(targets, { record });
     this.#emit('targets', { index });
+    this.saveUrl();
+  }
+
+  /** Sets the solver section (method and parameters) as an undo step. */
+  setSolver(section) {
+    this.document.setSolver(section);
     this.saveUrl();
   }
 

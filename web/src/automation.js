@@ -29,8 +29,8 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       let index = app.targets.findIndex((t) => t.effector === effector);
       if (index < 0) {
         if (!app.scene.effectors.some((e) => e.name === effector)) throw new Error(`effector: unknown "${effector}"`);
-        app.doc.targets = [...app.targets, { effector }];
-        index = app.targets.length - 1;
+        index = app.targets.length;
+        app.document.setTargets([...app.targets, { effector }]); // its value comes next, as one undo step
       }
       app.setTargetValue(index, { position, quaternion }, { record: true });
       return structuredClone(app.targets[index]);
@@ -38,7 +38,7 @@ export function installAutomation({ app, session, panel, plot, presets }) {
     async setSolver(name, params = {}) {
       if (!app.ik.solverMethods.includes(name)) throw new Error(`solver: unknown method "${name}"`);
       panel.setSection({ ...(app.doc.solver?.method === name ? app.doc.solver : {}), ...params, method: name });
-      app.doc.solver = panel.section();
+      app.setSolver(panel.section());
       session.configure({ keepSection: true });
       if (session.runner.error) throw session.runner.error;
       return structuredClone(app.doc.solver);

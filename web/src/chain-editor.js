@@ -4,6 +4,7 @@ import * as THREE from 'three';
 import { sphericalJointLinks, universalJointLinks } from 'ikplay';
 import { h, numberField, setPath, markErrors, formatNumber } from './elements.js';
 import { complexJoints, childrenOf, axisName } from './kinematics.js';
+import { defaultJointRange } from './default-joint-range.js';
 
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
 /** A universal joint's second axis after the first (x → y → z → x). */
@@ -104,70 +105,10 @@ export class ChainEditor {
     markErrors(this.container, error);
   }
 
+  /** The tree of links: the root node, one row per arc (a complex joint is one row), a summary and a legend. */
   #outline(scene) {
-    const depth = [];
     const { groupOf, groups } = complexJoints(scene);
     const { children } = childrenOf(scene);
-    const selectedGroup = groupOf[this.app.selected];
-    const items = [
-      h(
-        'li',
-        { class: 'tree-root', title: 'the root node: the only node placed in world coordinates' },
-        h('span', { class: 'badge root' }, 'W'),
-        h('span', { class: 'frame-name' }, 'K0'),
-        h('span', { class: 'link-name' }, 'root node'),
-        h('span', { class: 'node-tag' }, 'world'),
-      ),
-    ];
-    scene.links.forEach((link, i) => {
-      depth[i] =
-        link.parent < 0
-          ? 1
-          : depth[link.parent] + (groupOf[link.parent] && groupOf[link.parent] === groupOf[i] ? 0 : 1);
-      const group = groupOf[i];
-      if (group && group.tail !== i) return; // a complex joint is one row, at its last link (which carries the body)
-      const type = group ? 'complex' : link.joint.type;
-      const badge = group ? group.kind : BADGES[link.joint.type];
-      const dof = group ? group.dof : DOF[link.joint.type];
-      const selected = group ? group === selectedGroup : i === this.app.selected;
-      const effectors = scene.effectors
-        .filter((e) => e.link === i)
-        .map((e) =>
-          h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`),
-        );
-      const leaf = children[i].length === 0;
-      items.push(
-        h(
-          'li',
-          {},
-          h(
-            'button',
-            {
-              class: `tree-item${selected ? ' selected' : ''}`,
-              style: `padding-left:${0.5 + Math.min(depth[i], 12) * 0.9}rem`,
-              'aria-pressed': String(selected),
-              dataset: { link: String(i), ...(group ? { group: group.kind, dof: String(dof) } : {}) },
-              onclick: () => this.app.select(i),
-            },
-            h(
-              'span',
-              {
-                class: `badge ${type}`,
-                title: group
-                  ? `${group.name} joint: ${group.dof} revolute joints on zero-length links`
-                  : link.joint.type,
-              },
-              badge,
-            ),
-            h('span', { class: 'frame-name' }, group ? `K${group.head + 1}\u2013${i + 1}` : `K${i + 1}`),
-            h('span', { class: 'link-name' }, link.name),
-            leaf ? h('span', { class: 'node-tag', title: 'a leaf node: no child' }, 'leaf') : '',
-            ...effectors,
-            h('span', { class: 'dof', title: 'degrees of freedom of this joint' }, `${dof} DOF`),
-          ),
-        ),
-      );
-    });
     const leaves = scene.links.filter((_, i) => children[i].length === 0).length;
     const complexCount = groups.length ? ` \u00b7 ${groups.length} complex` : '';
     return h(
@@ -188,19 +129,84 @@ export class ChainEditor {
         { class: 'hint' },
         'A tree of nodes joined by arcs; each link hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.',
       ),
-      h('ul', { class: 'tree' }, items),
+      h('ul', { class: 'tree' }, this.#treeItems(scene, groupOf, children)),
+      this.#legend(),
+    );
+  }
+
+  /** The root node's row, then a button per link indented by its depth (a complex joint's links count once). */
+  #treeItems(scene, groupOf, children) {
+    const depth = [];
+    const selectedGroup = groupOf[this.app.selected];
+    const items = [
       h(
-        'p',
-        { class: 'legend' },
-        ...[
-          ['revolute', 'R', 'revolute'],
-          ['prismatic', 'P', 'prismatic'],
-          ['fixed', 'F', 'fixed'],
-          ['complex', 'S', 'spherical'],
-          ['complex', 'U', 'universal'],
-        ].map(([cls, b, text]) => h('span', {}, h('span', { class: `badge ${cls}` }, b), ` ${text}`)),
-        h('span', { class: 'eff-badge' }, '\u25ce effector: the free end'),
+        'li',
+        { class: 'tree-root', title: 'the root node: the only node placed in world coordinates' },
+        h('span', { class: 'badge root' }, 'W'),
+        h('span', { class: 'frame-name' }, 'K0'),
+        h('span', { class: 'link-name' }, 'root node'),
+        h('span', { class: 'node-tag' }, 'world'),
       ),
+    ];
+    scene.links.forEach((link, i) => {
+      depth[i] =
+        link.parent < 0
+          ? 1
+          : depth[link.parent] + (groupOf[link.parent] && groupOf[link.parent] === groupOf[i] ? 0 : 1);
+      const group = groupOf[i];
+      if (group && group.tail !== i) return; // a complex joint is one row, at its last link (which carries the body)
+      const selected = group ? group === selectedGroup : i === this.app.selected;
+      items.push(h('li', {}, this.#treeItem(scene, i, group, depth[i], selected, children[i].length === 0)));
+    });
+    return items;
+  }
+
+  /** The row of link `i` (or of the complex joint `group` ending there): badge, frame, name, tags, effectors, DOF. */
+  #treeItem(scene, i, group, depth, selected, leaf) {
+    const link = scene.links[i];
+    const type = group ? 'complex' : link.joint.type;
+    const badge = group ? group.kind : BADGES[link.joint.type];
+    const dof = group ? group.dof : DOF[link.joint.type];
+    const effectors = scene.effectors
+      .filter((e) => e.link === i)
+      .map((e) => h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`));
+    return h(
+      'button',
+      {
+        class: `tree-item${selected ? ' selected' : ''}`,
+        style: `padding-left:${0.5 + Math.min(depth, 12) * 0.9}rem`,
+        'aria-pressed': String(selected),
+        dataset: { link: String(i), ...(group ? { group: group.kind, dof: String(dof) } : {}) },
+        onclick: () => this.app.select(i),
+      },
+      h(
+        'span',
+        {
+          class: `badge ${type}`,
+          title: group ? `${group.name} joint: ${group.dof} revolute joints on zero-length links` : link.joint.type,
+        },
+        badge,
+      ),
+      h('span', { class: 'frame-name' }, group ? `K${group.head + 1}\u2013${i + 1}` : `K${i + 1}`),
+      h('span', { class: 'link-name' }, link.name),
+      leaf ? h('span', { class: 'node-tag', title: 'a leaf node: no child' }, 'leaf') : '',
+      ...effectors,
+      h('span', { class: 'dof', title: 'degrees of freedom of this joint' }, `${dof} DOF`),
+    );
+  }
+
+  #legend() {
+    return h(
+      'p',
+      { class: 'legend' },
+      ...[
+        ['revolute', 'R', 'revolute'],
+        ['prismatic', 'P', 'prismatic'],
+        ['fixed', 'F', 'fixed'],
+        ['complex', 'S', 'spherical'],
+        ['complex', 'U', 'universal'],
+      ].map(([cls, b, text]) => h('span', {}, h('span', { class: `badge ${cls}` }, b), ` ${text}`)),
+      h('span', { class: 'eff-badge' }, '\u25ce effector: the free end'),
     );
   }
 
@@ -226,6 +232,7 @@ export class ChainEditor {
     });
   }
 
+  /** The selected link's form: its arc (attachment, then articulation), adding below it, removing it. */
   #linkForm(scene) {
     const index = this.app.selected;
     if (index < 0) {
@@ -243,54 +250,6 @@ export class ChainEditor {
       return h('section', { class: 'card' }, h('p', { class: 'hint' }, `Link ${name} is not in the document.`));
     const base = `links[${k}]`;
     const group = complexJoints(scene).groupOf[index];
-    const groupNote = group
-      ? h(
-          'p',
-          { class: 'hint group-note' },
-          h('span', { class: 'badge complex' }, group.kind),
-          ` Part of the ${group.name} joint ${scene.links[group.tail].name} (${group.dof} DOF): revolute joints about ${group.links
-            .map((m) => axisName(scene.links[m].joint.axis))
-            .join(', then ')}, with zero-length links between them (K${group.head + 1}\u2013K${group.tail + 1}).`,
-        )
-      : '';
-    const removeName = group ? scene.links[group.head].name : name;
-    const edit = (value, path) => this.app.edit((doc) => setPath(doc, path, value), { key: path });
-    const vector = (path, values, labels) =>
-      h(
-        'div',
-        { class: 'vec', dataset: { errorAnchor: '' } },
-        ...labels.map((l, i) => h('label', {}, h('span', {}, l), numberField(`${path}[${i}]`, values?.[i] ?? 0, edit))),
-      );
-    const joint = link.joint ?? { type: 'fixed' };
-    const limited = Array.isArray(joint.limits);
-    const limitsRow =
-      joint.type === 'fixed'
-        ? ''
-        : h(
-            'div',
-            { class: 'field' },
-            h('span', { class: 'field-label' }, 'limits'),
-            h(
-              'div',
-              { class: 'vec', dataset: { errorAnchor: '' } },
-              h(
-                'label',
-                { class: 'check' },
-                h('input', {
-                  type: 'checkbox',
-                  checked: limited,
-                  onchange: (e) => this.#toggleLimits(k, e.target.checked),
-                }),
-                limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited',
-              ),
-              limited
-                ? h('label', {}, h('span', {}, 'min'), numberField(`${base}.joint.limits[0]`, joint.limits[0], edit))
-                : '',
-              limited
-                ? h('label', {}, h('span', {}, 'max'), numberField(`${base}.joint.limits[1]`, joint.limits[1], edit))
-                : '',
-            ),
-          );
     return h(
       'section',
       { class: 'card link-form' },
@@ -300,7 +259,43 @@ export class ChainEditor {
         `K${index + 1} \u00b7 ${name}`,
         h('small', {}, link.parent ? `child of ${link.parent}` : 'on the root K0'),
       ),
-      groupNote,
+      group ? this.#groupNote(scene, group) : '',
+      ...this.#attachmentFields(base, name, link),
+      ...this.#articulationFields(k, base, link.joint ?? { type: 'fixed' }),
+      this.#addRow(name),
+      this.#removeButton(scene, name, group),
+    );
+  }
+
+  /** Sets the value at document `path` (each keystroke of one field is one undo step). */
+  #setField = (value, path) => this.app.edit((doc) => setPath(doc, path, value), { key: path });
+
+  /** Number fields for the vector at `path`, one per label. */
+  #vector(path, values, labels) {
+    return h(
+      'div',
+      { class: 'vec', dataset: { errorAnchor: '' } },
+      ...labels.map((l, i) =>
+        h('label', {}, h('span', {}, l), numberField(`${path}[${i}]`, values?.[i] ?? 0, this.#setField)),
+      ),
+    );
+  }
+
+  /** For a link of a spherical or universal joint: which complex joint it is part of and how it is built. */
+  #groupNote(scene, group) {
+    return h(
+      'p',
+      { class: 'hint group-note' },
+      h('span', { class: 'badge complex' }, group.kind),
+      ` Part of the ${group.name} joint ${scene.links[group.tail].name} (${group.dof} DOF): revolute joints about ${group.links
+        .map((m) => axisName(scene.links[m].joint.axis))
+        .join(', then ')}, with zero-length links between them (K${group.head + 1}\u2013K${group.tail + 1}).`,
+    );
+  }
+
+  /** The link's name and its attachment transform to the parent (translate, then roll-pitch-yaw). */
+  #attachmentFields(base, name, link) {
+    return [
       h(
         'div',
         { class: 'field' },
@@ -317,7 +312,7 @@ export class ChainEditor {
         'div',
         { class: 'field' },
         h('span', { class: 'field-label', title: 'attachment to the parent: translate xyz' }, 'origin xyz'),
-        vector(`${base}.origin.xyz`, link.origin?.xyz, ['x', 'y', 'z']),
+        this.#vector(`${base}.origin.xyz`, link.origin?.xyz, ['x', 'y', 'z']),
       ),
       h(
         'div',
@@ -327,40 +322,89 @@ export class ChainEditor {
           { class: 'field-label', title: 'then rotate roll-pitch-yaw about fixed x, y, z (rad)' },
           'origin rpy',
         ),
-        vector(`${base}.origin.rpy`, link.origin?.rpy, ['r', 'p', 'y']),
+        this.#vector(`${base}.origin.rpy`, link.origin?.rpy, ['r', 'p', 'y']),
       ),
+    ];
+  }
+
+  /** The joint articulation of document link `k`: its type, and unless fixed its axis and limits. */
+  #articulationFields(k, base, joint) {
+    const typeField = h(
+      'div',
+      { class: 'field' },
+      h('span', { class: 'field-label' }, 'joint'),
+      h(
+        'select',
+        {
+          dataset: { path: `${base}.joint.type` },
+          'aria-label': 'joint type',
+          onchange: (e) => this.#setJointType(k, e.target.value),
+        },
+        ...['revolute', 'prismatic', 'fixed'].map((t) => h('option', { value: t, selected: t === joint.type }, t)),
+      ),
+    );
+    if (joint.type === 'fixed') return [typeField];
+    return [
+      typeField,
       h(
         'div',
         { class: 'field' },
-        h('span', { class: 'field-label' }, 'joint'),
-        h(
-          'select',
-          {
-            dataset: { path: `${base}.joint.type` },
-            'aria-label': 'joint type',
-            onchange: (e) => this.#setJointType(k, e.target.value),
-          },
-          ...['revolute', 'prismatic', 'fixed'].map((t) => h('option', { value: t, selected: t === joint.type }, t)),
-        ),
+        h('span', { class: 'field-label', title: 'in the link frame after the origin' }, 'axis'),
+        this.#vector(`${base}.joint.axis`, joint.axis, ['x', 'y', 'z']),
       ),
-      joint.type === 'fixed'
-        ? ''
-        : h(
-            'div',
-            { class: 'field' },
-            h('span', { class: 'field-label', title: 'in the link frame after the origin' }, 'axis'),
-            vector(`${base}.joint.axis`, joint.axis, ['x', 'y', 'z']),
-          ),
-      limitsRow,
-      this.#addRow(name),
+      this.#limitsField(k, base, joint),
+    ];
+  }
+
+  /** A checkbox that limits the joint (or leaves it continuous / unlimited), then min and max when limited. */
+  #limitsField(k, base, joint) {
+    const limited = Array.isArray(joint.limits);
+    return h(
+      'div',
+      { class: 'field' },
+      h('span', { class: 'field-label' }, 'limits'),
       h(
         'div',
-        { class: 'button-row' },
+        { class: 'vec', dataset: { errorAnchor: '' } },
         h(
-          'button',
-          { class: 'danger', onclick: () => this.#remove(removeName) },
-          group ? `Remove the ${group.name} joint ${name} and its subtree` : `Remove ${name} and its subtree`,
+          'label',
+          { class: 'check' },
+          h('input', {
+            type: 'checkbox',
+            checked: limited,
+            onchange: (e) => this.#toggleLimits(k, e.target.checked),
+          }),
+          limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited',
         ),
+        limited
+          ? h(
+              'label',
+              {},
+              h('span', {}, 'min'),
+              numberField(`${base}.joint.limits[0]`, joint.limits[0], this.#setField),
+            )
+          : '',
+        limited
+          ? h(
+              'label',
+              {},
+              h('span', {}, 'max'),
+              numberField(`${base}.joint.limits[1]`, joint.limits[1], this.#setField),
+            )
+          : '',
+      ),
+    );
+  }
+
+  /** Removes the link (for a complex joint: the whole joint, from its first link) with its subtree. */
+  #removeButton(scene, name, group) {
+    return h(
+      'div',
+      { class: 'button-row' },
+      h(
+        'button',
+        { class: 'danger', onclick: () => this.#remove(group ? scene.links[group.head].name : name) },
+        group ? `Remove the ${group.name} joint ${name} and its subtree` : `Remove ${name} and its subtree`,
       ),
     );
   }
@@ -517,7 +561,7 @@ export class ChainEditor {
   #toggleLimits(k, on) {
     this.app.edit((doc) => {
       const joint = doc.links[k].joint;
-      if (on) joint.limits = joint.type === 'prismatic' ? [-0.5, 0.5] : [-Math.PI / 2, Math.PI / 2];
+      if (on) joint.limits = defaultJointRange(this.app.ik, joint.type);
       else delete joint.limits;
     });
   }

@@ -63,6 +63,23 @@ export function measureScene(scene, fk) {
   return { reach, radius: Math.max(reach * 0.004, Math.min(reach * 0.02, typical * 0.16)) };
 }
 
+/** One material per role; a ghost draws its bones and effectors in `color`, everything at `opacity`. */
+function figureMaterials(ghost, color, opacity) {
+  const transparent = opacity < 1;
+  const mat = (c) => standard(c, { transparent, opacity, depthWrite: !transparent });
+  return {
+    bone: mat(ghost ? color : COLORS.bone),
+    selected: mat(COLORS.selected),
+    revolute: mat(COLORS.revolute),
+    prismatic: mat(COLORS.prismatic),
+    fixed: mat(COLORS.fixed),
+    limit: mat(COLORS.limit),
+    effector: mat(ghost ? color : COLORS.effector),
+    path: mat(COLORS.path),
+    current: mat(COLORS.current),
+  };
+}
+
 export class ChainFigure extends THREE.Group {
   /**
    * `ghost`: thin bones and effector dots only, in `color` at `opacity` (for ghost poses, race and solutions).
@@ -71,106 +88,107 @@ export class ChainFigure extends THREE.Group {
     super();
     this.scene = scene;
     this.ghost = ghost;
-    const r = ghost ? size.radius * 0.6 : size.radius;
-    this.radius = r;
-    const transparent = opacity < 1;
-    const mat = (c) => standard(c, { transparent, opacity, depthWrite: !transparent });
-    this.materials = {
-      bone: mat(ghost ? color : COLORS.bone),
-      selected: mat(COLORS.selected),
-      revolute: mat(COLORS.revolute),
-      prismatic: mat(COLORS.prismatic),
-      fixed: mat(COLORS.fixed),
-      limit: mat(COLORS.limit),
-      effector: mat(ghost ? color : COLORS.effector),
-      path: mat(COLORS.path),
-      current: mat(COLORS.current),
-    };
+    this.radius = ghost ? size.radius * 0.6 : size.radius;
+    this.materials = figureMaterials(ghost, color, opacity);
     this.emphasis = { path: new Set(), current: -1 };
     this.bones = []; // { mesh, from: link index or -1 (root), to: link index, toEffector: effector index, owner }
-    this.joints = []; // per link: { sphere, glyph, rail }
+    this.joints = []; // per link: { sphere, glyph, axis, type }
     this.effectorMarks = [];
     this.frameAxes = [];
     this.labels = [];
     this.pickables = [];
     this.selected = -1;
 
-    const bone = (from, to, toEffector, owner) => {
-      const mesh = new THREE.Mesh(unitCylinder, this.materials.bone);
-      mesh.userData.link = owner;
-      this.add(mesh);
-      this.bones.push({ mesh, from, to, toEffector, owner });
-      if (owner >= 0) this.pickables.push(mesh);
-    };
-
     scene.links.forEach((link, i) => {
-      bone(link.parent, i, -1, link.parent);
-      // Ghosts draw bones only: many of them play at once on long chains.
-      const sphere = new THREE.Mesh(unitSphere, this.materials.bone);
-      sphere.scale.setScalar(r * 1.15);
-      sphere.userData.link = i;
-      sphere.visible = !ghost;
-      this.add(sphere);
-      if (!ghost) this.pickables.push(sphere);
-      const joint = {
-        sphere,
-        glyph: null,
-        axis: new THREE.Vector3(...link.joint.axis).normalize(),
-        type: link.joint.type,
-      };
-      if (!ghost && link.joint.type !== 'fixed') {
-        const glyph = new THREE.Mesh(
-          link.joint.type === 'revolute' ? unitCylinder : unitBox,
-          this.materials[link.joint.type],
-        );
-        if (link.joint.type === 'revolute') glyph.scale.set(r * 2.3, r * 0.9, r * 2.3);
-        else glyph.scale.set(r * 1.1, size.reach * 0.16, r * 1.1);
-        glyph.userData.link = i;
-        this.add(glyph);
-        this.pickables.push(glyph);
-        joint.glyph = glyph;
-      }
-      this.joints.push(joint);
+      this.#addBone(link.parent, i, -1, link.parent);
+      this.#addJoint(link, i, size.reach);
     });
     scene.effectors.forEach((effector, e) => {
-      bone(effector.link, -1, e, effector.link);
-      const mark = new THREE.Mesh(unitSphere, this.materials.effector);
-      mark.scale.setScalar(r * (ghost ? 1.6 : 1.8));
-      mark.userData.link = effector.link;
-      this.add(mark);
-      this.effectorMarks.push(mark);
+      this.#addBone(effector.link, -1, e, effector.link);
+      this.#addEffectorMark(effector);
     });
+    if (!ghost) this.#addFrames(size.reach);
+  }
 
-    if (!ghost) {
-      const axesSize = Math.max(size.reach * 0.07, r * 4);
-      const root = new THREE.Group();
-      root.position.set(...scene.root.position);
-      root.quaternion.set(...scene.root.quaternion);
-      root.add(new THREE.AxesHelper(axesSize * 1.6));
-      root.add(this.#label('K0', 'frame root', 0, undefined, { frame: 0, keep: true }));
-      this.add(root);
-      this.rootFrame = root;
-      // Frames that always coincide with their parent's (no translation, not prismatic) share one label.
-      const labelOf = [];
-      scene.links.forEach((link, i) => {
-        const axes = new THREE.AxesHelper(axesSize);
-        const coincident =
-          link.parent >= 0 && link.joint.type !== 'prismatic' && Math.hypot(...link.origin.position) < 1e-9;
-        if (coincident) {
-          labelOf[i] = labelOf[link.parent];
-          labelOf[i].element.textContent += `\u00b7${i + 1}`;
-          labelOf[i].element.title += `, ${link.name}`;
-        } else {
-          labelOf[i] = this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name, { frame: i + 1, link: i });
-          axes.add(labelOf[i]);
-        }
-        this.add(axes);
-        this.frameAxes.push(axes);
-      });
-      scene.effectors.forEach((effector, e) => {
-        this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0, undefined, { keep: true }));
-      });
+  /** A bone from link `from` (-1: the root) to link `to` or effector `toEffector`; picking it selects `owner`. */
+  #addBone(from, to, toEffector, owner) {
+    const mesh = new THREE.Mesh(unitCylinder, this.materials.bone);
+    mesh.userData.link = owner;
+    this.add(mesh);
+    this.bones.push({ mesh, from, to, toEffector, owner });
+    if (owner >= 0) this.pickables.push(mesh);
+  }
+
+  /** Link `i`'s joint: a sphere at its frame and, unless fixed, a glyph (revolute: a disc; prismatic: a rail). */
+  #addJoint(link, i, reach) {
+    const r = this.radius;
+    // Ghosts draw bones only: many of them play at once on long chains.
+    const sphere = new THREE.Mesh(unitSphere, this.materials.bone);
+    sphere.scale.setScalar(r * 1.15);
+    sphere.userData.link = i;
+    sphere.visible = !this.ghost;
+    this.add(sphere);
+    if (!this.ghost) this.pickables.push(sphere);
+    const joint = {
+      sphere,
+      glyph: null,
+      axis: new THREE.Vector3(...link.joint.axis).normalize(),
+      type: link.joint.type,
+    };
+    if (!this.ghost && link.joint.type !== 'fixed') {
+      const glyph = new THREE.Mesh(
+        link.joint.type === 'revolute' ? unitCylinder : unitBox,
+        this.materials[link.joint.type],
+      );
+      if (link.joint.type === 'revolute') glyph.scale.set(r * 2.3, r * 0.9, r * 2.3);
+      else glyph.scale.set(r * 1.1, reach * 0.16, r * 1.1);
+      glyph.userData.link = i;
+      this.add(glyph);
+      this.pickables.push(glyph);
+      joint.glyph = glyph;
     }
+    this.joints.push(joint);
+  }
+
+  #addEffectorMark(effector) {
+    const mark = new THREE.Mesh(unitSphere, this.materials.effector);
+    mark.scale.setScalar(this.radius * (this.ghost ? 1.6 : 1.8));
+    mark.userData.link = effector.link;
+    this.add(mark);
+    this.effectorMarks.push(mark);
+  }
+
+  /** The frames K0 (root), K1, ... as axes with their labels, and the effectors' name labels. */
+  #addFrames(reach) {
+    const { scene } = this;
+    const axesSize = Math.max(reach * 0.07, this.radius * 4);
+    const root = new THREE.Group();
+    root.position.set(...scene.root.position);
+    root.quaternion.set(...scene.root.quaternion);
+    root.add(new THREE.AxesHelper(axesSize * 1.6));
+    root.add(this.#label('K0', 'frame root', 0, undefined, { frame: 0, keep: true }));
+    this.add(root);
+    this.rootFrame = root;
+    // Frames that always coincide with their parent's (no translation, not prismatic) share one label.
+    const labelOf = [];
+    scene.links.forEach((link, i) => {
+      const axes = new THREE.AxesHelper(axesSize);
+      const coincident =
+        link.parent >= 0 && link.joint.type !== 'prismatic' && Math.hypot(...link.origin.position) < 1e-9;
+      if (coincident) {
+        labelOf[i] = labelOf[link.parent];
+        labelOf[i].element.textContent += `\u00b7${i + 1}`;
+        labelOf[i].element.title += `, ${link.name}`;
+      } else {
+        labelOf[i] = this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name, { frame: i + 1, link: i });
+        axes.add(labelOf[i]);
+      }
+      this.add(axes);
+      this.frameAxes.push(axes);
+    });
+    scene.effectors.forEach((effector, e) => {
+      this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0, undefined, { keep: true }));
+    });
   }
 
   /** `data.frame`: the K number; `data.link`: the link it names; `data.keep`: never thinned out. */

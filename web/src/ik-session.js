@@ -35,16 +35,14 @@ export class IkSession {
       const { index, ...value } = e.detail;
       app.setTargetValue(index, value);
     });
-    view.addEventListener('target-commit', () => app.history.record(app.doc));
+    view.addEventListener('target-commit', () => app.document.commit());
     panel.addEventListener('step', () => this.step());
     panel.addEventListener('play-toggle', () => (this.runner.playing ? this.pause() : this.play()));
     panel.addEventListener('solve', () => this.solve());
     panel.addEventListener('reset', () => this.reset());
     panel.addEventListener('rate', (e) => (this.runner.rate = e.detail));
     panel.addEventListener('change', () => {
-      this.app.document.doc.solver = panel.section();
-      this.app.document.draft.solver = panel.section();
-      this.app.saveUrl();
+      this.app.setSolver(panel.section());
       this.configure({ keepSection: true });
     });
     this.runner.addEventListener('update', (e) => {

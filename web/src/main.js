@@ -79,9 +79,9 @@ $('open').addEventListener('click', () => openFile(app, (m) => toast(m, 'error')
 $('share').addEventListener('click', async () => toast(await shareLink(app)));
 for (const tab of document.querySelectorAll('[role=tab]'))
   tab.addEventListener('click', () => selectTab(tab.dataset.tab));
-app.history.addEventListener('change', () => {
-  $('undo').disabled = !app.history.canUndo;
-  $('redo').disabled = !app.history.canRedo;
+app.document.addEventListener('history', () => {
+  $('undo').disabled = !app.document.canUndo;
+  $('redo').disabled = !app.document.canRedo;
 });
 window.addEventListener('keydown', (e) => {
   if (e.target.matches?.('input, select, textarea')) return;

@@ -1,0 +1,73 @@
+// The two-link arm's cases, in the order the lecture rules them out: off the plane, outside, in the hole, on an edge.
+#include "ikplay/two_link_solution_count.hpp"
+
+#include <cmath>
+
+namespace ikplay {
+
+const char* twoLinkCaseName(TwoLinkCase where) {
+  switch (where) {
+    case TwoLinkCase::OffPlane:
+      return "off-plane";
+    case TwoLinkCase::Outside:
+      return "outside";
+    case TwoLinkCase::InHole:
+      return "in-hole";
+    case TwoLinkCase::OuterBoundary:
+      return "outer-boundary";
+    case TwoLinkCase::InnerBoundary:
+      return "inner-boundary";
+    case TwoLinkCase::Inside:
+      return "inside";
+    case TwoLinkCase::AtShoulder:
+      return "at-shoulder";
+  }
+  return "unknown";
+}
+
+TwoLinkSolutionCount countTwoLinkSolutions(const TwoLinkArm& arm, const glm::dvec3& target) {
+  TwoLinkSolutionCount result;
+  const glm::dvec3 offset = target - arm.origin;
+  result.height = glm::dot(offset, arm.axis);
+  result.radius = glm::length(offset - arm.axis * result.height);
+  result.inner = std::abs(arm.l1 - arm.l2);
+  result.outer = arm.l1 + arm.l2;
+  result.solution = solveTwoLinkArm(arm, target);
+  const double slack = kTwoLinkSlack * result.outer;
+  const double r = result.radius;
+  if (std::abs(result.height) > slack) {
+    result.where = TwoLinkCase::OffPlane;
+  } else if (r > result.outer + slack) {
+    result.where = TwoLinkCase::Outside;
+  } else if (r < result.inner - slack) {
+    result.where = TwoLinkCase::InHole;
+  } else if (result.inner <= slack && r <= slack) {
+    result.where = TwoLinkCase::AtShoulder;
+  } else if (r >= result.outer - slack) {
+    result.where = TwoLinkCase::OuterBoundary;
+  } else if (r <= result.inner + slack) {
+    result.where = TwoLinkCase::InnerBoundary;
+  } else {
+    result.where = TwoLinkCase::Inside;
+  }
+  switch (result.where) {
+    case TwoLinkCase::OffPlane:
+    case TwoLinkCase::Outside:
+    case TwoLinkCase::InHole:
+      result.count = 0;
+      break;
+    case TwoLinkCase::OuterBoundary:
+    case TwoLinkCase::InnerBoundary:
+      result.count = 1;
+      break;
+    case TwoLinkCase::Inside:
+      result.count = 2;
+      break;
+    case TwoLinkCase::AtShoulder:
+      result.count = -1;
+      break;
+  }
+  return result;
+}
+
+}  // namespace ikplay

@@ -37,6 +37,7 @@ function reportToJs(report) {
 export function createApi(core) {
   let defaults;
   const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
+  let methods;
 
   /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
   class Solver {
@@ -148,7 +149,10 @@ export function createApi(core) {
       }
     }
 
-    /** The stacked Jacobian at the current pose (row-major), the inverse the method uses, and its measures. */
+    /**
+     * The stacked Jacobian at the current pose (row-major), the inverse the method uses, its measures, and the velocity
+     * ellipsoid of the first position target's effector.
+     */
     jacobian() {
       return this.handle.jacobian();
     }
@@ -200,6 +204,17 @@ export function createApi(core) {
         offset: Array.from(d.effectorOffsets.subarray(i * 3, i * 3 + 3)),
       }));
       this.root = { position: Array.from(d.root.subarray(0, 3)), quaternion: Array.from(d.root.subarray(3, 7)) };
+      this.complexJoints = d.complexJoints.map((c) => ({ name: c.name, kind: c.kind, links: Array.from(c.links) }));
+    }
+
+    #effectorIndex(effector = 0) {
+      if (typeof effector === 'string') {
+        const i = this.effectors.findIndex((e) => e.name === effector);
+        if (i < 0) throw new Error(`effector: unknown "${effector}"`);
+        return i;
+      }
+      if (!Number.isInteger(effector)) throw new Error('effector: must be a name or an index');
+      return effector;
     }
 
     get handle() {
@@ -232,6 +247,56 @@ export function createApi(core) {
       };
     }
 
+    /**
+     * The factors of forward kinematics at `pose`, as column-major 4×4 matrices (16 numbers each, as three.js
+     * Matrix4.fromArray reads): `root` (T0), and per link its `attachments` (A, the origin), `articulations` (J, the
+     * joint's motion), `arcs` (A·J) and world `frames`.
+     */
+    arcs(pose = this.defaultPose()) {
+      return this.handle.arcs(poseArray(pose, 'pose'));
+    }
+
+    /** The core's depth-first walk of the tree: [{ kind: 'push' | 'pop', link }], every link pushed and popped once. */
+    traversalEvents() {
+      return this.handle.traversalEvents();
+    }
+
+    /**
+     * The planar two-link arm that moves `effector` (name or index, default the first): { effector, origin, axis,
+     * xAxis, l1, l2, inner, outer }, or null when the scene is not one.
+     */
+    twoLinkArm(effector) {
+      return this.handle.twoLinkArm(this.#effectorIndex(effector));
+    }
+
+    /**
+     * How many poses of the two-link arm put `effector` at `target`: { count (0, 1, 2 or Infinity), case, radius,
+     * height, inner, outer, poses (both elbow solutions), reached }, or null when the scene is not a two-link arm.
+     */
+    twoLinkSolutions(target, effector) {
+      if (!Array.isArray(target) && !ArrayBuffer.isView(target)) throw new Error('target: must be 3 numbers');
+      return this.handle.twoLinkSolutions(Float64Array.from(target), this.#effectorIndex(effector));
+    }
+
+    /**
+     * `count` poses drawn uniformly within the joints' ranges (seeded: the same seed gives the same samples), with
+     * each effector's position and tool direction (xyz per sample and effector, sample-major) and, per point, 1 where
+     * the core's estimate counts it dextrous.
+     */
+    sampleWorkspace(count, seed = 1) {
+      if (!Number.isInteger(count)) throw new Error('count: must be an integer');
+      if (!Number.isInteger(seed)) throw new Error('seed: must be an integer');
+      return this.handle.sampleWorkspace(count, seed);
+    }
+
+    /**
+     * The unit normal of the plane the chain moves in, or null: every moving joint revolute about axes parallel to it
+     * or prismatic within the plane, every link and effector in the plane.
+     */
+    planeNormal() {
+      return this.handle.planeNormal();
+    }
+
     /** Joint-space interpolation; continuous revolute joints take the short way round. */
     interpolatePose(from, to, t) {
       if (typeof t !== 'number') throw new Error('t: must be a number');
@@ -257,9 +322,9 @@ export function createApi(core) {
   return {
     Scene,
     Solver,
-    /** Solver method names. */
+    /** The method table: name, label, summary, formulas, supports, parameters with defaults, ranges and docs. */
     get solverMethods() {
-      return core.solverMethods().split(', ');
+      return (methods ??= JSON.parse(core.solverMethods()));
     },
     /** Every solver parameter with its default. */
     get solverDefaults() {

@@ -75,6 +75,78 @@ export interface SceneEffector {
   offset: Vec3;
 }
 
+/** A complex joint recorded by the core: n one-DOF revolute joints on zero-length links. */
+export interface ComplexJoint {
+  /** The last link's name; the others are "<name>.1", "<name>.2". */
+  name: string;
+  kind: 'spherical' | 'universal';
+  /** Link indices, parent first. */
+  links: number[];
+}
+
+/** Column-major 4×4 matrices, 16 numbers each (three.js `Matrix4.fromArray`). */
+export interface ArcMatrices {
+  /** T0: the root's placement in the world (16 numbers). */
+  root: Float64Array;
+  /** Per link, A: the attachment to the parent (the link's origin). */
+  attachments: Float64Array;
+  /** Per link, J: the joint's motion at its pose values (the identity for a fixed joint). */
+  articulations: Float64Array;
+  /** Per link, A·J. */
+  arcs: Float64Array;
+  /** Per link, its world frame: T0 times the arcs from the root. */
+  frames: Float64Array;
+}
+
+export interface TraversalEvent {
+  kind: 'push' | 'pop';
+  link: number;
+}
+
+export interface TwoLinkArm {
+  effector: number;
+  /** On the first joint's axis, in the plane of motion. */
+  origin: Float64Array;
+  /** The first joint's world axis: the plane's normal. */
+  axis: Float64Array;
+  /** In the plane, toward the second joint at the zero pose. */
+  xAxis: Float64Array;
+  l1: number;
+  l2: number;
+  /** |l1 − l2|, the annulus' inner radius. */
+  inner: number;
+  /** l1 + l2, its outer radius. */
+  outer: number;
+}
+
+export type TwoLinkCase =
+  'off-plane' | 'outside' | 'in-hole' | 'outer-boundary' | 'inner-boundary' | 'inside' | 'at-shoulder';
+
+export interface TwoLinkSolutions {
+  /** 0, 1 or 2; Infinity at the shoulder when l1 = l2. */
+  count: number;
+  case: TwoLinkCase;
+  /** The target's distance from the first axis, in the plane. */
+  radius: number;
+  /** The target's signed distance from the plane. */
+  height: number;
+  inner: number;
+  outer: number;
+  /** Both elbow solutions (equal on an edge of the annulus). */
+  poses: [Float64Array, Float64Array];
+  /** The target, or the nearest reachable point when there is no solution. */
+  reached: Float64Array;
+}
+
+export interface WorkspaceSamples {
+  /** xyz per sample and effector, sample-major. */
+  points: Float64Array;
+  /** The unit tool direction of each point: the effector offset, or its link's z axis without one. */
+  directions: Float64Array;
+  /** 1 where the core's estimate counts the point dextrous (reached in nearly every orientation). */
+  dextrous: Uint8Array;
+}
+
 export declare class Scene {
   readonly name: string;
   /** Number of joint values in a pose (non-fixed joints, in scene order). */
@@ -84,10 +156,20 @@ export declare class Scene {
   readonly joints: SceneJoint[];
   readonly effectors: SceneEffector[];
   readonly root: { position: Vec3; quaternion: Quat };
+  readonly complexJoints: ComplexJoint[];
   defaultPose(): Float64Array;
   forwardKinematics(pose?: PoseLike): PackedFrames;
   frames(pose?: PoseLike): { links: Frame[]; effectors: Frame[] };
   interpolatePose(from: PoseLike, to: PoseLike, t: number): Float64Array;
+  arcs(pose?: PoseLike): ArcMatrices;
+  traversalEvents(): TraversalEvent[];
+  /** null unless the scene is a planar two-link arm moving `effector` (name or index; the first by default). */
+  twoLinkArm(effector?: string | number): TwoLinkArm | null;
+  twoLinkSolutions(target: ArrayLike<number>, effector?: string | number): TwoLinkSolutions | null;
+  /** Seeded: the same `count` and `seed` (default 1) give the same samples. */
+  sampleWorkspace(count: number, seed?: number): WorkspaceSamples;
+  /** The unit normal of the plane the chain moves in, or null for a spatial chain. */
+  planeNormal(): Float64Array | null;
   toJSON(): SceneJson;
   /** An IK solver; targets and parameters default to the scene's `targets` and `solver` sections. */
   createSolver(options?: CreateSolverOptions): Solver;
@@ -179,6 +261,18 @@ export interface JacobianReport {
   manipulability: number;
   /** Infinity at a singularity. */
   condition: number;
+  /** The velocity manipulability ellipsoid of the first enabled position target's effector; null without one. */
+  ellipsoid: ManipulabilityEllipsoid | null;
+}
+
+export interface ManipulabilityEllipsoid {
+  effector: string;
+  /** The effector's position (world). */
+  center: Float64Array;
+  /** The singular values of the effector's J_v (its 3 linear-velocity rows), largest first; 0 beyond its rank. */
+  radii: Float64Array;
+  /** Column-major 3×3: axis k (numbers 3k..3k+2) belongs to radii[k]; orthonormal and right-handed. */
+  axes: Float64Array;
 }
 
 export interface TraceEntry {

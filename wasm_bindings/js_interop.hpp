@@ -3,6 +3,7 @@
 
 #include <emscripten/val.h>
 
+#include <cstdint>
 #include <exception>
 #include <string>
 #include <vector>
@@ -51,6 +52,12 @@ inline emscripten::val toFloat64Array(const std::vector<double>& values) {
 
 inline emscripten::val toInt32Array(const std::vector<int>& values) {
   emscripten::val out = emscripten::val::global("Int32Array").new_(values.size());
+  out.call<void>("set", emscripten::val(emscripten::typed_memory_view(values.size(), values.data())));
+  return out;
+}
+
+inline emscripten::val toUint8Array(const std::vector<std::uint8_t>& values) {
+  emscripten::val out = emscripten::val::global("Uint8Array").new_(values.size());
   out.call<void>("set", emscripten::val(emscripten::typed_memory_view(values.size(), values.data())));
   return out;
 }

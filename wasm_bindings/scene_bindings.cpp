@@ -1,4 +1,5 @@
-// embind layer for scenes: parse and validate a scene, describe its tree, run forward kinematics in bulk.
+// embind layer for scenes: parse and validate a scene, describe its tree, run forward kinematics in bulk, and the
+// quantities the playground's lessons show (arcs, traversal, two-link cases, workspace, plane).
 #include <emscripten/bind.h>
 
 #include <cmath>
@@ -6,9 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "ikplay/arc_transforms.hpp"
+#include "ikplay/chain_analysis.hpp"
+#include "ikplay/depth_first_traversal.hpp"
 #include "ikplay/forward_kinematics.hpp"
+#include "ikplay/joints/joint_type.hpp"
 #include "ikplay/pose.hpp"
 #include "ikplay/scene.hpp"
+#include "ikplay/two_link_solution_count.hpp"
+#include "ikplay/workspace.hpp"
 #include "js_interop.hpp"
 #include "scene_model.hpp"
 
@@ -25,6 +32,37 @@ val packTransforms(const std::vector<Transform>& transforms) {
   }
   return toFloat64Array(packed);
 }
+
+// Column-major 4x4 homogeneous matrices, 16 numbers apiece: what three.js Matrix4.fromArray reads.
+val packMatrices(const std::vector<Transform>& transforms) {
+  std::vector<double> packed;
+  packed.reserve(transforms.size() * 16);
+  for (const Transform& t : transforms) {
+    for (int c = 0; c < 3; ++c) packed.insert(packed.end(), {t.rotation[c].x, t.rotation[c].y, t.rotation[c].z, 0.0});
+    packed.insert(packed.end(), {t.translation.x, t.translation.y, t.translation.z, 1.0});
+  }
+  return toFloat64Array(packed);
+}
+
+namespace {
+
+val vec3(const glm::dvec3& v) { return toFloat64Array({v.x, v.y, v.z}); }
+
+glm::dvec3 pointArgument(const val& point, const char* field) {
+  const std::vector<double> v = toVector(point);
+  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+    throw InvalidInput(std::string(field) + ": must be 3 finite numbers");
+  }
+  return {v[0], v[1], v[2]};
+}
+
+void checkEffector(const Model& model, int effector) {
+  if (effector < 0 || effector >= static_cast<int>(model.effectors.size())) {
+    throw InvalidInput("effector: must be the index of an effector, got " + std::to_string(effector));
+  }
+}
+
+}  // namespace
 
 std::vector<double> poseArgument(const Model& model, const val& pose, const char* field) {
   std::vector<double> values = emscripten::convertJSArrayToNumberVector<double>(pose);
@@ -82,6 +120,15 @@ val SceneModel::describe() const {
   out.set("effectorOffsets", toFloat64Array(effectorOffsets));
   out.set("root", packTransforms({model.root}));
   out.set("isDh", scene.dh.has_value());
+  val complexJoints = val::array();
+  for (const ComplexJoint& joint : model.complexJoints) {
+    val c = val::object();
+    c.set("name", joint.name);
+    c.set("kind", joint.kind);
+    c.set("links", toInt32Array(joint.links));
+    complexJoints.call<void>("push", c);
+  }
+  out.set("complexJoints", complexJoints);
   return out;
 }
 
@@ -97,6 +144,104 @@ val SceneModel::forwardKinematics(const val& pose) {
   });
 }
 
+val SceneModel::arcs(const val& pose) {
+  return guarded([&] {
+    arcTransforms(model, poseArgument(model, pose, "pose"), arcData);
+    std::vector<Transform> attachments, articulations, arcs;
+    for (const ArcTransform& arc : arcData.arcs) {
+      attachments.push_back(arc.attachment);
+      articulations.push_back(arc.articulation);
+      arcs.push_back(arc.arc);
+    }
+    val out = val::object();
+    out.set("root", packMatrices({model.root}));
+    out.set("attachments", packMatrices(attachments));
+    out.set("articulations", packMatrices(articulations));
+    out.set("arcs", packMatrices(arcs));
+    out.set("frames", packMatrices(arcData.frames.links));
+    return out;
+  });
+}
+
+val SceneModel::traversalEvents() const {
+  val out = val::array();
+  for (const TraversalEvent& e : ikplay::traversalEvents(model)) {
+    val event = val::object();
+    event.set("kind", std::string(e.step == TraversalStep::Push ? "push" : "pop"));
+    event.set("link", e.link);
+    out.call<void>("push", event);
+  }
+  return out;
+}
+
+val SceneModel::twoLinkArm(int effector) const {
+  return guarded([&] {
+    checkEffector(model, effector);
+    const std::optional<TwoLinkArm> arm = detectTwoLinkArm(model, effector);
+    if (!arm) return val::null();
+    val out = val::object();
+    out.set("effector", effector);
+    out.set("origin", vec3(arm->origin));
+    out.set("axis", vec3(arm->axis));
+    out.set("xAxis", vec3(arm->xAxis));
+    out.set("l1", arm->l1);
+    out.set("l2", arm->l2);
+    out.set("inner", std::abs(arm->l1 - arm->l2));
+    out.set("outer", arm->l1 + arm->l2);
+    return out;
+  });
+}
+
+val SceneModel::twoLinkSolutions(const val& target, int effector) const {
+  return guarded([&] {
+    checkEffector(model, effector);
+    const glm::dvec3 point = pointArgument(target, "target");
+    const std::optional<TwoLinkArm> arm = detectTwoLinkArm(model, effector);
+    if (!arm) return val::null();
+    const TwoLinkSolutionCount n = countTwoLinkSolutions(*arm, point);
+    val out = val::object();
+    out.set("count", n.count < 0 ? val::global("Infinity") : val(n.count));
+    out.set("case", std::string(twoLinkCaseName(n.where)));
+    out.set("radius", n.radius);
+    out.set("height", n.height);
+    out.set("inner", n.inner);
+    out.set("outer", n.outer);
+    val poses = val::array();
+    for (const std::vector<double>& p : n.solution.poses) poses.call<void>("push", toFloat64Array(p));
+    out.set("poses", poses);
+    out.set("reached", vec3(n.solution.reached));
+    return out;
+  });
+}
+
+val SceneModel::sampleWorkspace(int count, double seed) const {
+  return guarded([&] {
+    if (!(seed >= 0.0 && seed <= 4294967295.0 && seed == std::floor(seed))) {
+      throw InvalidInput("seed: must be an integer from 0 to 2^32 - 1");
+    }
+    const WorkspaceSamples samples = ikplay::sampleWorkspace(model, count, static_cast<std::uint32_t>(seed));
+    std::vector<double> points, directions;
+    points.reserve(samples.points.size() * 3);
+    directions.reserve(samples.points.size() * 3);
+    for (size_t i = 0; i < samples.points.size(); ++i) {
+      const glm::dvec3& p = samples.points[i];
+      const glm::dvec3& d = samples.directions[i];
+      points.insert(points.end(), {p.x, p.y, p.z});
+      directions.insert(directions.end(), {d.x, d.y, d.z});
+    }
+    val out = val::object();
+    out.set("points", toFloat64Array(points));
+    out.set("directions", toFloat64Array(directions));
+    out.set("dextrous", toUint8Array(dextrousMask(model, samples)));
+    return out;
+  });
+}
+
+val SceneModel::planeNormal() const {
+  const std::optional<glm::dvec3> normal = ikplay::planeNormal(model);
+  return normal ? vec3(*normal) : val::null();
+}
+
 val SceneModel::interpolate(const val& from, const val& to, double t) const {
   return guarded([&] {
     return toFloat64Array(interpolatePose(model, poseArgument(model, from, "from"), poseArgument(model, to, "to"), t));
@@ -110,7 +255,13 @@ EMSCRIPTEN_BINDINGS(ikplay_scene) {
       .function("describe", &SceneModel::describe)
       .function("defaultPose", &SceneModel::defaultPose)
       .function("forwardKinematics", &SceneModel::forwardKinematics)
-      .function("interpolate", &SceneModel::interpolate);
+      .function("interpolate", &SceneModel::interpolate)
+      .function("arcs", &SceneModel::arcs)
+      .function("traversalEvents", &SceneModel::traversalEvents)
+      .function("twoLinkArm", &SceneModel::twoLinkArm)
+      .function("twoLinkSolutions", &SceneModel::twoLinkSolutions)
+      .function("sampleWorkspace", &SceneModel::sampleWorkspace)
+      .function("planeNormal", &SceneModel::planeNormal);
   emscripten::function(
       "liveObjects", +[] { return LiveObject::count; });
 }

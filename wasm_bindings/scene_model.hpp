@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "ikplay/arc_transforms.hpp"
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/scene.hpp"
 #include "js_interop.hpp"
@@ -13,6 +14,8 @@ namespace ikplay::wasm {
 
 // Position then quaternion [x, y, z, w] of each transform, 7 numbers apiece: the layout the JS face documents.
 emscripten::val packTransforms(const std::vector<Transform>& transforms);
+// Column-major 4x4 matrices, 16 numbers apiece (three.js Matrix4.fromArray).
+emscripten::val packMatrices(const std::vector<Transform>& transforms);
 // A JS pose (typed array) as a vector, checked against the model: "<field>: expected 6 values, got 5".
 std::vector<double> poseArgument(const Model& model, const emscripten::val& pose, const char* field);
 
@@ -26,11 +29,22 @@ struct SceneModel {
   emscripten::val defaultPose() const;
   emscripten::val forwardKinematics(const emscripten::val& pose);
   emscripten::val interpolate(const emscripten::val& from, const emscripten::val& to, double t) const;
+  // { root, attachments, articulations, arcs, frames }: packMatrices of the model's root and of arcTransforms.
+  emscripten::val arcs(const emscripten::val& pose);
+  // [{ kind: "push" | "pop", link }], the depth-first walk.
+  emscripten::val traversalEvents() const;
+  // null unless detectTwoLinkArm finds the arm for `effector`.
+  emscripten::val twoLinkArm(int effector) const;
+  emscripten::val twoLinkSolutions(const emscripten::val& target, int effector) const;
+  // `seed` arrives as a JS number and is checked to be a 32-bit unsigned integer.
+  emscripten::val sampleWorkspace(int count, double seed) const;
+  emscripten::val planeNormal() const;
 
   LiveObject live;
   Scene scene;
   Model model;
   KinematicsData data;
+  ArcData arcData;
 };
 
 }  // namespace ikplay::wasm

@@ -8,7 +8,7 @@
 #include "ikplay/benchmark_set.hpp"
 #include "ikplay/goals_json.hpp"
 #include "ikplay/jacobian.hpp"
-#include "ikplay/jacobian_inverse.hpp"
+#include "ikplay/manipulability_ellipsoid.hpp"
 #include "ikplay/solvers/ik_solver.hpp"
 #include "js_interop.hpp"
 #include "scene_model.hpp"
@@ -21,6 +21,24 @@ using emscripten::val;
 template <typename Vector>
 val toFloat64(const Vector& v) {
   return toFloat64Array(v.data(), static_cast<size_t>(v.size()));
+}
+
+// The fields a step report and the iteration-0 report share.
+val stepReportToJs(const IkSolver& solver, const StepReport& r) {
+  val out = val::object();
+  out.set("iteration", r.iteration);
+  out.set("status", std::string(statusName(r.status)));
+  out.set("reason", r.reason);
+  out.set("error", r.error);
+  out.set("closestError", r.closestError);
+  out.set("delta", toFloat64Array(r.delta));
+  out.set("stepNorm", r.stepNorm);
+  out.set("damping", r.damping);
+  out.set("singularValues", toFloat64Array(r.singularValues));
+  out.set("atLimit", toInt32Array(r.jointsAtLimit));
+  out.set("restarted", r.restarted);
+  out.set("pose", toFloat64Array(solver.pose()));
+  return out;
 }
 
 val goalErrorsToJs(const Model& model, const std::vector<Goal>& goals, const std::vector<GoalError>& errors) {
@@ -52,20 +70,18 @@ class SolverHandle {
   val step() {
     return guarded([&] {
       const StepReport r = solver_.step();
-      val out = val::object();
-      out.set("iteration", r.iteration);
-      out.set("status", std::string(statusName(r.status)));
-      out.set("error", r.error);
+      val out = stepReportToJs(solver_, r);
       out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
-      out.set("delta", toFloat64Array(r.delta));
-      out.set("stepNorm", r.stepNorm);
-      out.set("damping", r.damping);
-      out.set("singularValues", toFloat64Array(r.singularValues));
-      out.set("atLimit", toInt32Array(r.jointsAtLimit));
-      out.set("restarted", r.restarted);
-      out.set("pose", toFloat64Array(solver_.pose()));
       return out;
     });
+  }
+
+  // Where the solver stands without iterating: the iteration-0 point of a plot, on the same scale as the steps.
+  val report() const {
+    const StepReport r = solver_.report();
+    val out = stepReportToJs(solver_, r);
+    out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
+    return out;
   }
 
   val solve() {
@@ -73,6 +89,7 @@ class SolverHandle {
       const SolveResult r = solver_.solve();
       val out = val::object();
       out.set("status", std::string(statusName(r.status)));
+      out.set("reason", r.reason);
       out.set("iterations", r.iterations);
       out.set("restarts", r.restarts);
       out.set("pose", toFloat64Array(r.pose));
@@ -80,6 +97,7 @@ class SolverHandle {
       out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
       out.set("closestPose", toFloat64Array(r.closestPose));
       out.set("closestError", r.closestError);
+      out.set("lastPose", toFloat64Array(r.lastPose));
       val solutions = val::array();
       for (const auto& s : r.solutions) solutions.call<void>("push", toFloat64Array(s));
       out.set("solutions", solutions);
@@ -98,13 +116,16 @@ class SolverHandle {
     });
   }
 
-  // New targets; with keepPose the solver continues from where it is (a target dragged while playing).
+  // New targets; with keepPose the solver continues from where it is (a target dragged while playing), else it
+  // goes back to its start pose. The start pose is not changed either way; a refused set changes nothing.
   void setGoals(const std::string& goalsJson, bool keepPose) {
     guarded([&] {
       std::vector<Goal> goals = parseGoals(solver_.model(), goalsJson);
-      const std::vector<double> current = solver_.pose();
-      solver_.setGoals(std::move(goals));
-      if (keepPose) solver_.reset(current);
+      if (keepPose) {
+        solver_.setGoals(std::move(goals), solver_.pose());
+      } else {
+        solver_.setGoals(std::move(goals));
+      }
     });
   }
 
@@ -113,26 +134,25 @@ class SolverHandle {
   int iteration() const { return solver_.iteration(); }
   val errors() const { return goalErrorsToJs(solver_.model(), solver_.goals(), solver_.errors()); }
 
-  // The stacked Jacobian at the current pose with the inverse the method's step uses (damped for dls/lm).
+  // The stacked Jacobian at the current pose with the inverse the method applies there in its current state.
   val jacobian() {
     return guarded([&] {
       const Model& model = solver_.model();
       forwardKinematics(model, solver_.pose(), data_);
       stackedJacobian(model, data_, solver_.goals(), jacobian_);
-      const SolverOptions& options = solver_.options();
-      const bool damped = options.method == SolverMethod::Dls || options.method == SolverMethod::Lm;
-      const Eigen::MatrixXd inverse = dampedPseudoInverse(jacobian_, damped ? options.damping : 0.0);
+      const AppliedInverse inverse = solver_.appliedInverse(jacobian_);
       const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rowMajor = jacobian_;
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverseRowMajor = inverse;
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverseRowMajor = inverse.matrix;
       val out = val::object();
       out.set("rows", static_cast<int>(jacobian_.rows()));
       out.set("cols", static_cast<int>(jacobian_.cols()));
       out.set("data", toFloat64Array(rowMajor.data(), rowMajor.size()));
       out.set("inverse", toFloat64Array(inverseRowMajor.data(), inverseRowMajor.size()));
-      out.set("inverseKind", std::string(damped ? "damped" : "pseudoinverse"));
+      out.set("inverseKind", inverse.kind);
       out.set("singularValues", toFloat64(singularValues(jacobian_)));
       out.set("manipulability", manipulability(jacobian_));
       out.set("condition", conditionNumber(jacobian_));
+      out.set("ellipsoid", ellipsoid(model));
       return out;
     });
   }
@@ -152,6 +172,25 @@ class SolverHandle {
   }
 
  private:
+  // The velocity ellipsoid of the first enabled goal with a position, from its effector's own (unweighted) J_v.
+  val ellipsoid(const Model& model) const {
+    for (const Goal& goal : solver_.goals()) {
+      if (!goal.enabled || !goal.position) continue;
+      const ManipulabilityEllipsoid e =
+          manipulabilityEllipsoid(effectorJacobian(model, data_, goal.effector).topRows(3));
+      val out = val::object();
+      out.set("effector", model.effectors[goal.effector].name);
+      out.set("center", toFloat64Array({data_.effectors[goal.effector].translation.x,
+                                        data_.effectors[goal.effector].translation.y,
+                                        data_.effectors[goal.effector].translation.z}));
+      out.set("radii", toFloat64Array({e.radii.x, e.radii.y, e.radii.z}));
+      out.set("axes", toFloat64Array({e.axes[0].x, e.axes[0].y, e.axes[0].z, e.axes[1].x, e.axes[1].y, e.axes[1].z,
+                                      e.axes[2].x, e.axes[2].y, e.axes[2].z}));
+      return out;
+    }
+    return val::null();
+  }
+
   LiveObject live_;
   IkSolver solver_;
   KinematicsData data_;
@@ -166,7 +205,7 @@ val runBenchmark(const std::string& setJson) {
     const SolverOptions options = parseSolverOptions(set.scene.solverJson.empty() ? "{}" : set.scene.solverJson);
     const std::vector<BenchmarkSolution> solutions = runBenchmarkSet(set, options);
     val out = val::object();
-    out.set("summary", benchmarkSummaryJson(summarizeBenchmark(solverMethodName(options.method), solutions)));
+    out.set("summary", benchmarkSummaryJson(summarizeBenchmark(options.method, solutions)));
     out.set("solutions", benchmarkSolutionsJson(solutions));
     return out;
   });
@@ -176,6 +215,7 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
   emscripten::class_<SolverHandle>("SolverHandle")
       .constructor(&SolverHandle::create, emscripten::allow_raw_pointers())
       .function("step", &SolverHandle::step)
+      .function("report", &SolverHandle::report)
       .function("solve", &SolverHandle::solve)
       .function("reset", &SolverHandle::reset)
       .function("setGoals", &SolverHandle::setGoals)
@@ -187,7 +227,7 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
       .function("trace", &SolverHandle::trace);
   emscripten::function("runBenchmark", &runBenchmark);
   emscripten::function(
-      "solverMethods", +[] { return solverMethodNames(); });
+      "solverMethods", +[] { return solverMethodsJson(); });
   emscripten::function(
       "defaultSolverOptions", +[] { return writeSolverOptions(SolverOptions{}); });
 }

@@ -1,6 +1,7 @@
 // Forward kinematics two ways: the flat parent-before-child loop and the lecture's stack traversal.
 #include "ikplay/forward_kinematics.hpp"
 
+#include "ikplay/depth_first_traversal.hpp"
 #include "ikplay/joints/joint_type.hpp"
 
 namespace ikplay {
@@ -36,40 +37,16 @@ void forwardKinematics(const Model& model, const std::vector<double>& pose, Kine
 }
 
 void forwardKinematicsTraversal(const Model& model, const std::vector<double>& pose, KinematicsData& data) {
-  const int n = static_cast<int>(model.links.size());
-  data.links.resize(n);
-
-  // Children of every node in one flat array (node 0 is the root, node i + 1 is link i): childStart[v] ..
-  // childStart[v + 1] indexes `children`.
-  std::vector<int> childStart(n + 2, 0);
-  for (const Link& link : model.links) ++childStart[link.parent + 2];
-  for (int v = 0; v <= n; ++v) childStart[v + 1] += childStart[v];
-  std::vector<int> children(n);
-  std::vector<int> fill(childStart.begin(), childStart.end() - 1);
-  for (int i = 0; i < n; ++i) children[fill[model.links[i].parent + 1]++] = i;
-
-  // The stack of transforms holds the world frame of every node on the current path; `path` holds each one's
-  // node and the next child to visit.
-  struct Visit {
-    int node;
-    int nextChild;
-  };
+  data.links.resize(model.links.size());
+  // The stack of transforms holds the world frame of every node on the current path, the root's at the bottom.
   std::vector<Transform> transforms{model.root};
-  std::vector<Visit> path{{0, childStart[0]}};
-  while (!path.empty()) {
-    Visit& top = path.back();
-    if (top.nextChild == childStart[top.node + 1]) {
-      // Every child explored: backtrack.
-      transforms.pop_back();
-      path.pop_back();
-      continue;
-    }
-    const int link = children[top.nextChild++];
-    const Transform world = transforms.back() * arc(model, link, pose);
-    data.links[link] = world;
-    transforms.push_back(world);
-    path.push_back({link + 1, childStart[link + 1]});
-  }
+  depthFirstTraversal(
+      model,
+      [&](int link) {
+        transforms.push_back(transforms.back() * arc(model, link, pose));
+        data.links[link] = transforms.back();
+      },
+      [&](int) { transforms.pop_back(); });
   placeEffectors(model, data);
 }
 

@@ -27,7 +27,17 @@ export async function run(): Promise<number> {
   const status: string = result.status;
   const j = solver.jacobian();
   const entries: number = j.rows * j.cols + j.data.length + j.singularValues.length;
+  const radius: number = j.ellipsoid ? j.ellipsoid.radii[0] + j.ellipsoid.axes[8] : 0;
+  const arcs = model.arcs();
+  const steps: number = arcs.frames.length + model.traversalEvents().filter((e) => e.kind === 'push').length;
+  const arm = model.twoLinkArm('hand');
+  const cases = model.twoLinkSolutions([0, 1, 0]);
+  const count: number = (arm ? arm.outer : 0) + (cases ? cases.count + cases.poses[1].length : 0);
+  const samples = model.sampleWorkspace(100, 7);
+  const normal = model.planeNormal();
+  const joints: string = model.complexJoints.map((c) => c.kind + c.links.length).join();
   solver.dispose();
   model.dispose();
-  return x + total + entries + name.length + status.length;
+  const extra = radius + steps + count + samples.dextrous[0] + (normal ? normal[2] : 0) + joints.length;
+  return x + total + entries + name.length + status.length + extra;
 }

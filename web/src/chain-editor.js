@@ -376,22 +376,16 @@ export class ChainEditor {
           }),
           limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited',
         ),
-        limited
-          ? h(
-              'label',
-              {},
-              h('span', {}, 'min'),
-              numberField(`${base}.joint.limits[0]`, joint.limits[0], this.#setField),
+        ...(limited
+          ? ['min', 'max'].map((end, c) =>
+              h(
+                'label',
+                {},
+                h('span', {}, end),
+                numberField(`${base}.joint.limits[${c}]`, joint.limits[c], this.#setField),
+              ),
             )
-          : '',
-        limited
-          ? h(
-              'label',
-              {},
-              h('span', {}, 'max'),
-              numberField(`${base}.joint.limits[1]`, joint.limits[1], this.#setField),
-            )
-          : '',
+          : []),
       ),
     );
   }

@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
     }
     for (const std::string& name : solverNames) {
       const SolverOptions options = benchOptions(name);
-      if (options.method == SolverMethod::Fabrik && !spec.positionOnly) continue;
+      if (options.method == "fabrik" && !spec.positionOnly) continue;
       record(spec.name, summarizeBenchmark(name, runBenchmarkSet(set, options)), true);
     }
     if (set.scene.dh && !spec.positionOnly) {

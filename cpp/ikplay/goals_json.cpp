@@ -1,106 +1,79 @@
 // The `targets` and `solver` sections of a scene, read and written.
 #include "ikplay/goals_json.hpp"
 
-#include <functional>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
+#include "ikplay/enum_names.hpp"
 #include "ikplay/json_fields.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
 namespace {
 
 Json vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
 
-const char* limitsModeName(LimitsMode mode) {
-  switch (mode) {
-    case LimitsMode::Off:
-      return "off";
-    case LimitsMode::Clamp:
-      return "clamp";
-    case LimitsMode::Nullspace:
-      break;
+// Reads and writes a parameter's value by the type of its SolverOptions member.
+struct ReadMember {
+  const Json& value;
+  const std::string& path;
+  SolverOptions& options;
+  void operator()(double SolverOptions::*m) const { options.*m = readNumber(value, path); }
+  void operator()(int SolverOptions::*m) const { options.*m = readInteger(value, path); }
+  void operator()(bool SolverOptions::*m) const { options.*m = readBool(value, path); }
+  void operator()(std::uint64_t SolverOptions::*m) const {
+    const int number = readInteger(value, path);
+    // An unsigned member would wrap a negative number round silently.
+    if (number < 0) failField(path, "must be at least 0");
+    options.*m = static_cast<std::uint64_t>(number);
   }
-  return "nullspace";
-}
-
-// One entry per SolverOptions member: its JSON key, how to read it and how to write it.
-struct OptionField {
-  const char* key;
-  std::function<void(const Json&, const std::string&, SolverOptions&)> read;
-  std::function<Json(const SolverOptions&)> write;
+  void operator()(LimitsMode SolverOptions::*m) const {
+    const std::string name = readString(value, path);
+    const std::optional<LimitsMode> mode = enumFromName(kLimitsModeNames, name);
+    if (!mode) failField(path, "unknown limits mode \"" + name + "\" (allowed: " + enumNames(kLimitsModeNames) + ")");
+    options.*m = *mode;
+  }
+  // One number stands for every joint (nullspaceGains).
+  void operator()(std::vector<double> SolverOptions::*m) const {
+    options.*m = value.is_number() ? std::vector<double>{readNumber(value, path)} : readNumbers(value, path);
+  }
 };
 
-template <typename T>
-OptionField numberField(const char* key, T SolverOptions::*member) {
-  return {key,
-          [member](const Json& value, const std::string& path, SolverOptions& options) {
-            if constexpr (std::is_same_v<T, double>) {
-              options.*member = readNumber(value, path);
-            } else if constexpr (std::is_same_v<T, bool>) {
-              options.*member = readBool(value, path);
-            } else {
-              const int number = readInteger(value, path);
-              // Unsigned members (the seed) would wrap a negative number round silently.
-              if (std::is_unsigned_v<T> && number < 0) failField(path, "must be at least 0");
-              options.*member = static_cast<T>(number);
-            }
-          },
-          [member](const SolverOptions& options) { return Json(options.*member); }};
-}
+struct WriteMember {
+  const SolverOptions& options;
+  Json operator()(LimitsMode SolverOptions::*m) const { return enumName(kLimitsModeNames, options.*m); }
+  template <typename T>
+  Json operator()(T SolverOptions::*m) const {
+    return Json(options.*m);
+  }
+};
 
-const std::vector<OptionField>& optionFields() {
-  static const std::vector<OptionField> fields = {
-      {"method",
-       [](const Json& value, const std::string& path, SolverOptions& options) {
-         const std::string name = readString(value, path);
-         const auto method = solverMethodFromName(name);
-         if (!method) failField(path, "unknown solver \"" + name + "\" (allowed: " + solverMethodNames() + ")");
-         options.method = *method;
-       },
-       [](const SolverOptions& options) { return Json(solverMethodName(options.method)); }},
-      numberField("positionTolerance", &SolverOptions::positionTolerance),
-      numberField("orientationTolerance", &SolverOptions::orientationTolerance),
-      numberField("maxIterations", &SolverOptions::maxIterations),
-      numberField("timeBudgetMs", &SolverOptions::timeBudgetMs),
-      numberField("damping", &SolverOptions::damping),
-      numberField("adaptiveDamping", &SolverOptions::adaptiveDamping),
-      numberField("adaptiveThreshold", &SolverOptions::adaptiveThreshold),
-      numberField("svdCutoff", &SolverOptions::svdCutoff),
-      numberField("maxJointStep", &SolverOptions::maxJointStep),
-      numberField("maxTargetDistance", &SolverOptions::maxTargetDistance),
-      numberField("stepSize", &SolverOptions::stepSize),
-      {"nullspaceGains",
-       [](const Json& value, const std::string& path, SolverOptions& options) {
-         options.nullspaceGains =
-             value.is_number() ? std::vector<double>{readNumber(value, path)} : readNumbers(value, path);
-       },
-       [](const SolverOptions& options) { return Json(options.nullspaceGains); }},
-      {"restPose",
-       [](const Json& value, const std::string& path, SolverOptions& options) {
-         options.restPose = readNumbers(value, path);
-       },
-       [](const SolverOptions& options) { return Json(options.restPose); }},
-      {"limits",
-       [](const Json& value, const std::string& path, SolverOptions& options) {
-         const std::string name = readString(value, path);
-         for (LimitsMode mode : {LimitsMode::Off, LimitsMode::Clamp, LimitsMode::Nullspace}) {
-           if (name == limitsModeName(mode)) {
-             options.limits = mode;
-             return;
-           }
-         }
-         failField(path, "unknown limits mode \"" + name + "\" (allowed: off, clamp, nullspace)");
-       },
-       [](const SolverOptions& options) { return Json(limitsModeName(options.limits)); }},
-      numberField("maxRestarts", &SolverOptions::maxRestarts),
-      numberField("seed", &SolverOptions::seed),
-      numberField("stallIterations", &SolverOptions::stallIterations),
-      numberField("stallTolerance", &SolverOptions::stallTolerance),
-      numberField("restartIterations", &SolverOptions::restartIterations),
-      numberField("restartTolerance", &SolverOptions::restartTolerance),
-      numberField("recordTrace", &SolverOptions::recordTrace),
-  };
-  return fields;
+Json parameterJson(const SolverParameter& p, const SolverOptions& defaults) {
+  Json out = {{"name", p.name},         {"label", p.label},
+              {"doc", p.doc},           {"default", std::visit(WriteMember{defaults}, p.member)},
+              {"min", p.min},           {"max", p.max},
+              {"positive", p.positive}, {"slider", Json::array({p.sliderMin, p.sliderMax, p.sliderStep})}};
+  std::visit(
+      [&](auto member) {
+        using T = std::remove_reference_t<decltype(defaults.*member)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          out["kind"] = "boolean";
+        } else if constexpr (std::is_same_v<T, LimitsMode>) {
+          out["kind"] = "choice";
+          Json choices = Json::array();
+          for (const auto& entry : kLimitsModeNames) choices.push_back(entry.second);
+          out["choices"] = choices;
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          out["kind"] = "numbers";
+        } else if constexpr (std::is_same_v<T, double>) {
+          out["kind"] = "number";
+        } else {
+          out["kind"] = "integer";
+        }
+      },
+      p.member);
+  return out;
 }
 
 }  // namespace
@@ -155,21 +128,50 @@ std::string writeGoals(const Model& model, const std::vector<Goal>& goals) {
 SolverOptions parseSolverOptions(const std::string& json, const std::string& field) {
   const Json document = parseJsonText(json, field);
   requireObject(document, field);
-  SolverOptions options;
+  // The method first: its own defaults apply to every key not given.
+  std::string method = SolverOptions{}.method;
+  if (document.contains("method")) method = readString(document["method"], fieldMember(field, "method"));
+  requireSolverMethod(method, fieldMember(field, "method"));
+  SolverOptions options = defaultSolverOptions(method);
   for (const auto& item : document.items()) {
-    const auto& fields = optionFields();
-    const auto match = std::find_if(fields.begin(), fields.end(),
-                                    [&](const OptionField& candidate) { return item.key() == candidate.key; });
-    if (match == fields.end()) failField(fieldMember(field, item.key()), "unknown key");
-    match->read(item.value(), fieldMember(field, item.key()), options);
+    if (item.key() == "method") continue;
+    const SolverParameter* parameter = findSolverParameter(item.key());
+    if (!parameter) failField(fieldMember(field, item.key()), "unknown key");
+    std::visit(ReadMember{item.value(), fieldMember(field, item.key()), options}, parameter->member);
   }
   return options;
 }
 
 std::string writeSolverOptions(const SolverOptions& options) {
-  Json document = Json::object();
-  for (const OptionField& entry : optionFields()) document[entry.key] = entry.write(options);
+  Json document = {{"method", options.method}};
+  for (const SolverParameter& p : solverParameters()) document[p.name] = std::visit(WriteMember{options}, p.member);
   return document.dump();
+}
+
+std::string solverMethodsJson() {
+  Json methods = Json::array();
+  for (const SolverMethodInfo* method : solverMethods()) {
+    const SolverOptions defaults = defaultSolverOptions(method->name);
+    const MethodSupport& s = method->supports;
+    Json parameters = Json::array();
+    for (const char* name : commonSolverParameters())
+      parameters.push_back(parameterJson(*findSolverParameter(name), defaults));
+    for (const char* name : method->parameters)
+      parameters.push_back(parameterJson(*findSolverParameter(name), defaults));
+    methods.push_back({{"name", method->name},
+                       {"label", method->label},
+                       {"summary", method->summary},
+                       {"formulas", method->formulas},
+                       {"supports",
+                        {{"jacobian", s.jacobian},
+                         {"orientation", s.orientation},
+                         {"multipleEffectors", s.multipleEffectors},
+                         {"limits", s.limits},
+                         {"nullspace", s.nullspace},
+                         {"velocityStep", s.velocityStep}}},
+                       {"parameters", parameters}});
+  }
+  return methods.dump();
 }
 
 }  // namespace ikplay

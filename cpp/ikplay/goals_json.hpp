@@ -6,7 +6,7 @@
 
 #include "ikplay/goals.hpp"
 #include "ikplay/model.hpp"
-#include "ikplay/solvers/ik_solver.hpp"
+#include "ikplay/solvers/solver_types.hpp"
 
 namespace ikplay {
 
@@ -16,10 +16,14 @@ namespace ikplay {
 std::vector<Goal> parseGoals(const Model& model, const std::string& json, const std::string& field = "targets");
 std::string writeGoals(const Model& model, const std::vector<Goal>& goals);
 
-// `{ "method": "dls", ...parameters }` with SolverOptions' members as keys (camelCase, same names); limits is
-// "off" | "clamp" | "nullspace"; nullspaceGains a number or an array. Absent keys keep their defaults; an unknown
-// key is an error. Throws InvalidInput: "solver.method: unknown solver \"x\" (allowed: analytic2, ...)".
+// `{ "method": "dls", ...parameters }` with the parameter table's keys (solver_parameters.cpp: SolverOptions' member
+// names); limits is "off" | "clamp" | "nullspace"; nullspaceGains a number or an array. Absent keys keep the method's
+// defaults (defaultSolverOptions); an unknown key is an error. Throws InvalidInput:
+// "solver.method: unknown solver \"x\" (allowed: analytic2, ...)". Ranges are checked by checkSolverOptions.
 SolverOptions parseSolverOptions(const std::string& json, const std::string& field = "solver");
 std::string writeSolverOptions(const SolverOptions& options);
+// The method table as JSON: [{ name, label, summary, formulas, supports: {...}, parameters: [{ name, label, doc,
+// kind, default, min, max, positive, slider: [min, max, step], choices? }] }], for the bindings and the CLI's help.
+std::string solverMethodsJson();
 
 }  // namespace ikplay

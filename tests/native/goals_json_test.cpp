@@ -57,7 +57,7 @@ TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
   const SolverOptions options = parseSolverOptions(
       R"({"method": "lm", "positionTolerance": 1e-4, "maxIterations": 50, "damping": 0.2, "adaptiveDamping": true,
           "nullspaceGains": 0.5, "restPose": [0, 1], "limits": "nullspace", "seed": 7, "recordTrace": true})");
-  EXPECT_EQ(options.method, SolverMethod::Lm);
+  EXPECT_EQ(options.method, "lm");
   EXPECT_EQ(options.positionTolerance, 1e-4);
   EXPECT_EQ(options.maxIterations, 50);
   EXPECT_TRUE(options.adaptiveDamping);
@@ -68,8 +68,8 @@ TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
   EXPECT_EQ(again.restPose, options.restPose);
   EXPECT_EQ(again.damping, 0.2);
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"method": "x"})"); }),
-            "solver.method: unknown solver \"x\" (allowed: analytic2, transpose, pinv, pinv-svd, dls, sdls, lm, ccd, "
-            "fabrik)");
+            "solver.method: unknown solver \"x\" (allowed: analytic2, transpose, pinv, pinv-svd, dls, sdls, lm, "
+            "dogleg, ccd, fabrik)");
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"speed": 1})"); }), "solver.speed: unknown key");
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"limits": "soft"})"); }),
             "solver.limits: unknown limits mode \"soft\" (allowed: off, clamp, nullspace)");
@@ -90,7 +90,7 @@ TEST(BenchmarkSet, RoundTripsAndScoresSolutionsByForwardKinematics) {
   const BenchmarkSet again = parseBenchmarkSet(writeBenchmarkSet(set));
   EXPECT_EQ(*again.targets[1][0].position, *set.targets[1][0].position);
   SolverOptions options;
-  options.method = SolverMethod::Lm;
+  options.method = "lm";
   const std::vector<BenchmarkSolution> solutions = runBenchmarkSet(set, options);
   ASSERT_EQ(solutions.size(), 2u);
   for (size_t i = 0; i < solutions.size(); ++i) {

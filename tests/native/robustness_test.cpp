@@ -103,6 +103,8 @@ bool isStop(SolveStatus status) {
   switch (status) {
     case SolveStatus::Converged:
     case SolveStatus::Unreachable:
+    case SolveStatus::Stalled:
+    case SolveStatus::Diverged:
     case SolveStatus::MaxIterations:
     case SolveStatus::Singular:
     case SolveStatus::Timeout:
@@ -263,7 +265,7 @@ std::string runSetSolve(const std::string& text) {
   }
   try {
     SolverOptions options;
-    options.method = text.size() % 2 ? SolverMethod::Dls : SolverMethod::Lm;
+    options.method = text.size() % 2 ? "dls" : "lm";
     options.maxIterations = 20;
     FiniteCheck check;
     for (const BenchmarkSolution& solution : runBenchmarkSet(set, options)) {
@@ -764,9 +766,7 @@ const std::vector<StressOptions>& stressOptions() {
   return options;
 }
 
-const SolverMethod kMethods[] = {SolverMethod::Analytic2, SolverMethod::Transpose, SolverMethod::Pinv,
-                                 SolverMethod::PinvSvd,   SolverMethod::Dls,       SolverMethod::Sdls,
-                                 SolverMethod::Lm,        SolverMethod::Ccd,       SolverMethod::Fabrik};
+const char* kMethods[] = {"analytic2", "transpose", "pinv", "pinv-svd", "dls", "sdls", "lm", "ccd", "fabrik"};
 
 const std::regex kSolverField(R"(^(targets|solver|pose)[\w\[\].]*: )");
 
@@ -787,9 +787,8 @@ std::string stress(const Model& model, const std::vector<Goal>& goals, SolverOpt
 
 // No rows (every goal disabled) or no columns (no moving joint): Eigen's JacobiSVD crashes on such a matrix, so
 // these run in the death test below, one child process per combination.
-bool emptyJacobian(const Model& model, const std::vector<Goal>& goals, SolverMethod method) {
-  const bool jacobianMethod =
-      method != SolverMethod::Analytic2 && method != SolverMethod::Ccd && method != SolverMethod::Fabrik;
+bool emptyJacobian(const Model& model, const std::vector<Goal>& goals, std::string method) {
+  const bool jacobianMethod = method != "analytic2" && method != "ccd" && method != "fabrik";
   return jacobianMethod && (stackedRows(goals) == 0 || model.dof() == 0);
 }
 
@@ -800,7 +799,7 @@ TEST(Robustness, SolverStressEndsInADefinedStopWithFiniteNumbers) {
     const std::vector<std::vector<double>> starts = {m.model.defaultPose(),
                                                      std::vector<double>(m.model.dof(), 0.0)};  // stretched, singular
     for (const StressGoals& g : stressGoals(m.model)) {
-      for (SolverMethod method : kMethods) {
+      for (const char* method : kMethods) {
         for (const StressOptions& o : stressOptions()) {
           for (size_t s = 0; s < starts.size(); ++s) {
             SolverOptions options;
@@ -810,7 +809,7 @@ TEST(Robustness, SolverStressEndsInADefinedStopWithFiniteNumbers) {
             const std::string problem = stress(m.model, g.goals, options, starts[s]);
             ++solved;
             if (!problem.empty()) {
-              failures.push_back(m.name + " / " + solverMethodName(method) + " / " + g.name + " / " + o.name +
+              failures.push_back(m.name + " / " + method + " / " + g.name + " / " + o.name +
                                  (s ? " / zero start" : " / default start") + ": " + problem);
             }
           }
@@ -887,14 +886,14 @@ TEST(RobustnessSolverSide, EmptyJacobianEndsInADefinedStop) {
   std::vector<NamedCase> cases;
   for (const StressModel& m : models) {
     for (const StressGoals& g : stressGoals(m.model)) {
-      for (SolverMethod method : kMethods) {
+      for (const char* method : kMethods) {
         if (!emptyJacobian(m.model, g.goals, method)) continue;
         for (const StressOptions& o : stressOptions()) {
           for (const std::vector<double>& start : {m.model.defaultPose(), std::vector<double>(m.model.dof(), 0.0)}) {
             SolverOptions options;
             options.method = method;
             o.apply(options);
-            cases.push_back({m.name + " / " + solverMethodName(method) + " / " + g.name + " / " + o.name,
+            cases.push_back({m.name + " / " + method + " / " + g.name + " / " + o.name,
                              [&m, goals = g.goals, options, start] { return stress(m.model, goals, options, start); }});
           }
         }

@@ -43,21 +43,21 @@ bool allFinite(const std::vector<double>& pose) {
   return true;
 }
 
-SolverOptions optionsFor(SolverMethod method) {
+SolverOptions optionsFor(std::string method) {
   SolverOptions options;
   options.method = method;
   options.maxIterations = 2000;
-  options.damping = method == SolverMethod::Lm ? 1e-3 : 0.05;
-  options.maxJointStep = method == SolverMethod::Lm ? 0.0 : 0.3;
+  options.damping = method == "lm" ? 1e-3 : 0.05;
+  options.maxJointStep = method == "lm" ? 0.0 : 0.3;
   options.stallIterations = 50;
   // CCD's convergence is linear and slow near the goal.
-  if (method == SolverMethod::Ccd) options.maxIterations = 20000;
+  if (method == "ccd") options.maxIterations = 20000;
   return options;
 }
 
 struct ArmCase {
   const char* file;
-  SolverMethod method;
+  std::string method;
   bool orientation;
 };
 
@@ -76,27 +76,26 @@ TEST_P(ReferenceArm, ConvergesOnReachableTargetsCheckedByForwardKinematics) {
     const std::vector<Goal> goals = goalsAt(model, target, param.orientation);
     IkSolver solver(model, goals, options, start);
     const SolveResult result = solver.solve();
-    EXPECT_EQ(result.status, SolveStatus::Converged) << param.file << " " << solverMethodName(param.method);
+    EXPECT_EQ(result.status, SolveStatus::Converged) << param.file << " " << param.method;
     EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5))
-        << param.file << " " << solverMethodName(param.method) << " trial " << trial;
+        << param.file << " " << param.method << " trial " << trial;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Methods, ReferenceArm,
-    ::testing::Values(
-        ArmCase{"puma560.json", SolverMethod::Transpose, false}, ArmCase{"puma560.json", SolverMethod::Pinv, true},
-        ArmCase{"ur5.json", SolverMethod::Pinv, true}, ArmCase{"iiwa14.json", SolverMethod::Pinv, true},
-        ArmCase{"puma560.json", SolverMethod::PinvSvd, true}, ArmCase{"iiwa14.json", SolverMethod::PinvSvd, true},
-        ArmCase{"puma560.json", SolverMethod::Dls, true}, ArmCase{"ur5.json", SolverMethod::Dls, true},
-        ArmCase{"iiwa14.json", SolverMethod::Dls, true}, ArmCase{"puma560.json", SolverMethod::Sdls, true},
-        ArmCase{"iiwa14.json", SolverMethod::Sdls, true}, ArmCase{"puma560.json", SolverMethod::Lm, true},
-        ArmCase{"ur5.json", SolverMethod::Lm, true}, ArmCase{"iiwa14.json", SolverMethod::Lm, true},
-        ArmCase{"puma560.json", SolverMethod::Ccd, false}, ArmCase{"iiwa14.json", SolverMethod::Ccd, false},
-        ArmCase{"ur5.json", SolverMethod::Fabrik, false}, ArmCase{"iiwa14.json", SolverMethod::Fabrik, false}),
+    ::testing::Values(ArmCase{"puma560.json", "transpose", false}, ArmCase{"puma560.json", "pinv", true},
+                      ArmCase{"ur5.json", "pinv", true}, ArmCase{"iiwa14.json", "pinv", true},
+                      ArmCase{"puma560.json", "pinv-svd", true}, ArmCase{"iiwa14.json", "pinv-svd", true},
+                      ArmCase{"puma560.json", "dls", true}, ArmCase{"ur5.json", "dls", true},
+                      ArmCase{"iiwa14.json", "dls", true}, ArmCase{"puma560.json", "sdls", true},
+                      ArmCase{"iiwa14.json", "sdls", true}, ArmCase{"puma560.json", "lm", true},
+                      ArmCase{"ur5.json", "lm", true}, ArmCase{"iiwa14.json", "lm", true},
+                      ArmCase{"puma560.json", "ccd", false}, ArmCase{"iiwa14.json", "ccd", false},
+                      ArmCase{"ur5.json", "fabrik", false}, ArmCase{"iiwa14.json", "fabrik", false}),
     [](const ::testing::TestParamInfo<ArmCase>& info) {
-      std::string name = std::string(info.param.file).substr(0, std::string(info.param.file).find('.')) + "_" +
-                         solverMethodName(info.param.method);
+      std::string name =
+          std::string(info.param.file).substr(0, std::string(info.param.file).find('.')) + "_" + info.param.method;
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return name;
     });
@@ -106,7 +105,7 @@ TEST(LevenbergMarquardt, SolvesFullPoseTargetsFromTheMidLimitPoseWithinLimits) {
     const Model model = fixtures::loadRobot(file);
     std::mt19937 rng(17);
     SolverOptions options;
-    options.method = SolverMethod::Lm;
+    options.method = "lm";
     options.maxIterations = 5000;
     std::vector<double> mid(model.dof());
     for (int i = 0; i < model.dof(); ++i) {
@@ -125,8 +124,7 @@ TEST(LevenbergMarquardt, SolvesFullPoseTargetsFromTheMidLimitPoseWithinLimits) {
 
 TEST(Solvers, ConvergeOnRandomTreesWithSeveralPositionGoals) {
   std::mt19937 rng(23);
-  for (SolverMethod method :
-       {SolverMethod::Dls, SolverMethod::Sdls, SolverMethod::Lm, SolverMethod::Ccd, SolverMethod::PinvSvd}) {
+  for (const char* method : {"dls", "sdls", "lm", "ccd", "pinv-svd"}) {
     for (int trial = 0; trial < 4; ++trial) {
       const Model model = fixtures::randomTree(rng, 14, false);
       const std::vector<double> target = fixtures::randomPose(model, rng);
@@ -134,13 +132,13 @@ TEST(Solvers, ConvergeOnRandomTreesWithSeveralPositionGoals) {
       for (double& q : start) q += std::uniform_real_distribution<double>(-0.15, 0.15)(rng);
       std::vector<Goal> goals = goalsAt(model, target, false);
       // CCD serves one goal at a time, so goals pulling a shared joint apart make it crawl: it gets one goal.
-      if (method == SolverMethod::Ccd) goals.resize(1);
+      if (method == "ccd") goals.resize(1);
       SolverOptions options = optionsFor(method);
       options.maxIterations = 5000;
       IkSolver solver(model, goals, options, start);
       const SolveResult result = solver.solve();
       EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5))
-          << solverMethodName(method) << " trial " << trial << " status " << statusName(result.status);
+          << method << " trial " << trial << " status " << statusName(result.status);
     }
   }
 }
@@ -154,7 +152,7 @@ TEST(AnalyticTwoLink, ReturnsBothElbowsExactly) {
   Goal goal;
   goal.position = glm::dvec3(0.9, 0.8, 0.0);
   SolverOptions options;
-  options.method = SolverMethod::Analytic2;
+  options.method = "analytic2";
   IkSolver solver(model, {goal}, options, {0.0, 0.0});
   const SolveResult result = solver.solve();
   EXPECT_EQ(result.status, SolveStatus::Converged);
@@ -174,7 +172,7 @@ TEST(AnalyticTwoLink, ReturnsBothElbowsExactly) {
 TEST(AnalyticTwoLink, OutsideTheAnnulusIsUnreachableWithTheNearestReachablePoint) {
   const Model model = fixtures::planarArm({1.0, 0.4});
   SolverOptions options;
-  options.method = SolverMethod::Analytic2;
+  options.method = "analytic2";
   for (const glm::dvec3& target : {glm::dvec3(3.0, 4.0, 0.0), glm::dvec3(0.3, 0.4, 0.0)}) {
     Goal goal;
     goal.position = target;
@@ -197,7 +195,7 @@ TEST(AnalyticTwoLink, RefusesAnArmThatIsNotPlanarTwoLink) {
   Goal goal;
   goal.position = glm::dvec3(1.0, 0.0, 0.0);
   SolverOptions options;
-  options.method = SolverMethod::Analytic2;
+  options.method = "analytic2";
   EXPECT_THROW(IkSolver(model, {goal}, options, {0.0, 0.0, 0.0}), InvalidInput);
 }
 
@@ -205,7 +203,7 @@ TEST(Nullspace, MovesTowardTheRestPoseWhileTheEffectorStaysWithinTolerance) {
   const Model model = fixtures::planarArm({1.0, 1.0, 1.0});
   const std::vector<double> start = {0.9, -1.2, 1.0};
   std::vector<Goal> goals = goalsAt(model, start, false);
-  for (SolverMethod method : {SolverMethod::PinvSvd, SolverMethod::Dls, SolverMethod::Lm}) {
+  for (const char* method : {"pinv-svd", "dls", "lm"}) {
     SolverOptions options;
     options.method = method;
     options.damping = 1e-4;
@@ -227,9 +225,9 @@ TEST(Nullspace, MovesTowardTheRestPoseWhileTheEffectorStaysWithinTolerance) {
       forwardKinematics(model, solver.pose(), data);
       drift = std::max(drift, glm::length(data.effectors[0].translation - *goals[0].position));
     }
-    EXPECT_EQ(solver.status(), SolveStatus::Converged) << solverMethodName(method);
-    EXPECT_LT(distanceToRest(), 0.8 * before) << solverMethodName(method);
-    EXPECT_LT(drift, options.positionTolerance) << solverMethodName(method);
+    EXPECT_EQ(solver.status(), SolveStatus::Converged) << method;
+    EXPECT_LT(distanceToRest(), 0.8 * before) << method;
+    EXPECT_LT(drift, options.positionTolerance) << method;
   }
 }
 
@@ -237,18 +235,18 @@ TEST(Limits, EnforcedLimitsAreNeverViolatedAtAnyStep) {
   const Model model = fixtures::loadRobot("puma560.json");
   std::mt19937 rng(31);
   for (LimitsMode mode : {LimitsMode::Clamp, LimitsMode::Nullspace}) {
-    for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm, SolverMethod::Ccd, SolverMethod::Transpose}) {
+    for (const char* method : {"dls", "lm", "ccd", "transpose"}) {
       SolverOptions options = optionsFor(method);
       options.limits = mode;
       options.recordTrace = true;
       options.maxIterations = 300;
       // Targets partly outside the reachable set push joints against their limits.
-      std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), method != SolverMethod::Ccd);
+      std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), method != "ccd");
       *goals[0].position *= 1.3;
       IkSolver solver(model, goals, options, std::vector<double>(model.dof(), 0.0));
       const SolveResult result = solver.solve();
       for (const TraceEntry& entry : result.trace) {
-        ASSERT_TRUE(withinLimits(model, entry.pose)) << solverMethodName(method) << " step " << entry.iteration;
+        ASSERT_TRUE(withinLimits(model, entry.pose)) << method << " step " << entry.iteration;
       }
       EXPECT_TRUE(withinLimits(model, result.pose));
     }
@@ -257,7 +255,7 @@ TEST(Limits, EnforcedLimitsAreNeverViolatedAtAnyStep) {
 
 TEST(Singularity, StretchedStartGivesNoNanWithDlsAndLm) {
   const Model model = fixtures::planarArm({1.0, 0.8, 0.6});
-  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm}) {
+  for (const char* method : {"dls", "lm"}) {
     for (const glm::dvec3& target : {glm::dvec3(1.2, 0.9, 0.0), glm::dvec3(2.4, 0.0, 0.0), glm::dvec3(3.0, 0.0, 0.0)}) {
       Goal goal;
       goal.position = target;
@@ -266,7 +264,7 @@ TEST(Singularity, StretchedStartGivesNoNanWithDlsAndLm) {
       const StepReport first = solver.step();
       EXPECT_TRUE(allFinite(first.delta));
       const SolveResult result = solver.solve();
-      EXPECT_TRUE(allFinite(result.pose)) << solverMethodName(method);
+      EXPECT_TRUE(allFinite(result.pose)) << method;
       EXPECT_TRUE(std::isfinite(result.error));
       if (glm::length(target) < 2.4 - 1e-9) EXPECT_EQ(result.status, SolveStatus::Converged);
     }
@@ -278,7 +276,7 @@ TEST(Singularity, PinvReportsASingularJacobian) {
   Goal goal;
   goal.position = glm::dvec3(1.0, 1.0, 0.0);
   SolverOptions options;
-  options.method = SolverMethod::Pinv;
+  options.method = "pinv";
   // x and y rows only through a 2-row goal are not expressible; a 3-row position goal on a planar 2-joint arm is
   // over-determined, and at the stretched pose J^T J is singular.
   IkSolver solver(model, {goal}, options, {0.0, 0.0});
@@ -291,19 +289,17 @@ TEST(Unreachable, TargetsBeyondReachEndUnreachableWithFiniteJoints) {
   const Model model = fixtures::planarArm({1.0, 0.8, 0.6});
   Goal goal;
   goal.position = glm::dvec3(2.0, 3.0, 0.5);
-  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm, SolverMethod::Sdls, SolverMethod::Ccd,
-                              SolverMethod::Fabrik, SolverMethod::PinvSvd}) {
+  for (const char* method : {"dls", "lm", "sdls", "ccd", "fabrik", "pinv-svd"}) {
     SolverOptions options = optionsFor(method);
     IkSolver solver(model, {goal}, options, {0.3, 0.2, 0.1});
     const SolveResult result = solver.solve();
-    EXPECT_EQ(result.status, SolveStatus::Unreachable) << solverMethodName(method);
+    EXPECT_EQ(result.status, SolveStatus::Unreachable) << method;
     EXPECT_TRUE(allFinite(result.pose));
     // The closest approach points the stretched arm at the target's projection.
     KinematicsData data;
     forwardKinematics(model, result.closestPose, data);
     const double expected = glm::length(*goal.position - glm::dvec3(2.0, 3.0, 0.0) * (2.4 / std::sqrt(13.0)));
-    EXPECT_NEAR(glm::length(data.effectors[0].translation - *goal.position), expected, 2e-2)
-        << solverMethodName(method);
+    EXPECT_NEAR(glm::length(data.effectors[0].translation - *goal.position), expected, 2e-2) << method;
   }
 }
 
@@ -311,7 +307,7 @@ TEST(StepApi, StepsReportWhatTheyDidAndTheTraceReplaysToTheSamePose) {
   const Model model = fixtures::loadRobot("iiwa14.json");
   std::mt19937 rng(41);
   const std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), true);
-  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Lm, SolverMethod::Ccd}) {
+  for (const char* method : {"dls", "lm", "ccd"}) {
     SolverOptions options = optionsFor(method);
     options.recordTrace = true;
     const std::vector<double> start(model.dof(), 0.1);
@@ -320,7 +316,7 @@ TEST(StepApi, StepsReportWhatTheyDidAndTheTraceReplaysToTheSamePose) {
     EXPECT_EQ(first.iteration, 1);
     EXPECT_EQ(first.errors.size(), goals.size());
     EXPECT_EQ(first.delta.size(), static_cast<size_t>(model.dof()));
-    if (method != SolverMethod::Ccd) EXPECT_EQ(first.singularValues.size(), 6u);
+    if (method != "ccd") EXPECT_EQ(first.singularValues.size(), 6u);
     const StepReport second = solver.step();
     EXPECT_EQ(second.iteration, 2);
     const SolveResult result = solver.solve();
@@ -349,7 +345,7 @@ TEST(StepApi, ADisabledGoalDoesNotBlockConvergence) {
   goals[0].position = glm::dvec3(1.0, 1.0, 0.0);
   goals[1].position = glm::dvec3(50.0, 0.0, 0.0);
   goals[1].enabled = false;
-  IkSolver solver(model, goals, optionsFor(SolverMethod::Dls), {0.2, 0.2, 0.2});
+  IkSolver solver(model, goals, optionsFor("dls"), {0.2, 0.2, 0.2});
   EXPECT_EQ(solver.solve().status, SolveStatus::Converged);
 }
 
@@ -360,12 +356,13 @@ TEST(Names, StatusAndMethodNamesAreSpelledAsTheIssueSpellsThem) {
   EXPECT_STREQ(statusName(SolveStatus::Singular), "singular");
   EXPECT_STREQ(statusName(SolveStatus::Timeout), "timeout");
   EXPECT_STREQ(statusName(SolveStatus::Running), "running");
-  for (const char* name : {"analytic2", "transpose", "pinv", "pinv-svd", "dls", "sdls", "lm", "ccd", "fabrik"}) {
-    const auto method = solverMethodFromName(name);
-    ASSERT_TRUE(method.has_value()) << name;
-    EXPECT_STREQ(solverMethodName(*method), name);
+  for (const char* name :
+       {"analytic2", "transpose", "pinv", "pinv-svd", "dls", "sdls", "lm", "dogleg", "ccd", "fabrik"}) {
+    const SolverMethodInfo* method = findSolverMethod(name);
+    ASSERT_NE(method, nullptr) << name;
+    EXPECT_STREQ(method->name, name);
   }
-  EXPECT_FALSE(solverMethodFromName("newton").has_value());
+  EXPECT_EQ(findSolverMethod("newton"), nullptr);
 }
 
 TEST(BadInput, GoalsWithNonFiniteNumbersOrZeroQuaternionsAreRefused) {

@@ -67,11 +67,7 @@ export const badScenes = () => {
     ],
     ['huge number', withLinks((s) => (s.links[1].origin.xyz = [1e300, 0, 0])), /^links\[1\]\.origin\.xyz/],
     ['wrong type', withLinks((s) => (s.links[1].origin.xyz = 'far')), /^links\[1\]\.origin\.xyz: /],
-    [
-      'unknown joint type',
-      withLinks((s) => (s.links[1].joint.type = 'helical')),
-      /^links\[1\]\.joint\.type: .*helical/,
-    ],
+    ['unknown joint type', withLinks((s) => (s.links[1].joint.type = 'ball')), /^links\[1\]\.joint\.type: .*ball/],
     [
       'unknown DH convention',
       { format: 'ikplay-scene', version: 1, dh: { convention: 'sideways', joints: [{ a: 1, alpha: 0 }] } },

@@ -16,7 +16,7 @@ function withTarget(scene, target) {
 test('every method reaches a reachable two-link target, as forward kinematics of its pose confirms', () => {
   const target = [0.9, 0.8, 0];
   const scene = ik.loadScene(withTarget(twoLink(), { effector: 'hand', position: target }));
-  for (const method of ik.solverMethods) {
+  for (const { name: method } of ik.solverMethods) {
     // pinv is started away from the stretched-out (singular) default pose.
     const solver = scene.createSolver({ method, pose: [0.3, 0.5] });
     const result = solver.solve();
@@ -140,7 +140,7 @@ test('bad targets and parameters are Errors naming the field, and the scene stay
 test('solvers are freed by dispose(), and failed constructions leak nothing', () => {
   const scene = ik.loadScene(withTarget(twoLink(), { effector: 'hand', position: [1, 1, 0] }));
   const before = ik.liveObjects();
-  const solvers = ik.solverMethods.map((method) => scene.createSolver({ method }));
+  const solvers = ik.solverMethods.map(({ name: method }) => scene.createSolver({ method }));
   assert.throws(() => scene.createSolver({ method: 'magic' }));
   assert.equal(ik.liveObjects(), before + solvers.length);
   for (const s of solvers) s.dispose();

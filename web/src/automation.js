@@ -36,7 +36,7 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       return structuredClone(app.targets[index]);
     },
     async setSolver(name, params = {}) {
-      if (!app.ik.solverMethods.includes(name)) throw new Error(`solver: unknown method "${name}"`);
+      if (!app.ik.solverMethods.some((m) => m.name === name)) throw new Error(`solver: unknown method "${name}"`);
       panel.setSection({ ...(app.doc.solver?.method === name ? app.doc.solver : {}), ...params, method: name });
       app.setSolver(panel.section());
       session.configure({ keepSection: true });

@@ -134,7 +134,7 @@ export class SolverPanel extends EventTarget {
     super();
     this.ik = ik;
     this.defaults = ik.solverDefaults;
-    this.methods = ik.solverMethods;
+    this.methods = ik.solverMethods.map((m) => m.name);
     this.params = { method: 'dls', ...this.#paramDefaults() };
     // Per-joint null-space gains (null: the one gain applies to all) and the custom rest pose.
     this.perJoint = { gains: null, rest: null };

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ikplay/forward_kinematics.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
 namespace {
@@ -93,5 +95,66 @@ TwoLinkSolution solveTwoLinkArm(const TwoLinkArm& arm, const glm::dvec3& target)
   }
   return solution;
 }
+
+namespace {
+
+// The lecture's closed form: one iteration gives the first elbow (the other in `solutions`), or, for a target
+// outside the annulus or off the plane, the pose that reaches the nearest reachable point.
+class TwoLinkStep final : public MethodStep {
+ public:
+  TwoLinkStep(TwoLinkArm arm, int goal) : arm_(arm), goal_(goal) {}
+
+  StepOutcome iterate(SolverContext& c) override {
+    const TwoLinkSolution solution = solveTwoLinkArm(arm_, *c.goals[goal_].position);
+    solutions_.assign(solution.poses.begin(), solution.poses.end());
+    nearest_.clear();
+    if (!solution.reachable) nearest_ = {solution.reached.x, solution.reached.y, solution.reached.z};
+    c.point.pose = solution.poses[0];
+    c.refresh();
+    return solution.reachable ? StepOutcome::Moved : StepOutcome::Unreachable;
+  }
+  void reset(SolverContext&) override {
+    solutions_.clear();
+    nearest_.clear();
+  }
+  void describe(SolveResult& result) const override {
+    result.solutions = solutions_;
+    result.nearestReachable = nearest_;
+  }
+
+ private:
+  TwoLinkArm arm_;
+  int goal_;
+  std::vector<std::vector<double>> solutions_;
+  std::vector<double> nearest_;
+};
+
+std::unique_ptr<MethodStep> createTwoLinkStep(const SolverContext& c) {
+  int enabled = 0;
+  int goal = -1;
+  for (size_t i = 0; i < c.goals.size(); ++i) {
+    if (!c.goals[i].enabled) continue;
+    ++enabled;
+    goal = static_cast<int>(i);
+  }
+  if (enabled != 1) throw InvalidInput("targets: analytic2 needs exactly one enabled target");
+  const std::optional<TwoLinkArm> arm = detectTwoLinkArm(c.model, c.goals[goal].effector);
+  if (!arm) {
+    throw InvalidInput("solver.method: analytic2 needs a planar two-link arm (two revolute joints with parallel axes)");
+  }
+  return std::make_unique<TwoLinkStep>(*arm, goal);
+}
+
+}  // namespace
+
+extern const SolverMethodInfo kAnalyticTwoLinkMethod{
+    "analytic2",
+    "Analytic two-link (closed form)",
+    "The lecture's closed form for a planar two-link arm: the reachability annulus and both elbow solutions at once.",
+    {R"(\cos(\pi - \theta_2) = \dfrac{L_1^2 + L_2^2 - (X^2 + Y^2)}{2L_1L_2})"},
+    {false, false, false, false, false, false},
+    {},
+    {},
+    createTwoLinkStep};
 
 }  // namespace ikplay

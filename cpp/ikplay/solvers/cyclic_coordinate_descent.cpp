@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
 namespace {
@@ -79,5 +81,28 @@ void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& g
     forwardKinematics(model, pose, data);
   }
 }
+
+namespace {
+
+class CcdStep final : public MethodStep {
+  StepOutcome iterate(SolverContext& c) override {
+    cyclicCoordinateDescentSweep(c.model, c.goals, c.bounds, c.point.pose, c.point.data);
+    stackedError(c.point.data, c.goals, c.point.error);
+    c.updateErrors();
+    return StepOutcome::Moved;
+  }
+};
+
+}  // namespace
+
+extern const SolverMethodInfo kCyclicCoordinateDescentMethod{
+    "ccd",
+    "Cyclic coordinate descent",
+    "One joint at a time, leaf to root, each turned (or slid) to best align the effector with its target.",
+    {},
+    {false, true, true, true, false, false},
+    {"limits"},
+    {},
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<CcdStep>(); }};
 
 }  // namespace ikplay

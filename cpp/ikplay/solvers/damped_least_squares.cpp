@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "ikplay/jacobian.hpp"
+#include "ikplay/jacobian_inverse.hpp"
+#include "ikplay/solvers/velocity_step.hpp"
 
 namespace ikplay {
 
@@ -24,5 +26,39 @@ double dampedLeastSquaresStep(const Eigen::MatrixXd& jacobian, const Eigen::Vect
   if (!step.allFinite()) step.setZero();
   return lambda;
 }
+
+namespace {
+
+class DampedStep final : public VelocityStep {
+  bool velocity(const SolverContext& c, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
+                Eigen::VectorXd& velocity) override {
+    lambda_ = dampedLeastSquaresStep(jacobian, error, c.options.damping, c.options.adaptiveDamping,
+                                     c.options.adaptiveThreshold, velocity);
+    return true;
+  }
+  double damping() const override { return lambda_; }
+  AppliedInverse inverse(const SolverContext& c, const Eigen::MatrixXd& jacobian) const override {
+    Eigen::VectorXd unused;
+    const double lambda = dampedLeastSquaresStep(jacobian, Eigen::VectorXd::Zero(jacobian.rows()), c.options.damping,
+                                                 c.options.adaptiveDamping, c.options.adaptiveThreshold, unused);
+    return {"J\u1d40(JJ\u1d40 + \u03bb\u00b2I)\u207b\u00b9, \u03bb = " + std::to_string(lambda),
+            dampedPseudoInverse(jacobian, lambda)};
+  }
+  double lambda_ = 0.0;
+};
+
+}  // namespace
+
+extern const SolverMethodInfo kDampedLeastSquaresMethod{
+    "dls",
+    "Damped least squares",
+    "J\u1d40(JJ\u1d40 + \u03bb\u00b2I)\u207b\u00b9e: the pseudoinverse with a damping that keeps steps bounded "
+    "near singularities (fixed, or adaptive to the smallest singular value).",
+    {R"(\dot\theta = J^{\mathsf T}(J J^{\mathsf T} + \lambda^2 I)^{-1} e)"},
+    {true, true, true, true, true, true},
+    {"damping", "adaptiveDamping", "adaptiveThreshold", "stepSize", "maxJointStep", "maxTargetDistance",
+     "nullspaceGains", "restPose", "settleTolerance", "limits", "svdCutoff"},
+    {},
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<DampedStep>(); }};
 
 }  // namespace ikplay

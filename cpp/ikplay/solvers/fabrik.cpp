@@ -3,8 +3,10 @@
 
 #include <algorithm>
 
+#include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/solvers/cyclic_coordinate_descent.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
 namespace {
@@ -71,5 +73,29 @@ void fabrikIteration(const Model& model, const std::vector<Goal>& goals, const J
     if (goal.enabled && goal.position) solveGoal(model, goal, bounds, pose, data);
   }
 }
+
+namespace {
+
+class FabrikStep final : public MethodStep {
+  StepOutcome iterate(SolverContext& c) override {
+    fabrikIteration(c.model, c.goals, c.bounds, c.point.pose, c.point.data);
+    stackedError(c.point.data, c.goals, c.point.error);
+    c.updateErrors();
+    return StepOutcome::Moved;
+  }
+};
+
+}  // namespace
+
+extern const SolverMethodInfo kFabrikMethod{
+    "fabrik",
+    "FABRIK",
+    "Forward and backward reaching passes over the joint positions, then the joint values fitted to them; "
+    "position goals.",
+    {},
+    {false, false, true, true, false, false},
+    {"limits"},
+    {},
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<FabrikStep>(); }};
 
 }  // namespace ikplay

@@ -1,495 +1,259 @@
-// The solver driver shared by every method: state, stop rules, null-space bias, step clamping, limits, restarts
-// and the trace. Each method's step lives in its own file.
+// The solver driver shared by every method: the problem's state, the stop rules and their evidence, the closest
+// approach, and the trace. Each method's iteration lives in its own file (solver_methods.cpp lists them).
 #include "ikplay/solvers/ik_solver.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
+#include <optional>
 
-#include "ikplay/forward_kinematics.hpp"
+#include "ikplay/enum_names.hpp"
 #include "ikplay/jacobian.hpp"
-#include "ikplay/solvers/analytic_two_link.hpp"
-#include "ikplay/solvers/cyclic_coordinate_descent.hpp"
-#include "ikplay/solvers/damped_least_squares.hpp"
-#include "ikplay/solvers/fabrik.hpp"
-#include "ikplay/solvers/jacobian_transpose.hpp"
-#include "ikplay/solvers/joint_bounds.hpp"
-#include "ikplay/solvers/levenberg_marquardt.hpp"
-#include "ikplay/solvers/pseudoinverse.hpp"
-#include "ikplay/solvers/selectively_damped_least_squares.hpp"
+#include "ikplay/joints/joint_type.hpp"
+#include "ikplay/solvers/reach_evidence.hpp"
 
 namespace ikplay {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-struct MethodName {
-  SolverMethod method;
-  const char* name;
-};
-constexpr MethodName kMethodNames[] = {
-    {SolverMethod::Analytic2, "analytic2"},
-    {SolverMethod::Transpose, "transpose"},
-    {SolverMethod::Pinv, "pinv"},
-    {SolverMethod::PinvSvd, "pinv-svd"},
-    {SolverMethod::Dls, "dls"},
-    {SolverMethod::Sdls, "sdls"},
-    {SolverMethod::Lm, "lm"},
-    {SolverMethod::Ccd, "ccd"},
-    {SolverMethod::Fabrik, "fabrik"},
-};
-
-bool usesJacobian(SolverMethod method) {
-  return method != SolverMethod::Analytic2 && method != SolverMethod::Ccd && method != SolverMethod::Fabrik;
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
 }
 
-// SplitMix64: tiny, and the same sequence on every platform (std distributions are not specified bit for bit).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  double uniform(double low, double high) {
-    state_ += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return low + (high - low) * (static_cast<double>(z >> 11) * 0x1.0p-53);
+// Every enabled goal is one the method can take: orientation goals only for methods that support them.
+void checkGoalsForMethod(const SolverMethodInfo& method, const Model& model, std::vector<Goal>& goals) {
+  checkGoals(model, goals);
+  if (method.supports.orientation) return;
+  for (size_t i = 0; i < goals.size(); ++i) {
+    if (goals[i].enabled && goals[i].orientation) {
+      throw InvalidInput("targets[" + std::to_string(i) + "].quaternion: " + method.name +
+                         " solves position goals only");
+    }
   }
-
- private:
-  std::uint64_t state_;
-};
-
-void requireFinite(double value, const char* name, bool positive) {
-  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0) || value > kMaxMagnitude) {
-    throw InvalidInput(std::string("solver.") + name +
-                       (positive ? ": must be a finite number > 0" : ": must be a finite number >= 0"));
-  }
-}
-
-void checkOptions(const SolverOptions& options, const Model& model) {
-  requireFinite(options.positionTolerance, "positionTolerance", true);
-  requireFinite(options.orientationTolerance, "orientationTolerance", true);
-  requireFinite(options.timeBudgetMs, "timeBudgetMs", false);
-  requireFinite(options.damping, "damping", false);
-  requireFinite(options.adaptiveThreshold, "adaptiveThreshold", true);
-  requireFinite(options.svdCutoff, "svdCutoff", false);
-  requireFinite(options.maxJointStep, "maxJointStep", false);
-  requireFinite(options.maxTargetDistance, "maxTargetDistance", false);
-  requireFinite(options.stepSize, "stepSize", true);
-  requireFinite(options.stallTolerance, "stallTolerance", false);
-  requireFinite(options.restartTolerance, "restartTolerance", false);
-  if (options.maxIterations < 1) throw InvalidInput("solver.maxIterations: must be at least 1");
-  if (options.maxRestarts < 0) throw InvalidInput("solver.maxRestarts: must be at least 0");
-  if (options.stallIterations < 1) throw InvalidInput("solver.stallIterations: must be at least 1");
-  if (options.restartIterations < 1) throw InvalidInput("solver.restartIterations: must be at least 1");
-  const size_t dof = static_cast<size_t>(model.dof());
-  if (options.nullspaceGains.size() > 1 && options.nullspaceGains.size() != dof) {
-    throw InvalidInput("solver.nullspaceGains: must be one number or one per joint (" + std::to_string(dof) + ")");
-  }
-  for (double gain : options.nullspaceGains) requireFinite(gain, "nullspaceGains", false);
-  if (!options.restPose.empty()) model.checkPose(options.restPose, "solver.restPose");
 }
 
 }  // namespace
 
-const char* solverMethodName(SolverMethod method) {
-  for (const MethodName& entry : kMethodNames) {
-    if (entry.method == method) return entry.name;
-  }
-  return "unknown";
-}
-
-std::optional<SolverMethod> solverMethodFromName(const std::string& name) {
-  for (const MethodName& entry : kMethodNames) {
-    if (name == entry.name) return entry.method;
-  }
-  return std::nullopt;
-}
-
-std::string solverMethodNames() {
-  std::string names;
-  for (const MethodName& entry : kMethodNames) names += (names.empty() ? "" : ", ") + std::string(entry.name);
-  return names;
-}
-
-const char* statusName(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::Running:
-      return "running";
-    case SolveStatus::Converged:
-      return "converged";
-    case SolveStatus::Unreachable:
-      return "unreachable";
-    case SolveStatus::MaxIterations:
-      return "max-iterations";
-    case SolveStatus::Singular:
-      return "singular";
-    case SolveStatus::Timeout:
-      return "timeout";
-  }
-  return "unknown";
-}
+const char* statusName(SolveStatus status) { return enumName(kSolveStatusNames, status); }
 
 struct IkSolver::State {
-  Model model;
-  std::vector<Goal> goals;
-  SolverOptions options;
+  SolverContext c;
+  SolverOptions options;  // as given (c.options has the automatic values resolved)
+  const SolverMethodInfo* method = nullptr;
+  std::unique_ptr<MethodStep> step;
+  std::optional<ReachEvidence> evidence;
+  std::string beyondReach;  // rules 1 and 2 of the evidence for the current goals (empty: none)
   std::vector<double> start;
-  JointBounds bounds;         // enforced limits (infinite when limits are off)
-  JointBounds restartBounds;  // where restarts sample: the limits, or one turn for joints without them
-  Eigen::VectorXd rest;
-  Eigen::VectorXd gains;
-  std::optional<TwoLinkArm> arm;
 
-  LmPoint point;  // pose, kinematics, Jacobian and error, always current
-  LevenbergMarquardt lm;
-  Random random{1};
   int iteration = 0;
   int restarts = 0;
   SolveStatus status = SolveStatus::Running;
-  std::vector<GoalError> errors;
-  double windowError = 0.0;  // the error where the current stall window began
-  int stalledFor = 0;        // iterations into the window (lm: accepted trials)
-  bool stalled = false;
-  bool accepted = false;  // lm: the last trial was taken
+  std::string reason;
+  double windowError = 0.0;  // the error where the current progress window began
+  int windowCount = 0;       // moves into the window
   std::vector<double> closestPose;
+  std::vector<GoalError> closestErrors;
   double closestError = 0.0;
   std::vector<TraceEntry> trace;
-  std::vector<std::vector<double>> solutions;
-  std::vector<double> nearestReachable;
-
-  // What the last iteration did, for the report.
-  Eigen::VectorXd step;
-  std::vector<double> previous;
-  double damping = 0.0;
   bool restarted = false;
 
   void prepare() {
-    const int dof = model.dof();
-    bounds = jointBounds(model, options.limits != LimitsMode::Off);
-    restartBounds = jointBounds(model, true);
+    const int dof = c.model.dof();
+    c.usesJacobian = method->supports.jacobian;
+    c.bounds = jointBounds(c.model, c.options.limits != LimitsMode::Off);
+    c.sampling = samplingBounds(c.model);
+    c.continuous.assign(dof, false);
     for (int i = 0; i < dof; ++i) {
-      if (!std::isfinite(restartBounds.lower[i])) restartBounds.lower[i] = -kPi;
-      if (!std::isfinite(restartBounds.upper[i])) restartBounds.upper[i] = kPi;
+      const Joint& joint = c.model.links[c.model.poseLinks()[i]].joint;
+      c.continuous[i] = jointTypeInfo(joint.type).periodic && !joint.limits;
     }
-    const std::vector<double> restPose = options.restPose.empty() ? midLimitPose(model) : options.restPose;
-    rest = Eigen::Map<const Eigen::VectorXd>(restPose.data(), dof);
-    gains = Eigen::VectorXd::Zero(dof);
-    if (options.nullspaceGains.size() == 1) gains.setConstant(options.nullspaceGains[0]);
-    if (options.nullspaceGains.size() == static_cast<size_t>(dof)) {
-      gains = Eigen::Map<const Eigen::VectorXd>(options.nullspaceGains.data(), dof);
+    const std::vector<double> rest = c.options.restPose.empty() ? midLimitPose(c.model) : c.options.restPose;
+    c.rest = Eigen::Map<const Eigen::VectorXd>(rest.data(), dof);
+    c.gains = Eigen::VectorXd::Zero(dof);
+    if (c.options.nullspaceGains.size() == 1) c.gains.setConstant(c.options.nullspaceGains[0]);
+    if (c.options.nullspaceGains.size() == static_cast<size_t>(dof)) {
+      c.gains = Eigen::Map<const Eigen::VectorXd>(c.options.nullspaceGains.data(), dof);
     }
-    step.resize(dof);
-    previous.resize(dof);
+    c.previous.resize(dof);
+    evidence.emplace(c.model);
+    if (c.options.maxTargetDistance < 0.0) c.options.maxTargetDistance = 0.25 * evidence->largestReach();
   }
 
-  void prepareGoals() {
-    checkGoals(model, goals);
-    arm.reset();
-    for (size_t i = 0; i < goals.size(); ++i) {
-      const std::string field = "targets[" + std::to_string(i) + "]";
-      const bool positionOnlyMethod =
-          options.method == SolverMethod::Analytic2 || options.method == SolverMethod::Fabrik;
-      if (positionOnlyMethod && goals[i].enabled && goals[i].orientation) {
-        throw InvalidInput(field + ".quaternion: " + solverMethodName(options.method) + " solves position goals only");
-      }
+  // Takes `goals` (checked before anything changes) and makes the method's step for them.
+  void takeGoals(std::vector<Goal> goals) {
+    checkGoalsForMethod(*method, c.model, goals);
+    std::vector<Goal> previous = std::move(c.goals);
+    c.goals = std::move(goals);
+    c.point.pose.assign(c.model.dof(), 0.0);
+    c.refresh();  // sizes the Jacobian and error for the method's workspace
+    try {
+      step = method->create(c);
+    } catch (...) {
+      c.goals = std::move(previous);
+      throw;
     }
-    if (options.method == SolverMethod::Analytic2) {
-      int enabled = 0;
-      for (const Goal& goal : goals) enabled += goal.enabled ? 1 : 0;
-      if (enabled != 1) throw InvalidInput("targets: analytic2 needs exactly one enabled target");
-      const Goal& goal = *std::find_if(goals.begin(), goals.end(), [](const Goal& g) { return g.enabled; });
-      arm = detectTwoLinkArm(model, goal.effector);
-      if (!arm) {
-        throw InvalidInput(
-            "solver.method: analytic2 needs a planar two-link arm (two revolute joints with parallel axes)");
-      }
-    }
-    lm.resize(stackedRows(goals), model.dof());
-  }
-
-  // Recomputes kinematics, Jacobian, error and per-goal errors at point.pose.
-  void refresh() {
-    forwardKinematics(model, point.pose, point.data);
-    if (usesJacobian(options.method)) stackedJacobian(model, point.data, goals, point.jacobian);
-    stackedError(point.data, goals, point.error);
-    updateErrors();
-  }
-
-  // The per-goal errors, read off the stacked error where it holds them (a goal of weight 0 has zero rows there),
-  // rather than computing every orientation error twice per trial; filled in place, so iterating does not allocate.
-  void updateErrors() {
-    errors.resize(goals.size());
-    int row = 0;
-    for (size_t i = 0; i < goals.size(); ++i) {
-      const Goal& goal = goals[i];
-      if (!goal.enabled || goal.weight == 0.0) {
-        errors[i] = goalError(point.data, goal);
-        row += goalRows(goal);
-        continue;
-      }
-      const double scale = 1.0 / std::sqrt(goal.weight);
-      errors[i] = GoalError{};
-      if (goal.position) {
-        errors[i].position = scale * point.error.segment<3>(row).norm();
-        row += 3;
-      }
-      if (goal.orientation) {
-        errors[i].orientation = scale * point.error.segment<3>(row).norm();
-        row += 3;
-      }
-    }
+    beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
   }
 
   void restart(const std::vector<double>& pose) {
-    point.pose = pose;
+    c.point.pose = pose;
+    c.random = Random(c.options.seed);
     iteration = 0;
     restarts = 0;
     status = SolveStatus::Running;
-    random = Random(options.seed);
+    reason.clear();
     trace.clear();
-    solutions.clear();
-    nearestReachable.clear();
-    lm.reset();
-    refresh();
-    windowError = point.error.norm();
-    stalledFor = 0;
-    stalled = false;
-    closestPose = point.pose;
+    c.refresh();
+    step->reset(c);
+    windowError = c.point.error.norm();
+    windowCount = 0;
+    closestPose = c.point.pose;
+    closestErrors = c.errors;
     closestError = windowError;
     // With a null-space bias the pose keeps moving toward the rest pose after the goals are reached.
-    if (reached() && !gains.any()) status = SolveStatus::Converged;
+    if (c.reached() && !c.hasBias()) stop(SolveStatus::Converged, "every goal is within tolerance");
   }
 
-  bool reached() const { return goalsReached(errors, goals, options.positionTolerance, options.orientationTolerance); }
-
-  // lm restarts after every stall, so a search that ends by its iteration or time limit having stalled before has
-  // found nothing better than the closest approach: the goals count as unreachable.
-  SolveStatus endOfSearch(SolveStatus limit) const {
-    return options.method == SolverMethod::Lm && restarts > 0 ? SolveStatus::Unreachable : limit;
+  void stop(SolveStatus why, std::string words) {
+    status = why;
+    reason = std::move(words);
   }
 
-  // The lecture's control expression: (I - J+ J) z with z = gains * (rest - q).
-  Eigen::VectorXd restBias() const {
-    const Eigen::Map<const Eigen::VectorXd> q(point.pose.data(), model.dof());
-    return nullspaceProjection(point.jacobian, gains.cwiseProduct(rest - q), options.svdCutoff);
-  }
-
-  // Clamps each goal's position error to maxTargetDistance (Buss's clamping), weighted rows included.
-  Eigen::VectorXd clampedError() const {
-    Eigen::VectorXd error = point.error;
-    if (options.maxTargetDistance <= 0.0) return error;
-    int row = 0;
-    for (const Goal& goal : goals) {
-      if (!goal.enabled) continue;
-      if (goal.position) {
-        const double bound = options.maxTargetDistance * std::sqrt(goal.weight);
-        const double norm = error.segment<3>(row).norm();
-        if (norm > bound) error.segment<3>(row) *= bound / norm;
-      }
-      row += goalRows(goal);
-    }
-    return error;
-  }
-
-  // One step of a Jacobian method (not lm); false when no step is possible.
-  bool jacobianStep() {
-    const Eigen::VectorXd error = clampedError();
-    damping = 0.0;
-    bool possible = true;
-    // No enabled goal rows (only a null-space bias can move the pose): the primary step is zero.
-    const SolverMethod method = point.error.size() == 0 ? SolverMethod::PinvSvd : options.method;
-    switch (method) {
-      case SolverMethod::Transpose:
-        possible = jacobianTransposeStep(point.jacobian, error, step);
-        break;
-      case SolverMethod::Pinv:
-        possible = pseudoinverseStepLu(point.jacobian, error, options.svdCutoff, step);
-        break;
-      case SolverMethod::PinvSvd:
-        pseudoinverseStepSvd(point.jacobian, error, options.svdCutoff, step);
-        break;
-      case SolverMethod::Dls:
-        damping = dampedLeastSquaresStep(point.jacobian, error, options.damping, options.adaptiveDamping,
-                                         options.adaptiveThreshold, step);
-        break;
-      default:
-        selectivelyDampedStep(point.jacobian, error, options.svdCutoff, step);
-        break;
-    }
-    if (!possible) return false;
-    if (gains.any()) step += restBias();
-    step *= options.stepSize;
-    if (options.maxJointStep > 0.0 && step.size() > 0) {
-      const double largest = step.cwiseAbs().maxCoeff();
-      if (largest > options.maxJointStep) step *= options.maxJointStep / largest;
-    }
-    if (options.limits == LimitsMode::Nullspace) {
-      // Push joints that would leave their limits back, in directions that leave the goals alone.
-      const Eigen::Map<const Eigen::VectorXd> q(point.pose.data(), model.dof());
-      Eigen::VectorXd overshoot(model.dof());
-      for (int i = 0; i < model.dof(); ++i) overshoot[i] = clampToBounds(bounds, i, q[i] + step[i]) - (q[i] + step[i]);
-      if (overshoot.any()) step += nullspaceProjection(point.jacobian, overshoot, options.svdCutoff);
-    }
-    for (int i = 0; i < model.dof(); ++i) point.pose[i] = clampToBounds(bounds, i, point.pose[i] + step[i]);
-    refresh();
-    return step.allFinite() && step.squaredNorm() > 0.0;
-  }
-
-  // At the goals with a null-space bias, lm hands over to the lecture's control expression J+ e + (I - J+ J) z as
-  // an Euler step (an lm trial would reject the bias, which cannot lower an error already at its minimum), halved
-  // until the goals stay within tolerance; none found leaves the pose where it is.
-  void restBiasStep() {
-    pseudoinverseStepSvd(point.jacobian, point.error, options.svdCutoff, step);
-    step = options.stepSize * (step + restBias());
-    for (int attempt = 0; attempt < 10; ++attempt, step *= 0.5) {
-      for (int i = 0; i < model.dof(); ++i) point.pose[i] = clampToBounds(bounds, i, previous[i] + step[i]);
-      refresh();
-      if (reached()) break;
-    }
-    if (!reached()) {
-      point.pose = previous;
-      refresh();
-    }
-    lm.reset();
-  }
-
-  // One lm trial; a stall restarts from a random pose while restarts remain.
-  SolveStatus lmStep() {
-    if (gains.any() && reached()) {
-      restBiasStep();
-      return SolveStatus::Running;
-    }
-    const auto outcome = lm.iterate(model, goals, bounds, options.damping, point);
-    damping = lm.damping();
-    accepted = outcome == LevenbergMarquardt::Outcome::Accepted;
-    if (accepted) updateErrors();
-    if (outcome != LevenbergMarquardt::Outcome::Stalled && !stalled) {
-      return SolveStatus::Running;
-    }
-    if (restarts >= options.maxRestarts) return SolveStatus::Unreachable;
-    ++restarts;
-    restarted = true;
-    accepted = false;
-    for (int i = 0; i < model.dof(); ++i) {
-      point.pose[i] = random.uniform(restartBounds.lower[i], restartBounds.upper[i]);
-    }
-    lm.reset();
-    refresh();
-    windowError = point.error.norm();
-    stalledFor = 0;
-    stalled = false;
-    return SolveStatus::Running;
-  }
-
-  SolveStatus analyticStep() {
-    const Goal& goal = *std::find_if(goals.begin(), goals.end(), [](const Goal& g) { return g.enabled; });
-    const TwoLinkSolution solution = solveTwoLinkArm(*arm, *goal.position);
-    solutions.assign(solution.poses.begin(), solution.poses.end());
-    if (!solution.reachable) nearestReachable = {solution.reached.x, solution.reached.y, solution.reached.z};
-    point.pose = solution.poses[0];
-    refresh();
-    return solution.reachable ? SolveStatus::Running : SolveStatus::Unreachable;
-  }
-
-  // One iteration of the method, then the stop rules.
-  void iterate() {
-    previous = point.pose;
-    restarted = false;
-    damping = 0.0;
-    ++iteration;
-    SolveStatus stop = SolveStatus::Running;
-    switch (options.method) {
-      case SolverMethod::Analytic2:
-        stop = analyticStep();
-        break;
-      case SolverMethod::Lm:
-        stop = lmStep();
-        break;
-      case SolverMethod::Ccd:
-        cyclicCoordinateDescentSweep(model, goals, bounds, point.pose, point.data);
-        stackedError(point.data, goals, point.error);
-        updateErrors();
-        break;
-      case SolverMethod::Fabrik:
-        fabrikIteration(model, goals, bounds, point.pose, point.data);
-        stackedError(point.data, goals, point.error);
-        updateErrors();
-        break;
-      default:
-        if (!jacobianStep()) stop = SolveStatus::Singular;
-        break;
-    }
-    const double error = point.error.norm();
-    if (error < closestError) {
-      closestError = error;
-      closestPose = point.pose;
-    }
-    // Progress is judged over windows of stallIterations (lm: restartIterations accepted trials): a window that ends
-    // above (1 - stallTolerance) (lm: restartTolerance) times the error it started with has stalled.
-    // Within tolerance the error no longer has to fall: only the null-space motion is still settling.
-    const bool countsTrials = options.method == SolverMethod::Lm;
-    if (reached()) {
-      stalledFor = 0;
-      windowError = error;
-    } else if ((!countsTrials || accepted) &&
-               ++stalledFor >= (countsTrials ? options.restartIterations : options.stallIterations)) {
-      const double tolerance = countsTrials ? options.restartTolerance : options.stallTolerance;
-      stalled = error > windowError * (1.0 - tolerance);
-      windowError = error;
-      stalledFor = 0;
-    }
-    if (reached() && (!gains.any() || stepNorm() <= options.orientationTolerance)) {
-      status = SolveStatus::Converged;
-    } else if (stop != SolveStatus::Running) {
-      status = stop;
-    } else if (options.method == SolverMethod::Analytic2) {
-      status = SolveStatus::Unreachable;  // reachable in theory, but not within tolerance
-    } else if (options.method != SolverMethod::Lm && stalled) {
-      status = SolveStatus::Unreachable;
-    } else if (iteration >= options.maxIterations) {
-      status = endOfSearch(SolveStatus::MaxIterations);
-    }
-    if (options.recordTrace) trace.push_back(traceEntry());
+  // A search that ended without reaching the goals: unreachable when the evidence says so, else `otherwise`.
+  void endSearch(SolveStatus otherwise, std::string words) {
+    if (!beyondReach.empty()) return stop(SolveStatus::Unreachable, "unreachable: " + beyondReach);
+    SolverPoint closest;
+    closest.pose = closestPose;
+    forwardKinematics(c.model, closest.pose, closest.data);
+    stackedJacobian(c.model, closest.data, c.goals, closest.jacobian);
+    stackedError(closest.data, c.goals, closest.error);
+    const std::string pointing =
+        evidence->stationaryPointingAt(c.goals, closest, closestErrors, c.options.positionTolerance);
+    if (!pointing.empty()) return stop(SolveStatus::Unreachable, "unreachable: " + pointing);
+    stop(otherwise, std::move(words));
   }
 
   double stepNorm() const {
     double sum = 0.0;
-    for (int i = 0; i < model.dof(); ++i) sum += (point.pose[i] - previous[i]) * (point.pose[i] - previous[i]);
+    for (int i = 0; i < c.model.dof(); ++i) {
+      double d = c.point.pose[i] - c.previous[i];
+      // A continuous joint wrapped by whole turns moved only by the remainder.
+      if (c.continuous[i]) d = std::remainder(d, 6.283185307179586476925);
+      sum += d * d;
+    }
     return std::sqrt(sum);
   }
 
+  // One iteration of the method, then the stop rules.
+  void iterate() {
+    c.previous = c.point.pose;
+    ++iteration;
+    const StepOutcome outcome = step->iterate(c);
+    restarted = outcome == StepOutcome::Restarted;
+    if (restarted) ++restarts;
+    c.wrapContinuousJoints();
+    const double error = c.point.error.norm();
+    if (error < closestError) {
+      closestError = error;
+      closestPose = c.point.pose;
+      closestErrors = c.errors;
+    }
+    if (options.recordTrace) trace.push_back(traceEntry());
+    if (c.reached()) {
+      windowCount = 0;
+      windowError = error;
+      if (!c.hasBias()) return stop(SolveStatus::Converged, "every goal is within tolerance");
+      if (stepNorm() <= c.options.settleTolerance) {
+        return stop(SolveStatus::Converged, "every goal is within tolerance and the null-space motion has settled");
+      }
+    }
+    switch (outcome) {
+      case StepOutcome::Unreachable:
+        return stop(SolveStatus::Unreachable, "unreachable: the target lies outside the arm's annulus or plane");
+      case StepOutcome::Singular:
+        return endSearch(SolveStatus::Singular, "no step can be solved here: the Jacobian is singular");
+      case StepOutcome::Stalled:
+        return endSearch(SolveStatus::Stalled, restarts > 0 ? "the method can make no further progress after " +
+                                                                  std::to_string(restarts) + " restarts"
+                                                            : "the method can make no further progress from here");
+      case StepOutcome::Restarted:
+        windowCount = 0;
+        windowError = error;
+        break;
+      case StepOutcome::Moved:
+        if (!c.reached() && ++windowCount >= c.options.stallIterations) {
+          const double started = windowError;
+          windowCount = 0;
+          windowError = error;
+          if (error > started) {
+            return endSearch(SolveStatus::Diverged, "the error grew from " + number(started) + " to " + number(error) +
+                                                        " over the last " + std::to_string(c.options.stallIterations) +
+                                                        " iterations");
+          }
+          if (error > started * (1.0 - c.options.stallTolerance)) {
+            return endSearch(SolveStatus::Stalled, "a local minimum: the error fell by less than " +
+                                                       number(c.options.stallTolerance) + " of itself over " +
+                                                       std::to_string(c.options.stallIterations) + " iterations");
+          }
+        }
+        break;
+      case StepOutcome::Rejected:
+        break;
+    }
+    if (iteration >= c.options.maxIterations) {
+      endSearch(SolveStatus::MaxIterations, "iteration limit " + std::to_string(c.options.maxIterations) + " reached");
+    }
+  }
+
   std::vector<double> delta() const {
-    std::vector<double> d(model.dof());
-    for (int i = 0; i < model.dof(); ++i) d[i] = point.pose[i] - previous[i];
+    std::vector<double> d(c.model.dof());
+    for (int i = 0; i < c.model.dof(); ++i) d[i] = c.point.pose[i] - c.previous[i];
     return d;
   }
 
-  TraceEntry traceEntry() const { return {iteration, point.pose, delta(), errors, point.error.norm(), stepNorm()}; }
+  TraceEntry traceEntry() const {
+    return {iteration, c.point.pose, delta(), c.errors, c.point.error.norm(), stepNorm()};
+  }
 
   std::vector<int> jointsAtLimit() const {
     std::vector<int> joints;
-    const JointBounds limits = jointBounds(model, true);
-    for (int i = 0; i < model.dof(); ++i) {
-      if (point.pose[i] <= limits.lower[i] || point.pose[i] >= limits.upper[i]) joints.push_back(i);
+    const JointBounds limits = jointBounds(c.model, true);
+    for (int i = 0; i < c.model.dof(); ++i) {
+      if (c.point.pose[i] <= limits.lower[i] || c.point.pose[i] >= limits.upper[i]) joints.push_back(i);
     }
     return joints;
+  }
+
+  StepReport report() const {
+    StepReport r;
+    r.iteration = iteration;
+    r.status = status;
+    r.reason = reason;
+    r.errors = c.errors;
+    r.error = c.point.error.norm();
+    r.jointsAtLimit = jointsAtLimit();
+    r.closestError = closestError;
+    r.delta.assign(c.model.dof(), 0.0);
+    if (c.usesJacobian) {
+      const Eigen::VectorXd sigma = singularValues(c.point.jacobian);
+      r.singularValues.assign(sigma.data(), sigma.data() + sigma.size());
+    }
+    return r;
   }
 };
 
 IkSolver::IkSolver(Model model, std::vector<Goal> goals, SolverOptions options, std::vector<double> start)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
-  s.model = std::move(model);
-  checkOptions(options, s.model);
-  s.model.checkPose(start);
-  s.goals = std::move(goals);
-  s.options = std::move(options);
+  checkSolverOptions(options, model);
+  model.checkPose(start);
+  s.method = &requireSolverMethod(options.method);
+  s.c.model = std::move(model);
+  s.options = options;
+  s.c.options = std::move(options);
   s.start = std::move(start);
   s.prepare();
-  s.prepareGoals();
+  s.takeGoals(std::move(goals));
   s.restart(s.start);
 }
 
@@ -499,25 +263,19 @@ IkSolver& IkSolver::operator=(IkSolver&&) noexcept = default;
 
 StepReport IkSolver::step() {
   State& s = *state_;
-  StepReport report;
-  if (s.status == SolveStatus::Running) {
-    if (usesJacobian(s.options.method)) {
-      const Eigen::VectorXd sigma = singularValues(s.point.jacobian);
-      report.singularValues.assign(sigma.data(), sigma.data() + sigma.size());
-    }
-    s.iterate();
-    report.delta = s.delta();
-    report.stepNorm = s.stepNorm();
-    report.damping = s.damping;
-    report.restarted = s.restarted;
-  } else {
-    report.delta.assign(s.model.dof(), 0.0);
+  if (s.status != SolveStatus::Running) return s.report();
+  std::vector<double> singular;
+  if (s.c.usesJacobian) {
+    const Eigen::VectorXd sigma = singularValues(s.c.point.jacobian);
+    singular.assign(sigma.data(), sigma.data() + sigma.size());
   }
-  report.iteration = s.iteration;
-  report.status = s.status;
-  report.errors = s.errors;
-  report.error = s.point.error.norm();
-  report.jointsAtLimit = s.jointsAtLimit();
+  s.iterate();
+  StepReport report = s.report();
+  report.singularValues = std::move(singular);  // where the step started
+  report.delta = s.delta();
+  report.stepNorm = s.stepNorm();
+  report.damping = s.step->damping();
+  report.restarted = s.restarted;
   return report;
 }
 
@@ -525,9 +283,9 @@ SolveResult IkSolver::solve() {
   State& s = *state_;
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
-  const bool timed = s.options.timeBudgetMs > 0.0;
+  const bool timed = s.c.options.timeBudgetMs > 0.0;
   const auto budget =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(s.options.timeBudgetMs));
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(s.c.options.timeBudgetMs));
   // The clock is read every few iterations: in WebAssembly each reading is a call out to JS, which cost about a
   // tenth of a short solve when it was read every iteration.
   constexpr int kClockEvery = 4;
@@ -535,46 +293,64 @@ SolveResult IkSolver::solve() {
     s.iterate();
     if (timed && s.status == SolveStatus::Running && s.iteration % kClockEvery == 0 &&
         Clock::now() - started >= budget) {
-      s.status = s.endOfSearch(SolveStatus::Timeout);
+      s.endSearch(SolveStatus::Timeout, "time budget of " + number(s.c.options.timeBudgetMs) + " ms spent");
     }
   }
   SolveResult result;
   result.status = s.status;
+  result.reason = s.reason;
   result.iterations = s.iteration;
   result.restarts = s.restarts;
-  result.pose = s.point.pose;
-  result.errors = s.errors;
-  result.error = s.point.error.norm();
-  result.closestPose = s.status == SolveStatus::Converged ? s.point.pose : s.closestPose;
-  result.closestError = s.status == SolveStatus::Converged ? result.error : s.closestError;
-  result.solutions = s.solutions;
-  result.nearestReachable = s.nearestReachable;
+  const bool converged = s.status == SolveStatus::Converged;
+  result.pose = converged ? s.c.point.pose : s.closestPose;
+  result.errors = converged ? s.c.errors : s.closestErrors;
+  result.error = converged ? s.c.point.error.norm() : s.closestError;
+  result.closestPose = result.pose;
+  result.closestError = result.error;
+  result.lastPose = s.c.point.pose;
+  s.step->describe(result);
   result.trace = s.trace;
   return result;
 }
 
+StepReport IkSolver::report() const { return state_->report(); }
+
 void IkSolver::reset() { state_->restart(state_->start); }
 
 void IkSolver::reset(const std::vector<double>& start) {
-  state_->model.checkPose(start);
+  state_->c.model.checkPose(start);
   state_->start = start;
   state_->restart(start);
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals) {
-  state_->goals = std::move(goals);
-  state_->prepareGoals();
+  state_->takeGoals(std::move(goals));
   state_->restart(state_->start);
 }
 
-const std::vector<double>& IkSolver::pose() const { return state_->point.pose; }
+void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose) {
+  state_->c.model.checkPose(pose);
+  const std::vector<double> current = pose;
+  state_->takeGoals(std::move(goals));
+  state_->restart(current);
+}
+
+const std::vector<double>& IkSolver::pose() const { return state_->c.point.pose; }
+const std::vector<double>& IkSolver::start() const { return state_->start; }
 SolveStatus IkSolver::status() const { return state_->status; }
+const std::string& IkSolver::reason() const { return state_->reason; }
 int IkSolver::iteration() const { return state_->iteration; }
-std::vector<GoalError> IkSolver::errors() const { return state_->errors; }
+std::vector<GoalError> IkSolver::errors() const { return state_->c.errors; }
+double IkSolver::closestError() const { return state_->closestError; }
 const std::vector<TraceEntry>& IkSolver::trace() const { return state_->trace; }
-const Model& IkSolver::model() const { return state_->model; }
-const std::vector<Goal>& IkSolver::goals() const { return state_->goals; }
+const Model& IkSolver::model() const { return state_->c.model; }
+const std::vector<Goal>& IkSolver::goals() const { return state_->c.goals; }
 const SolverOptions& IkSolver::options() const { return state_->options; }
+const SolverMethodInfo& IkSolver::method() const { return *state_->method; }
+
+AppliedInverse IkSolver::appliedInverse(const Eigen::MatrixXd& jacobian) const {
+  return state_->step->inverse(state_->c, jacobian);
+}
 
 std::vector<double> replayTrace(const std::vector<double>& start, const std::vector<TraceEntry>& trace, int count) {
   std::vector<double> pose = start;

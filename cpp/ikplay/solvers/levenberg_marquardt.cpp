@@ -6,6 +6,9 @@
 #include <cmath>
 
 #include "ikplay/jacobian.hpp"
+#include "ikplay/jacobian_inverse.hpp"
+#include "ikplay/solvers/pseudoinverse.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
 namespace {
@@ -58,7 +61,7 @@ void LevenbergMarquardt::resize(int rows, int dof) {
 
 LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, const std::vector<Goal>& goals,
                                                         const JointBounds& bounds, double initialDamping,
-                                                        LmPoint& point) {
+                                                        SolverPoint& point) {
   const int dof = model.dof();
   if (dof == 0 || point.error.size() == 0) return Outcome::Stalled;
   // A rejected trial leaves the point where it was, so its normal equations still hold.
@@ -141,5 +144,105 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
   nu_ *= 2.0;
   return Outcome::Rejected;
 }
+
+namespace {
+
+// lm as a method: trials with Nielsen's rule; a stall restarts from a random pose within the sampling ranges while
+// restarts remain. Progress is judged over windows of restartIterations accepted trials (rejected ones only raise
+// the damping): a window that removes less than restartTolerance of the error restarts, since a fresh start is
+// cheaper than crawling toward a limit or a local minimum.
+class LmStep final : public MethodStep {
+ public:
+  explicit LmStep(const SolverContext& c) { lm_.resize(static_cast<int>(c.point.error.size()), c.model.dof()); }
+
+  StepOutcome iterate(SolverContext& c) override {
+    if (c.hasBias() && c.reached()) return restBiasStep(c);
+    const auto outcome = lm_.iterate(c.model, c.goals, c.bounds, c.options.damping, c.point);
+    bool stalled = outcome == LevenbergMarquardt::Outcome::Stalled;
+    if (outcome == LevenbergMarquardt::Outcome::Accepted) {
+      c.updateErrors();
+      const double error = c.point.error.norm();
+      if (c.reached()) {
+        trials_ = 0;
+        windowError_ = error;
+      } else if (++trials_ >= c.options.restartIterations) {
+        stalled = error > windowError_ * (1.0 - c.options.restartTolerance);
+        trials_ = 0;
+        windowError_ = error;
+      }
+    }
+    if (!stalled) return outcome == LevenbergMarquardt::Outcome::Rejected ? StepOutcome::Rejected : StepOutcome::Moved;
+    if (restarts_ >= c.options.maxRestarts) return StepOutcome::Stalled;
+    ++restarts_;
+    for (int i = 0; i < c.model.dof(); ++i)
+      c.point.pose[i] = c.random.uniform(c.sampling.lower[i], c.sampling.upper[i]);
+    c.refresh();
+    start(c);
+    return StepOutcome::Restarted;
+  }
+
+  void reset(SolverContext& c) override {
+    restarts_ = 0;
+    start(c);
+  }
+  double damping() const override { return lm_.damping(); }
+  int restarts() const { return restarts_; }
+
+  // (J^T J + mu I)^-1 J^T with the mu in force (the initial one before the first trial).
+  AppliedInverse inverse(const SolverContext& c, const Eigen::MatrixXd& jacobian) const override {
+    Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
+    const double mu =
+        lm_.damping() > 0.0 ? lm_.damping() : c.options.damping * std::max(normal.diagonal().maxCoeff(), 1e-12);
+    normal.diagonal().array() += mu;
+    return {"(J\u1d40J + \u03bcI)\u207b\u00b9J\u1d40, \u03bc = " + std::to_string(mu),
+            normal.ldlt().solve(jacobian.transpose())};
+  }
+
+ private:
+  void start(SolverContext& c) {
+    lm_.reset();
+    trials_ = 0;
+    windowError_ = c.point.error.norm();
+  }
+
+  // At the goals with a null-space bias, lm hands over to the lecture's control expression J+ e + (I - J+ J) z as
+  // an Euler step (an lm trial would reject the bias, which cannot lower an error already at its minimum), halved
+  // until the goals stay within tolerance; none found leaves the pose where it is.
+  StepOutcome restBiasStep(SolverContext& c) {
+    pseudoinverseStepSvd(c.point.jacobian, c.point.error, c.options.svdCutoff, step_);
+    step_ = c.options.stepSize * (step_ + c.restBias());
+    for (int attempt = 0; attempt < 10; ++attempt, step_ *= 0.5) {
+      for (int i = 0; i < c.model.dof(); ++i) c.point.pose[i] = clampToBounds(c.bounds, i, c.previous[i] + step_[i]);
+      c.refresh();
+      if (c.reached()) break;
+    }
+    if (!c.reached()) {
+      c.point.pose = c.previous;
+      c.refresh();
+    }
+    lm_.reset();
+    return StepOutcome::Moved;
+  }
+
+  LevenbergMarquardt lm_;
+  Eigen::VectorXd step_;
+  int restarts_ = 0;
+  int trials_ = 0;
+  double windowError_ = 0.0;
+};
+
+}  // namespace
+
+extern const SolverMethodInfo kLevenbergMarquardtMethod{
+    "lm",
+    "Levenberg\u2013Marquardt",
+    "Damped Gauss\u2013Newton trials with Nielsen's damping update, projected onto the limits; random restarts "
+    "within the time budget when it stalls.",
+    {R"(\Delta\theta = (J^{\mathsf T}J + \mu I)^{-1} J^{\mathsf T} e)"},
+    {true, true, true, true, true, false},
+    {"damping", "maxRestarts", "seed", "restartIterations", "restartTolerance", "nullspaceGains", "restPose",
+     "settleTolerance", "limits", "stepSize", "svdCutoff"},
+    {{"timeBudgetMs", 5.0}, {"maxIterations", 100000}, {"maxRestarts", 100000}},
+    [](const SolverContext& c) -> std::unique_ptr<MethodStep> { return std::make_unique<LmStep>(c); }};
 
 }  // namespace ikplay

@@ -9,16 +9,9 @@
 #include "ikplay/goals.hpp"
 #include "ikplay/model.hpp"
 #include "ikplay/solvers/joint_bounds.hpp"
+#include "ikplay/solvers/solver_context.hpp"
 
 namespace ikplay {
-
-// Where an LM problem stands: the pose with its kinematics, stacked Jacobian and error, all kept in step.
-struct LmPoint {
-  std::vector<double> pose;
-  KinematicsData data;
-  Eigen::MatrixXd jacobian;
-  Eigen::VectorXd error;
-};
 
 class LevenbergMarquardt {
  public:
@@ -37,7 +30,7 @@ class LevenbergMarquardt {
   }
   // One trial step from `point`; on acceptance `point` moves (pose, kinematics, Jacobian and error).
   Outcome iterate(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds, double initialDamping,
-                  LmPoint& point);
+                  SolverPoint& point);
   double damping() const { return mu_ < 0.0 ? 0.0 : mu_; }
 
  private:
@@ -49,7 +42,7 @@ class LevenbergMarquardt {
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
   std::vector<bool> held_;  // joints held at a limit in this trial
-  LmPoint trial_;
+  SolverPoint trial_;
   double mu_ = -1.0;
   double nu_ = 2.0;
 };

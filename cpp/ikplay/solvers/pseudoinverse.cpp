@@ -1,6 +1,9 @@
 // Pseudoinverse steps by LU and by SVD, and the null-space projection.
 #include "ikplay/solvers/pseudoinverse.hpp"
 
+#include "ikplay/jacobian_inverse.hpp"
+#include "ikplay/solvers/velocity_step.hpp"
+
 namespace ikplay {
 namespace {
 
@@ -49,5 +52,56 @@ Eigen::VectorXd nullspaceProjection(const Eigen::MatrixXd& jacobian, const Eigen
   if (jacobian.size() == 0) return z;  // no goal rows: every direction is free
   return z - decompose(jacobian, cutoff).solve(jacobian * z);
 }
+
+namespace {
+
+class LuStep final : public VelocityStep {
+  bool velocity(const SolverContext& c, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
+                Eigen::VectorXd& velocity) override {
+    return pseudoinverseStepLu(jacobian, error, c.options.svdCutoff, velocity);
+  }
+  AppliedInverse inverse(const SolverContext& c, const Eigen::MatrixXd& jacobian) const override {
+    return {jacobian.rows() == jacobian.cols() ? "J\u207b\u00b9" : "J\u207a",
+            dampedPseudoInverse(jacobian, 0.0, c.options.svdCutoff)};
+  }
+};
+
+class SvdStep final : public VelocityStep {
+  bool velocity(const SolverContext& c, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
+                Eigen::VectorXd& velocity) override {
+    pseudoinverseStepSvd(jacobian, error, c.options.svdCutoff, velocity);
+    return true;
+  }
+  AppliedInverse inverse(const SolverContext& c, const Eigen::MatrixXd& jacobian) const override {
+    return {"J\u207a (SVD)", dampedPseudoInverse(jacobian, 0.0, c.options.svdCutoff)};
+  }
+};
+
+const std::vector<const char*> kVelocityParameters = {"stepSize",       "maxJointStep", "maxTargetDistance",
+                                                      "nullspaceGains", "restPose",     "settleTolerance",
+                                                      "limits",         "svdCutoff"};
+
+}  // namespace
+
+extern const SolverMethodInfo kPseudoinverseLuMethod{
+    "pinv",
+    "Pseudoinverse J\u207a (LU)",
+    "The lecture's route: J\u207b\u00b9 for a square J, else J\u207a = J\u1d40(JJ\u1d40)\u207b\u00b9 by solving "
+    "(JJ\u1d40)\u03b2 = e with LU; a singular J stops it.",
+    {R"(\dot\theta = J^{+} e)", R"(J^{+} = J^{\mathsf T}(J J^{\mathsf T})^{-1})"},
+    {true, true, true, true, true, true},
+    kVelocityParameters,
+    {},
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<LuStep>(); }};
+
+extern const SolverMethodInfo kPseudoinverseSvdMethod{
+    "pinv-svd",
+    "Pseudoinverse J\u207a (SVD)",
+    "J\u207a from the singular value decomposition, singular values below the cutoff dropped: always defined.",
+    {R"(\dot\theta = J^{+} e)", R"(J^{+} = V\Sigma^{+}U^{\mathsf T})"},
+    {true, true, true, true, true, true},
+    kVelocityParameters,
+    {},
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<SvdStep>(); }};
 
 }  // namespace ikplay

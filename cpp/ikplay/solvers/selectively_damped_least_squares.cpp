@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ikplay/solvers/velocity_step.hpp"
+
 namespace ikplay {
 namespace {
 
@@ -47,5 +49,28 @@ void selectivelyDampedStep(const Eigen::MatrixXd& jacobian, const Eigen::VectorX
   }
   clampMaxAbs(step, kGammaMax);
 }
+
+namespace {
+
+// No single matrix describes the step: each singular direction is clamped by an amount that depends on the error.
+class SelectivelyDampedStep final : public VelocityStep {
+  bool velocity(const SolverContext& c, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
+                Eigen::VectorXd& velocity) override {
+    selectivelyDampedStep(jacobian, error, c.options.svdCutoff, velocity);
+    return true;
+  }
+};
+
+}  // namespace
+
+extern const SolverMethodInfo kSelectivelyDampedMethod{
+    "sdls",
+    "Selectively damped LS",
+    "Each singular direction damped by how far it would move the effectors per unit of joint motion (Buss and Kim).",
+    {R"(\dot\theta = \textstyle\sum_i \operatorname{clamp}_{\gamma_i}\!\big(\sigma_i^{-1} v_i u_i^{\mathsf T} e\big))"},
+    {true, true, true, true, true, true},
+    {"stepSize", "maxJointStep", "nullspaceGains", "restPose", "settleTolerance", "limits", "svdCutoff"},
+    {},
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<SelectivelyDampedStep>(); }};
 
 }  // namespace ikplay

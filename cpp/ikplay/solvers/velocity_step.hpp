@@ -1,0 +1,26 @@
+// The shared half of the velocity methods (transpose, pinv, pinv-svd, dls, sdls): a joint velocity solved from the
+// Jacobian and the (clamped) error, then the lecture's control expression and an Euler step. Each method supplies
+// only its velocity.
+#pragma once
+
+#include "ikplay/solvers/solver_method.hpp"
+
+namespace ikplay {
+
+class VelocityStep : public MethodStep {
+ public:
+  // theta <- theta + h (velocity + (I - J+ J) z), the largest joint change clamped to maxJointStep, limits applied
+  // (clamped, or first pushed back through the null space); Singular when the velocity cannot be solved or vanishes.
+  StepOutcome iterate(SolverContext& context) final;
+
+ protected:
+  // The joint velocity for error `error` at Jacobian `jacobian` into `velocity` (sized to the dof); false when none
+  // can be solved (singular J for the LU route, J J^T e = 0 for the transpose).
+  virtual bool velocity(const SolverContext& context, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
+                        Eigen::VectorXd& velocity) = 0;
+
+ private:
+  Eigen::VectorXd step_;
+};
+
+}  // namespace ikplay

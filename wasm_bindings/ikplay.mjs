@@ -342,26 +342,15 @@ export function createApi(core) {
   };
 }
 
-/** Scene links for a spherical joint: revolute x, y, z with zero-length links between them (the lecture's way). */
+/**
+ * Scene links for a spherical joint: the scene format's declared `spherical` link, which the core builds the lecture's
+ * way (revolute x, y, z with zero-length links between them) and records among the scene's complexJoints.
+ */
 export function sphericalJointLinks(name, parent, origin = { xyz: [0, 0, 0], rpy: [0, 0, 0] }) {
-  return multiAxisLinks(name, parent, origin, [
-    [1, 0, 0],
-    [0, 1, 0],
-    [0, 0, 1],
-  ]);
+  return [{ name, parent, origin, joint: { type: 'spherical' } }];
 }
 
-/** Scene links for a universal joint: revolute about axis1, then axis2. */
+/** Scene links for a universal joint: revolute about axis1, then about axis2 as the first turn carries it. */
 export function universalJointLinks(name, parent, origin, axis1, axis2) {
-  return multiAxisLinks(name, parent, origin, [axis1, axis2]);
-}
-
-function multiAxisLinks(name, parent, origin, axes) {
-  const zero = { xyz: [0, 0, 0], rpy: [0, 0, 0] };
-  return axes.map((axis, i) => ({
-    name: i === axes.length - 1 ? name : `${name}.${i + 1}`,
-    parent: i === 0 ? parent : `${name}.${i}`,
-    origin: i === 0 ? origin : zero,
-    joint: { type: 'revolute', axis },
-  }));
+  return [{ name, parent, origin, joint: { type: 'universal', axis: axis1, axis2 } }];
 }

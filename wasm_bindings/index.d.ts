@@ -3,7 +3,9 @@
 export type Vec3 = [number, number, number];
 /** [x, y, z, w], as three.js orders quaternions. */
 export type Quat = [number, number, number, number];
-export type JointType = 'revolute' | 'prismatic' | 'fixed';
+export type JointType = 'revolute' | 'prismatic' | 'helical' | 'fixed';
+/** What a scene link may declare: a joint type, or a complex joint the core expands into revolute links. */
+export type LinkJointType = JointType | 'spherical' | 'universal';
 export type PoseLike = ArrayLike<number>;
 
 /** Scene JSON, format "ikplay-scene" version 1 (see README). */
@@ -22,7 +24,17 @@ export interface LinkJson {
   name: string;
   parent: string | null;
   origin?: { xyz?: Vec3; rpy?: Vec3 };
-  joint?: { type: JointType; axis?: Vec3; limits?: [number, number]; value?: number };
+  joint?: {
+    type: LinkJointType;
+    /** The axis; a universal joint's first axis (none for a spherical joint). */
+    axis?: Vec3;
+    /** A universal joint's second axis. */
+    axis2?: Vec3;
+    /** A helical joint's translation along the axis per radian. */
+    pitch?: number;
+    limits?: [number, number];
+    value?: number;
+  };
 }
 export interface DhJson {
   convention: 'standard' | 'modified';

@@ -116,21 +116,17 @@ test('a spherical joint added through the chain editor adds 3 DOF, 3 sliders and
   await page.selectOption('#preset', 'blank');
   await page.click('[role=tab][data-tab=chain]');
   await page.click('.tree-item[data-link="0"]');
-  const before = await ikplay(() => window.ikplay.scene());
-  const dof = (s) => s.links.filter((l) => l.joint?.type && l.joint.type !== 'fixed').length;
+  // The pose vector's length: the core's count of joint values.
+  const dof = () => ikplay(() => window.ikplay.state().pose.length);
+  const before = await dof();
   await page.selectOption('select[data-add=type]', 'spherical');
   await page.fill('input[data-add=length]', '0.4');
   await page.click('[data-action=add-child]');
-  const after = await ikplay(() => window.ikplay.scene());
-  assert.equal(dof(after), dof(before) + 3);
-  assert.deepEqual(
-    after.links.slice(-3).map((l) => [l.joint.type, l.joint.axis, l.origin.xyz]),
-    [
-      ['revolute', [1, 0, 0], [0.4, 0, 0]],
-      ['revolute', [0, 1, 0], [0, 0, 0]],
-      ['revolute', [0, 0, 1], [0, 0, 0]],
-    ],
-  );
+  const added = (await ikplay(() => window.ikplay.scene())).links.at(-1);
+  assert.equal(await dof(), before + 3);
+  assert.deepEqual([added.joint, added.origin.xyz], [{ type: 'spherical' }, [0.4, 0, 0]], 'one declared link');
+  const built = (await ikplay(() => window.ikplay.frames())).links.slice(-3).map((l) => l.name);
+  assert.deepEqual(built, [`${added.name}.1`, `${added.name}.2`, added.name], 'the core builds three');
   const row = page.locator('.tree-item[data-group=S]');
   assert.equal(await row.count(), 1, 'the three links are one complex joint in the tree');
   assert.equal(await row.getAttribute('data-dof'), '3');
@@ -139,10 +135,10 @@ test('a spherical joint added through the chain editor adds 3 DOF, 3 sliders and
   // A universal joint on the new link: 2 more.
   await page.selectOption('select[data-add=type]', 'universal');
   await page.click('[data-action=add-child]');
-  assert.equal(dof(await ikplay(() => window.ikplay.scene())), dof(before) + 5);
+  assert.equal(await dof(), before + 5);
   assert.equal(await page.locator('.tree-item[data-group=U]').getAttribute('data-dof'), '2');
   await page.click('[role=tab][data-tab=pose]');
-  assert.equal(await page.locator('#pose-sliders input[type=range]').count(), dof(before) + 5);
+  assert.equal(await page.locator('#pose-sliders input[type=range]').count(), before + 5);
   assert.equal(await page.locator('#pose-sliders .badge.complex').count(), 5, 'the sliders carry their S or U');
   await page.screenshot({ path: `${artifacts}complex-joints-1280x800.png` });
   assert.deepEqual(page.consoleErrors, []);

@@ -397,7 +397,7 @@ export class ChainEditor {
       { class: 'button-row' },
       h(
         'button',
-        { class: 'danger', onclick: () => this.#remove(group ? scene.links[group.head].name : name) },
+        { class: 'danger', onclick: () => this.#remove(group ? group.joint : name) },
         group ? `Remove the ${group.name} joint ${name} and its subtree` : `Remove ${name} and its subtree`,
       ),
     );

@@ -4,15 +4,7 @@
 // first with its stack of transforms (push on the way down, pop on the way up).
 import { h } from './elements.js';
 import { tex } from './math.js';
-import {
-  chainProduct,
-  attachmentMatrix,
-  complexJoints,
-  traversal,
-  axisName,
-  isIdentity,
-  childrenOf,
-} from './kinematics.js';
+import { chainProduct, complexJoints, traversal, axisName, isIdentity, rotates, childrenOf } from './kinematics.js';
 
 const MAX_FACTORS = 7; // longer chains show their first and last factors around an expander
 const STEP_MS = 900;
@@ -83,27 +75,46 @@ export class FkPanel {
     return j >= 0 ? String.raw`\theta_{${j + 1}}` : '';
   }
 
-  /** TeX of the factor on the arc to link `i`: A_i J_i(θ_j), without A when it is the identity, J when fixed. */
-  #factorTex(i) {
-    const link = this.app.scene.links[i];
-    const moving = link.joint.type !== 'fixed';
-    const attach = !isIdentity(attachmentMatrix(link));
-    const A = `A_{${i + 1}}`;
-    const J = `J_{${i + 1}}(${this.#thetaTex(link)})`;
-    if (!moving) return A;
-    return attach ? String.raw`\left(${A}\,${J}\right)` : J;
+  /** TeX of the factor `f` on the arc to its link: A_i J_i(θ_j), without A when it is the identity, J when fixed. */
+  #factorTex(f) {
+    const link = this.app.scene.links[f.link];
+    const A = `A_{${f.link + 1}}`;
+    const J = `J_{${f.link + 1}}(${this.#thetaTex(link)})`;
+    if (link.joint.type === 'fixed') return A;
+    return isIdentity(f.A) ? J : String.raw`\left(${A}\,${J}\right)`;
   }
 
   render() {
     const { scene } = this.app;
     const index = this.index;
     if (!scene || index < 0) return this.container.replaceChildren(h('p', { class: 'hint' }, 'No links yet.'));
-    const { groupOf } = complexJoints(scene);
-    const product = chainProduct(scene, this.app.pose, index);
-    this.product = product;
-    const options = scene.links.map((l, i) =>
-      h('option', { value: String(i), selected: i === index }, `K${i + 1} \u00b7 ${l.name}`),
+    this.product = chainProduct(scene, this.app.pose, index);
+    this.worldTable = matrixTable(this.product.world, 4, { dataset: { fk: 'world' }, 'aria-label': 'world matrix' });
+    this.detail = h('div', { class: 'fk-detail' });
+    this.container.replaceChildren(
+      this.#heading(index),
+      h(
+        'div',
+        { class: 'fk-product', dataset: { fk: 'product' } },
+        tex(String.raw`{}^{W}T_{${K(index)}} =`),
+        ...this.#productParts(),
+      ),
+      h(
+        'p',
+        { class: 'hint' },
+        'One factor per arc from the root node K0: ',
+        tex(String.raw`T_i = A_i\,J_i(\theta)`),
+        ', the attachment to the parent, then the joint articulation. Hover or click a factor.',
+      ),
+      h('div', { class: 'fk-mats' }, this.#worldBox(index), this.detail),
+      this.#walkBox(),
     );
+    this.#renderDetail();
+  }
+
+  /** The card's title: whether the frame is a leaf, and the picker of the frame shown. */
+  #heading(index) {
+    const { scene } = this.app;
     const picker = h(
       'select',
       {
@@ -112,102 +123,86 @@ export class FkPanel {
         dataset: { fk: 'frame' },
         onchange: (e) => this.app.select(Number(e.target.value)),
       },
-      ...options,
+      ...scene.links.map((l, i) =>
+        h('option', { value: String(i), selected: i === index }, `K${i + 1} \u00b7 ${l.name}`),
+      ),
     );
-    // The product, factor by factor (buttons: hover or click for the factor's A and J).
-    const factorButton = (key, source, title) =>
-      h(
-        'button',
-        {
-          class: `factor${this.#active() === key ? ' active' : ''}`,
-          title,
-          dataset: { factor: String(key) },
-          onmouseenter: () => this.#setPreview(key),
-          onmouseleave: () => this.#setPreview(null),
-          onfocus: () => this.#setPreview(key),
-          onblur: () => this.#setPreview(null),
-          onclick: () => this.#pin(key),
-        },
-        tex(source),
-      );
-    const parts = [factorButton('root', 'T_0', 'T0: the root node\u2019s position and orientation in the world')];
-    const factors = product.factors;
+    const children = childrenOf(scene).children[index].length;
+    return h('h3', {}, 'Forward kinematics', h('small', {}, children ? `${children} child arcs` : 'leaf node'), picker);
+  }
+
+  /** A button per factor (hover or click for its A and J); a long chain folds its middle behind an expander. */
+  #productParts() {
+    const factors = this.product.factors;
+    const { groupOf } = complexJoints(this.app.scene);
+    const parts = [this.#factorButton('root', 'T_0', 'T0: the root node\u2019s position and orientation in the world')];
     const shown =
       this.expanded || factors.length <= MAX_FACTORS ? factors : [...factors.slice(0, 2), null, ...factors.slice(-3)];
-    for (let n = 0; n < shown.length; n++) {
-      const f = shown[n];
+    for (const f of shown) {
       parts.push(h('span', { class: 'dot' }, '\u00b7'));
-      if (!f) {
-        parts.push(
-          h(
-            'button',
-            {
-              class: 'factor more',
-              title: 'show every factor',
-              onclick: () => ((this.expanded = true), this.render()),
-            },
-            `\u22ef ${factors.length - 5} more`,
-          ),
-        );
-        continue;
-      }
-      const link = scene.links[f.link];
-      const group = groupOf[f.link];
-      const button = factorButton(
-        f.link,
-        this.#factorTex(f.link),
-        `${T(f.link).replace(/[{}_]/g, '')}: the arc to K${f.link + 1} \u00b7 ${link.name}`,
-      );
-      if (group) {
-        button.classList.add('in-group');
-        if (group.head === f.link) button.classList.add('group-start');
-        if (group.tail === f.link) button.classList.add('group-end');
-        button.title += ` (part of the ${group.name} joint ${scene.links[group.tail].name}, ${group.dof} DOF)`;
-      }
-      parts.push(button);
+      parts.push(f ? this.#arcButton(f, groupOf[f.link]) : this.#expander(factors.length - 5));
     }
-    this.worldTable = matrixTable(product.world, 4, { dataset: { fk: 'world' }, 'aria-label': 'world matrix' });
-    this.detail = h('div', { class: 'fk-detail' });
-    const leaf = childrenOf(scene).children[index].length === 0;
-    this.container.replaceChildren(
-      h(
-        'h3',
-        {},
-        'Forward kinematics',
-        h('small', {}, leaf ? 'leaf node' : `${childrenOf(scene).children[index].length} child arcs`),
-        picker,
-      ),
-      h('div', { class: 'fk-product', dataset: { fk: 'product' } }, tex(String.raw`{}^{W}T_{${K(index)}} =`), ...parts),
-      h(
-        'p',
-        { class: 'hint' },
-        'One factor per arc from the root node K0: ',
-        tex(String.raw`T_i = A_i\,J_i(\theta)`),
-        ', the attachment to the parent, then the joint articulation. Hover or click a factor.',
-      ),
+    return parts;
+  }
+
+  #factorButton(key, source, title) {
+    return h(
+      'button',
+      {
+        class: `factor${this.#active() === key ? ' active' : ''}`,
+        title,
+        dataset: { factor: String(key) },
+        onmouseenter: () => this.#setPreview(key),
+        onmouseleave: () => this.#setPreview(null),
+        onfocus: () => this.#setPreview(key),
+        onblur: () => this.#setPreview(null),
+        onclick: () => this.#pin(key),
+      },
+      tex(source),
+    );
+  }
+
+  /** The factor of one arc, marked when its link is part of a complex joint (`group`). */
+  #arcButton(f, group) {
+    const { scene } = this.app;
+    const button = this.#factorButton(
+      f.link,
+      this.#factorTex(f),
+      `${T(f.link).replace(/[{}_]/g, '')}: the arc to K${f.link + 1} \u00b7 ${scene.links[f.link].name}`,
+    );
+    if (group) {
+      button.classList.add('in-group');
+      if (group.head === f.link) button.classList.add('group-start');
+      if (group.tail === f.link) button.classList.add('group-end');
+      button.title += ` (part of the ${group.name} joint ${group.joint}, ${group.dof} DOF)`;
+    }
+    return button;
+  }
+
+  #expander(hidden) {
+    return h(
+      'button',
+      { class: 'factor more', title: 'show every factor', onclick: () => ((this.expanded = true), this.render()) },
+      `\u22ef ${hidden} more`,
+    );
+  }
+
+  #worldBox(index) {
+    return h(
+      'div',
+      { class: 'mat-box' },
+      h('div', { class: 'k' }, tex(String.raw`${K(index)}`), ' in world \u00b7 live'),
       h(
         'div',
-        { class: 'fk-mats' },
+        { class: 'mat-row' },
+        this.worldTable,
         h(
           'div',
-          { class: 'mat-box' },
-          h('div', { class: 'k' }, tex(String.raw`${K(index)}`), ' in world \u00b7 live'),
-          h(
-            'div',
-            { class: 'mat-row' },
-            this.worldTable,
-            h(
-              'div',
-              { class: 'mat-note' },
-              `Columns 1\u20133: the axes of K${index + 1} in world coordinates; column 4 (amber): its origin. Equals the core\u2019s forward kinematics.`,
-            ),
-          ),
+          { class: 'mat-note' },
+          `Columns 1\u20133: the axes of K${index + 1} in world coordinates; column 4 (amber): its origin. The core\u2019s forward kinematics.`,
         ),
-        this.detail,
       ),
-      this.#walkBox(),
     );
-    this.#renderDetail();
   }
 
   /** Live numbers: the world matrix and the factor detail follow the pose. */
@@ -268,7 +263,7 @@ export class FkPanel {
     const [x, y, z] = link.origin.position.map((v) => fixed(v, 3));
     const attachNote = isIdentity(f.A)
       ? 'identity: a zero-length link'
-      : `origin: move (${x}, ${y}, ${z})${Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12 ? '' : ', then rotate'}`;
+      : `origin: move (${x}, ${y}, ${z})${rotates(f.A) ? ', then rotate' : ''}`;
     const theta =
       poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${type === 'prismatic' ? '' : ' rad'}` : '';
     const jointNote =

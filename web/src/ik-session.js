@@ -3,7 +3,6 @@
 import { SolverRunner } from './solver-runner.js';
 import { OVERLAY_COLORS } from './scene-view.js';
 import { twoLinkGeometry, annulusObject, ellipsoidObject, solutionCount } from './overlays.js';
-import { jacobianRowLabels } from './jacobian-view.js';
 
 const GHOSTS = 6;
 const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
@@ -93,11 +92,11 @@ export class IkSession {
 
   #annulus() {
     const { scene } = this.app;
-    const twoLink = twoLinkGeometry(scene, scene.forwardKinematics(scene.defaultPose()));
+    const twoLink = twoLinkGeometry(scene);
     this.panel.showAnnulus(twoLink);
     const geometry = this.app.mode === 'ik' && this.options.annulus ? twoLink : null;
     this.view.setOverlay('annulus', geometry ? annulusObject(geometry) : null);
-    this.annulus = geometry ? { inner: Math.abs(geometry.L1 - geometry.L2), outer: geometry.L1 + geometry.L2 } : null;
+    this.annulus = geometry ? { inner: geometry.inner, outer: geometry.outer } : null;
     this.twoLink = twoLink;
     this.#solutionCase();
   }
@@ -105,7 +104,7 @@ export class IkSession {
   /** The two-link arm's solution count for its target, in words beside the annulus. */
   #solutionCase() {
     const target = this.app.targets.find((t) => t.enabled !== false && t.position);
-    const c = this.twoLink && target ? solutionCount(this.twoLink, target.position) : null;
+    const c = this.twoLink && target ? solutionCount(this.app.scene, this.twoLink, target.position) : null;
     this.panel.showSolutionCase(c);
     const words = { 0: 'none (outside)', 1: 'one (boundary)', 2: 'two (inside)', Infinity: 'infinitely many' };
     this.hud.set({ solutions: c && this.app.mode === 'ik' ? words[c.count] : null });
@@ -220,12 +219,8 @@ export class IkSession {
       return;
     }
     this.jacobian.show(report, this.app.scene, this.app.targets);
-    const rows = jacobianRowLabels(this.app.targets);
-    const first = rows.findIndex((r) => r.kind === 'v');
-    const effector = first >= 0 ? this.app.scene.effectors.findIndex((e) => e.name === rows[first].effector) : -1;
-    if (this.options.ellipsoid && effector >= 0 && report.rows >= first + 3) {
-      const center = Array.from(fk.effectors.subarray(effector * 7, effector * 7 + 3));
-      this.view.setOverlay('ellipsoid', ellipsoidObject(report, first, center, 0.12));
+    if (this.options.ellipsoid && report.ellipsoid) {
+      this.view.setOverlay('ellipsoid', ellipsoidObject(report.ellipsoid, 0.12));
     } else this.view.setOverlay('ellipsoid', null);
   }
 

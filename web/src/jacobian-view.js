@@ -1,5 +1,6 @@
 // The Jacobian J and the inverse the method uses (J⁺ or the damped inverse) as tables coloured by magnitude, with the
-// singular values, the manipulability sqrt(det(J Jᵀ)) and the condition number.
+// singular values, the manipulability sqrt(det(J Jᵀ)), the condition number and the radii of the core's velocity
+// ellipsoid.
 import { h, formatNumber } from './elements.js';
 import { tex, TEX } from './math.js';
 
@@ -49,6 +50,21 @@ export class JacobianView {
     this.container.replaceChildren(h('p', { class: 'hint' }, message));
   }
 
+  /** The radii of the velocity ellipsoid drawn in the view: the singular values of the effector's J_v. */
+  #ellipsoidMeasure(ellipsoid) {
+    if (!ellipsoid) return '';
+    return h(
+      'div',
+      { title: `the ellipsoid at ${ellipsoid.effector}: the velocities of unit joint rates` },
+      h('span', { class: 'k' }, 'ellipsoid radii ', tex(String.raw`\sigma(J_v)`)),
+      h(
+        'b',
+        { dataset: { ellipsoid: 'radii' } },
+        Array.from(ellipsoid.radii, (r) => formatNumber(r, 3)).join(' \u00b7 '),
+      ),
+    );
+  }
+
   /** Shows `report` (solver.jacobian()) for `scene` and its `targets`. */
   show(report, scene, targets) {
     this.report = report;
@@ -80,6 +96,7 @@ export class JacobianView {
           h('span', { class: 'k' }, 'condition ', tex(TEX.condition)),
           h('b', {}, Number.isFinite(report.condition) ? formatNumber(report.condition, 2) : '\u221e (singular)'),
         ),
+        this.#ellipsoidMeasure(report.ellipsoid),
       ),
       h(
         'div',

@@ -1,95 +1,21 @@
-// The lecture's forward kinematics in plain numbers: per arc the attachment transform A_i (the link's origin) and
-// the joint articulation J_i(θ) (rotation about, or translation along, its axis), the product from the root to a
-// link, complex joints (n one-DOF revolute joints with zero-length links between them), and the depth-first
-// traversal with its stack of transforms. 4×4 matrices are row-major arrays of 16 numbers.
+// The lecture's forward kinematics as the core computes it, shaped for the page: the factors of the product from the
+// root to a link (scene.arcs: per arc the attachment A_i, the articulation J_i(θ), their product and the world frame),
+// the depth-first traversal with the stack each of its push/pop events leaves (scene.traversalEvents), and the
+// complex joints the core recorded (scene.complexJoints). Matrices handed to the page are row-major arrays of 16.
 
-export const IDENTITY = Object.freeze([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-
-export function multiply(a, b) {
-  const out = new Array(16);
-  for (let r = 0; r < 4; r++)
-    for (let c = 0; c < 4; c++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += a[r * 4 + k] * b[k * 4 + c];
-      out[r * 4 + c] = s;
-    }
-  return out;
+/** Row-major copy of the `index`-th column-major 4×4 matrix of a packed array (the core's layout). */
+export function rowMajor(packed, index = 0) {
+  const o = index * 16;
+  return Array.from({ length: 16 }, (_, i) => packed[o + (i & 3) * 4 + (i >> 2)]);
 }
 
-/** The homogeneous transform of a frame given as position and quaternion [x, y, z, w]. */
-export function frameMatrix(position, [x, y, z, w]) {
-  const [px, py, pz] = position;
-  return [
-    1 - 2 * (y * y + z * z),
-    2 * (x * y - z * w),
-    2 * (x * z + y * w),
-    px,
-    2 * (x * y + z * w),
-    1 - 2 * (x * x + z * z),
-    2 * (y * z - x * w),
-    py,
-    2 * (x * z - y * w),
-    2 * (y * z + x * w),
-    1 - 2 * (x * x + y * y),
-    pz,
-    0,
-    0,
-    0,
-    1,
-  ];
-}
+const IDENTITY = Object.freeze([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 
-/** Rotation by `angle` about the unit `axis` (Rodrigues). */
-export function rotation(axis, angle) {
-  const n = Math.hypot(...axis) || 1;
-  const [x, y, z] = axis.map((v) => v / n);
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
-  const t = 1 - c;
-  return [
-    t * x * x + c,
-    t * x * y - s * z,
-    t * x * z + s * y,
-    0,
-    t * x * y + s * z,
-    t * y * y + c,
-    t * y * z - s * x,
-    0,
-    t * x * z - s * y,
-    t * y * z + s * x,
-    t * z * z + c,
-    0,
-    0,
-    0,
-    0,
-    1,
-  ];
-}
+/** Exactly the identity: the core writes a zero-length link's attachment and a fixed joint's articulation as such. */
+export const isIdentity = (m) => m.every((v, i) => v === IDENTITY[i]);
 
-export function translation([x, y, z]) {
-  return [1, 0, 0, x, 0, 1, 0, y, 0, 0, 1, z, 0, 0, 0, 1];
-}
-
-/** T0: the root node's placement in the world. */
-export const rootMatrix = (scene) => frameMatrix(scene.root.position, scene.root.quaternion);
-
-/** A_i: the arc's attachment to the parent (the link's origin: translate, then rotate). */
-export const attachmentMatrix = (link) => frameMatrix(link.origin.position, link.origin.quaternion);
-
-/** J_i(θ): the joint articulation (identity for a fixed joint). */
-export function articulationMatrix(link, value) {
-  const { type, axis } = link.joint;
-  if (type === 'revolute') return rotation(axis, value);
-  if (type === 'prismatic') {
-    const n = Math.hypot(...axis) || 1;
-    return translation(axis.map((v) => (v / n) * value));
-  }
-  return IDENTITY.slice();
-}
-
-export function isIdentity(m, tolerance = 1e-12) {
-  return m.every((v, i) => Math.abs(v - IDENTITY[i]) <= tolerance);
-}
+/** Whether the rotation part of a row-major 4×4 differs from the identity. */
+export const rotates = (m) => [0, 1, 2, 4, 5, 6, 8, 9, 10].some((i) => m[i] !== IDENTITY[i]);
 
 /** Link indices from the root's first arc down to `index` (inclusive). */
 export function chainTo(scene, index) {
@@ -99,22 +25,22 @@ export function chainTo(scene, index) {
 }
 
 /**
- * The factors of K_index in world coordinates: T0, then per arc { link, A, J, T = A·J, value }; `world` is their
- * product, computed here (not by the core) so that the shown product can be checked against the core's frames.
+ * The factors of K_index in world coordinates at `pose`, all from the core: T0 (`root`), then per arc
+ * { link, A, J, T = A·J, value }, and `world`, the core's frame of the link.
  */
 export function chainProduct(scene, pose, index) {
-  const root = rootMatrix(scene);
-  let world = root;
+  const arcs = scene.arcs(pose);
   const factors = chainTo(scene, index).map((i) => {
-    const link = scene.links[i];
-    const value = link.joint.poseIndex >= 0 ? pose[link.joint.poseIndex] : 0;
-    const A = attachmentMatrix(link);
-    const J = articulationMatrix(link, value);
-    const T = multiply(A, J);
-    world = multiply(world, T);
-    return { link: i, A, J, T, value };
+    const { poseIndex } = scene.links[i].joint;
+    return {
+      link: i,
+      A: rowMajor(arcs.attachments, i),
+      J: rowMajor(arcs.articulations, i),
+      T: rowMajor(arcs.arcs, i),
+      value: poseIndex >= 0 ? pose[poseIndex] : 0,
+    };
   });
-  return { root, factors, world };
+  return { root: rowMajor(arcs.root), factors, world: rowMajor(arcs.frames, index) };
 }
 
 export function childrenOf(scene) {
@@ -124,71 +50,48 @@ export function childrenOf(scene) {
   return { roots, children };
 }
 
-const ZERO_ORIGIN = (link) =>
-  Math.hypot(...link.origin.position) < 1e-12 && Math.abs(Math.abs(link.origin.quaternion[3]) - 1) < 1e-12;
+const BADGE = { spherical: 'S', universal: 'U' };
 
 /**
- * Complex joints: a revolute joint followed by one or two revolute joints on zero-length links (no offset, no
- * rotation), each the only child of the one before and with an axis not parallel to it, is one joint of 2 (universal,
- * "U") or 3 (spherical, "S") degrees of freedom — the lecture's way of modelling an n-DOF joint. Returns per link its
- * group (or null) and the groups { kind, links, dof, axes }, the last link of a group carrying its body.
+ * The complex joints the core recorded (n one-DOF revolute joints on zero-length links, the lecture's way of
+ * modelling an n-DOF joint). Returns per link its group (or null) and the groups { kind ("S" or "U"), name
+ * ("spherical" or "universal"), joint (its name), links, dof, head, tail }, the last link of a group carrying its body.
  */
 export function complexJoints(scene) {
-  const { children } = childrenOf(scene);
-  const carries = new Set(scene.effectors.map((e) => e.link));
   const groupOf = scene.links.map(() => null);
-  const groups = [];
-  scene.links.forEach((link, i) => {
-    if (link.joint.type !== 'revolute' || groupOf[i]) return;
-    const members = [i];
-    let at = i;
-    while (members.length < 3 && children[at].length === 1 && !carries.has(at)) {
-      const next = children[at][0];
-      const l = scene.links[next];
-      if (l.joint.type !== 'revolute' || !ZERO_ORIGIN(l)) break;
-      const b = l.joint.axis;
-      const parallel = (m) => {
-        const a = scene.links[m].joint.axis;
-        const dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        return Math.abs(dot) / (Math.hypot(...a) * Math.hypot(...b) || 1) > 0.999;
-      };
-      if (members.some(parallel)) break;
-      members.push(next);
-      at = next;
-    }
-    if (members.length < 2) return;
+  const groups = scene.complexJoints.map(({ name, kind, links }) => {
     const group = {
-      kind: members.length === 3 ? 'S' : 'U',
-      name: members.length === 3 ? 'spherical' : 'universal',
-      links: members,
-      dof: members.length,
-      head: members[0],
-      tail: members[members.length - 1],
+      kind: BADGE[kind],
+      name: kind,
+      joint: name,
+      links,
+      dof: links.length,
+      head: links[0],
+      tail: links[links.length - 1],
     };
-    for (const m of members) groupOf[m] = group;
-    groups.push(group);
+    for (const m of links) groupOf[m] = group;
+    return group;
   });
   return { groupOf, groups };
 }
 
 /**
- * The lecture's traversal: depth first until a leaf, then back up to the first unexplored node. Each event has the
- * operation ('start', 'push', 'pop', 'end'), the node (link index, -1 for the root node K0), the stack after it (link
- * indices, the root's T0 implicit at the bottom) and whether the node is a leaf.
+ * The core's traversal, depth first until a leaf, then back up to the first unexplored node, framed by a start and an
+ * end. Each event has the operation ('start', 'push', 'pop', 'end'), the node (link index, -1 for the root node K0),
+ * the stack after it (link indices, the root's T0 implicit at the bottom), whether the node is a leaf and, for a pop,
+ * the node it goes `back` to.
  */
 export function traversal(scene) {
   const { roots, children } = childrenOf(scene);
   const events = [{ op: 'start', node: -1, stack: [], leaf: roots.length === 0 }];
   const stack = [];
-  const visit = (i) => {
-    stack.push(i);
-    events.push({ op: 'push', node: i, stack: stack.slice(), leaf: children[i].length === 0 });
-    for (const c of children[i]) visit(c);
-    stack.pop();
-    const parent = scene.links[i].parent;
-    events.push({ op: 'pop', node: i, stack: stack.slice(), back: parent, leaf: children[i].length === 0 });
-  };
-  for (const r of roots) visit(r);
+  for (const { kind, link } of scene.traversalEvents()) {
+    if (kind === 'push') stack.push(link);
+    else stack.pop();
+    const event = { op: kind, node: link, stack: stack.slice(), leaf: children[link].length === 0 };
+    if (kind === 'pop') event.back = scene.links[link].parent;
+    events.push(event);
+  }
   events.push({ op: 'end', node: -1, stack: [], leaf: false });
   return events;
 }

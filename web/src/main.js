@@ -18,7 +18,7 @@ import { IkSession } from './ik-session.js';
 import { installAutomation } from './automation.js';
 import { readUrlState } from './url-state.js';
 import { saveFile, openFile, shareLink } from './file-io.js';
-import { sampleWorkspace, workspaceObject, dextrousMask, planeNormal } from './overlays.js';
+import { sampleWorkspace, workspaceObject, planeNormal } from './overlays.js';
 import { h } from './elements.js';
 import { typesetAll } from './math.js';
 
@@ -138,8 +138,7 @@ workspaceButton.addEventListener('click', () => {
   const normal = planeNormal(scene);
   // Spatial chains need more samples per cell for the orientation estimate.
   const count = Math.round(Math.min(normal ? 6000 : 12000, (normal ? 120000 : 200000) / Math.max(1, scene.dof)));
-  const { points, dirs } = sampleWorkspace(scene, count, { directions: true });
-  const mask = dextrousMask(points, dirs, view.size.reach, normal, scene.effectors.length);
+  const { points, mask } = sampleWorkspace(scene, count);
   const dextrous = mask.reduce((a, b) => a + b, 0);
   workspaceButton.dataset.points = String(points.length / 3);
   workspaceButton.dataset.dextrous = String(dextrous);

@@ -3,27 +3,25 @@
 
 #include <cmath>
 
+#include "ikplay/enum_names.hpp"
+
 namespace ikplay {
 
-const char* twoLinkCaseName(TwoLinkCase where) {
-  switch (where) {
-    case TwoLinkCase::OffPlane:
-      return "off-plane";
-    case TwoLinkCase::Outside:
-      return "outside";
-    case TwoLinkCase::InHole:
-      return "in-hole";
-    case TwoLinkCase::OuterBoundary:
-      return "outer-boundary";
-    case TwoLinkCase::InnerBoundary:
-      return "inner-boundary";
-    case TwoLinkCase::Inside:
-      return "inside";
-    case TwoLinkCase::AtShoulder:
-      return "at-shoulder";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr std::pair<TwoLinkCase, const char*> kCaseNames[] = {
+    {TwoLinkCase::OffPlane, "off-plane"},
+    {TwoLinkCase::Outside, "outside"},
+    {TwoLinkCase::InHole, "in-hole"},
+    {TwoLinkCase::OuterBoundary, "outer-boundary"},
+    {TwoLinkCase::InnerBoundary, "inner-boundary"},
+    {TwoLinkCase::Inside, "inside"},
+    {TwoLinkCase::AtShoulder, "at-shoulder"},
+};
+
+}  // namespace
+
+const char* twoLinkCaseName(TwoLinkCase where) { return enumName(kCaseNames, where); }
 
 TwoLinkSolutionCount countTwoLinkSolutions(const TwoLinkArm& arm, const glm::dvec3& target) {
   TwoLinkSolutionCount result;

@@ -55,7 +55,10 @@ export class JacobianView {
     if (!ellipsoid) return '';
     return h(
       'div',
-      { title: `the ellipsoid at ${ellipsoid.effector}: the velocities of unit joint rates` },
+      {
+        title: `the ellipsoid at ${ellipsoid.effector}: the velocities of unit joint rates`,
+        style: 'grid-column: 1 / -1',
+      },
       h('span', { class: 'k' }, 'ellipsoid radii ', tex(String.raw`\sigma(J_v)`)),
       h(
         'b',

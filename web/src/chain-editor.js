@@ -243,7 +243,7 @@ export class ChainEditor {
         this.#addRow(null),
       );
     }
-    const name = scene.links[index].name;
+    const name = complexJoints(scene).groupOf[index]?.joint ?? scene.links[index].name; // a complex joint's document link
     const k = this.#docIndex(name);
     const link = this.#docLinks[k];
     if (!link)

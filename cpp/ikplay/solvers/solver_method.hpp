@@ -90,8 +90,10 @@ const SolverMethodInfo& requireSolverMethod(const std::string& name, const std::
 std::string solverMethodNames();
 // SolverOptions{} with `method` and the method's own defaults.
 SolverOptions defaultSolverOptions(const std::string& method);
-// Throws InvalidInput "solver.<name>: ..." for a value outside a parameter's range, a wrong-length per-joint list,
-// or an unknown method.
+// Throws InvalidInput "<field>.<name>: ..." for an unknown method or a value outside a parameter's range: what the
+// options say on their own, checked where a solver section is read.
+void checkSolverOptions(const SolverOptions& options, const std::string& field);
+// The same ("solver.<name>: ..."), and per-joint lists against the model: a wrong-length one or a bad rest pose.
 void checkSolverOptions(const SolverOptions& options, const Model& model);
 
 }  // namespace ikplay

@@ -107,13 +107,17 @@ SolverOptions defaultSolverOptions(const std::string& method) {
   return options;
 }
 
-void checkSolverOptions(const SolverOptions& options, const Model& model) {
-  requireSolverMethod(options.method);
+void checkSolverOptions(const SolverOptions& options, const std::string& field) {
+  requireSolverMethod(options.method, field + ".method");
   for (const SolverParameter& parameter : solverParameters()) {
     // maxTargetDistance -1 is "automatic" (a quarter of the chain's reach).
     if (std::string(parameter.name) == "maxTargetDistance" && options.maxTargetDistance == -1.0) continue;
-    std::visit(CheckMember{options, parameter, std::string("solver.") + parameter.name}, parameter.member);
+    std::visit(CheckMember{options, parameter, field + "." + parameter.name}, parameter.member);
   }
+}
+
+void checkSolverOptions(const SolverOptions& options, const Model& model) {
+  checkSolverOptions(options, "solver");
   const size_t dof = static_cast<size_t>(model.dof());
   if (options.nullspaceGains.size() > 1 && options.nullspaceGains.size() != dof) {
     throw InvalidInput("solver.nullspaceGains: must be one number or one per joint (" + std::to_string(dof) + ")");

@@ -4,9 +4,91 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { setFlagsFromString } from 'node:v8';
 import { loadIkplay } from './node.mjs';
 
-const USAGE = `usage: ikplay fk SCENE.json [--pose v1,v2,...]
-       ikplay solve SCENE.json [--solver NAME] [--trace]
-       ikplay bench SET.json [--solver NAME] [--out SOLUTIONS.json]`;
+// Each command's synopsis and what it does; --help adds the method table for the commands that take --solver.
+const SYNOPSES = {
+  fk: {
+    usage: 'ikplay fk SCENE.json [--pose v1,v2,...]',
+    does: "prints the world frames of every link and effector at the pose (default: the joints' values)",
+  },
+  solve: {
+    usage: 'ikplay solve SCENE.json [--solver NAME] [--trace]',
+    does: "solves the scene's targets from its default pose; prints status, reason, iterations, pose, effectors, trace",
+    solvers: true,
+  },
+  bench: {
+    usage: 'ikplay bench SET.json [--solver NAME] [--out SOLUTIONS.json]',
+    does: 'solves every target of the set from its seed (default solver lm); prints one summary line',
+    solvers: true,
+  },
+};
+const usage = (lines) => `usage: ${lines.join('\n       ')}`;
+const USAGE = usage(Object.values(SYNOPSES).map((c) => c.usage));
+const WIDTH = 100;
+
+function version() {
+  return JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8')).version;
+}
+
+/** `lead` then `items` two spaces apart, wrapped at WIDTH with every further line indented to the lead's width. */
+function wrap(lead, items) {
+  const lines = [lead];
+  for (const item of items) {
+    const last = lines.length - 1;
+    const empty = lines[last].length === lead.length;
+    if (!empty && lines[last].length + 2 + item.length > WIDTH) lines.push(' '.repeat(lead.length) + item);
+    else lines[last] += (empty ? '' : '  ') + item;
+  }
+  return lines.join('\n');
+}
+
+const shown = (value) => (typeof value === 'string' ? value : JSON.stringify(value));
+
+/**
+ * The methods of the core's table with their labels and the parameters each reads, with defaults: the parameters
+ * every method reads once (with the plain defaults), then per method its own and those whose default is its own.
+ */
+function solversHelp(ik) {
+  const methods = ik.solverMethods;
+  const common = methods[0].parameters
+    .map((p) => p.name)
+    .filter((name) => methods.every((m) => m.parameters.some((p) => p.name === name)));
+  const plain = ik.solverDefaults;
+  const every = 'every method:';
+  const lead = (name) => `  ${name}`.padEnd(Math.max(every.length, ...methods.map((m) => m.name.length)) + 4);
+  const parts = [
+    'solvers (--solver NAME or the scene\'s solver.method; parameters go in the scene\'s "solver" section),',
+    'with the parameters each reads and their defaults:',
+    wrap(
+      lead(every),
+      common.map((name) => `${name}=${shown(plain[name])}`),
+    ),
+  ];
+  for (const method of methods) {
+    const own = method.parameters.filter((p) => !common.includes(p.name) || shown(p.default) !== shown(plain[p.name]));
+    parts.push(lead(method.name) + method.label);
+    if (own.length)
+      parts.push(
+        wrap(
+          lead(''),
+          own.map((p) => `${p.name}=${shown(p.default)}`),
+        ),
+      );
+  }
+  return parts.join('\n');
+}
+
+/** `ikplay --help` (every command) or `ikplay COMMAND --help`. */
+async function help(command) {
+  const chosen = command ? [SYNOPSES[command]] : Object.values(SYNOPSES);
+  const lines = [
+    usage([...chosen.map((c) => c.usage), ...(command ? [] : ['ikplay --version', 'ikplay [COMMAND] --help'])]),
+    '',
+    ...chosen.map((c) => `${c.usage.split(' ')[1].padEnd(6)} ${c.does}`),
+    'Bad input: one line on stderr naming the field, exit status 2.',
+  ];
+  if (chosen.some((c) => c.solvers)) lines.push('', solversHelp(await loadIkplay()));
+  return `${lines.join('\n')}\n`;
+}
 
 class UsageError extends Error {}
 
@@ -94,6 +176,7 @@ const commands = {
       const errors = new Map(result.errors.map((e) => [e.effector, e]));
       const out = {
         status: result.status,
+        reason: result.reason,
         iterations: result.iterations,
         pose: Array.from(result.pose),
         effectors: scene.frames(result.pose).effectors.map((frame) => {
@@ -136,11 +219,24 @@ async function main(argv) {
   // which otherwise puts compile pauses into the first solves' times.
   setFlagsFromString('--no-liftoff');
   const [command, ...rest] = argv;
-  if (command === undefined || command === '--help' || command === '-h') {
+  if (command === undefined) {
     process.stdout.write(`${USAGE}\n`);
-    return command === undefined ? 2 : 0;
+    return 2;
+  }
+  const asksHelp = (arg) => arg === '--help' || arg === '-h';
+  if (asksHelp(command)) {
+    process.stdout.write(await help());
+    return 0;
+  }
+  if (command === '--version') {
+    process.stdout.write(`${version()}\n`);
+    return 0;
   }
   if (!(command in commands)) throw new UsageError(`unknown command "${command}"\n${USAGE}`);
+  if (rest.some(asksHelp)) {
+    process.stdout.write(await help(command));
+    return 0;
+  }
   const result = await commands[command](rest);
   process.stdout.write(`${JSON.stringify(result)}\n`);
   return 0;

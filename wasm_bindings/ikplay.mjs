@@ -90,7 +90,18 @@ export function createApi(core) {
       return reportToJs(this.handle.step());
     }
 
-    /** Iterates until a stop: converged, unreachable, max-iterations, singular or timeout. */
+    /**
+     * Where the solver stands without iterating (iteration 0 after a reset): errors, error and singular values at the
+     * current pose, on the same weighted scale as step()'s reports.
+     */
+    report() {
+      return reportToJs(this.handle.report());
+    }
+
+    /**
+     * Iterates until a stop (converged, unreachable, stalled, diverged, max-iterations, singular or timeout) and says
+     * why in `reason`; `pose` is the closest approach seen, `lastPose` the last iterate.
+     */
     solve() {
       return this.handle.solve();
     }

@@ -18,7 +18,7 @@ export interface SceneJson {
   dh?: DhJson;
   effectors?: { name: string; link: string; offset?: Vec3 }[];
   targets?: TargetJson[];
-  solver?: { method: SolverName; [parameter: string]: unknown };
+  solver?: SolverOptions;
 }
 export interface LinkJson {
   name: string;
@@ -189,11 +189,23 @@ export declare class Scene {
   dispose(): void;
 }
 
-export type SolverStatus = 'running' | 'converged' | 'unreachable' | 'max-iterations' | 'singular' | 'timeout';
+/** Why a solver stopped (README, "Statuses"); `running` until it does. */
+export type SolverStatus =
+  'running' | 'converged' | 'unreachable' | 'stalled' | 'diverged' | 'max-iterations' | 'singular' | 'timeout';
 
-/** Solver parameters (all optional; see README for what each method uses and the defaults). */
+/** The methods of the core's table, in its order (`ik.solverMethods` describes each). */
+export type SolverMethodName =
+  'analytic2' | 'transpose' | 'pinv' | 'pinv-svd' | 'dls' | 'sdls' | 'lm' | 'dogleg' | 'ccd' | 'fabrik';
+/** The first release's name for SolverMethodName. */
+export type SolverName = SolverMethodName;
+export type LimitsMode = 'off' | 'clamp' | 'nullspace';
+
+/**
+ * Solver parameters (all optional): exactly the parameters of the core's method table. Which ones a method reads,
+ * their defaults (a method may have its own), ranges and docs are in `ik.solverMethods`.
+ */
 export interface SolverOptions {
-  method?: SolverName;
+  method?: SolverMethodName;
   positionTolerance?: number;
   orientationTolerance?: number;
   maxIterations?: number;
@@ -203,18 +215,75 @@ export interface SolverOptions {
   adaptiveThreshold?: number;
   svdCutoff?: number;
   maxJointStep?: number;
+  /** -1 (default): automatic, a quarter of the chain's reach; 0: no clamp. */
   maxTargetDistance?: number;
   stepSize?: number;
+  /** One gain for every joint, or one per joint. */
   nullspaceGains?: number | number[];
+  /** Empty: the middle of each joint's limits. */
   restPose?: number[];
-  limits?: 'off' | 'clamp' | 'nullspace';
+  limits?: LimitsMode;
   maxRestarts?: number;
   seed?: number;
   stallIterations?: number;
   stallTolerance?: number;
   restartIterations?: number;
   restartTolerance?: number;
+  trustRadius?: number;
+  settleTolerance?: number;
   recordTrace?: boolean;
+}
+export type SolverParameterName = Exclude<keyof SolverOptions, 'method'>;
+
+/** What a method can do; interfaces enable and explain controls from it. */
+export interface MethodSupport {
+  /** Builds the Jacobian every iteration (solver.jacobian() then shows the method's own figures). */
+  jacobian: boolean;
+  orientation: boolean;
+  /** Several targets solved together. */
+  multipleEffectors: boolean;
+  /** Keeps joint limits (the `limits` mode). */
+  limits: boolean;
+  /** Null-space bias toward a rest pose (nullspaceGains, restPose). */
+  nullspace: boolean;
+  /** Its step is a joint velocity integrated by an Euler step (stepSize, maxJointStep). */
+  velocityStep: boolean;
+}
+
+interface SolverParameterCommon {
+  name: SolverParameterName;
+  /** For interfaces, e.g. "damping λ". */
+  label: string;
+  /** One line. */
+  doc: string;
+  /** Accepted values, inclusive (for `numbers`, of every element); `positive`: min is exclusive. */
+  min: number;
+  max: number;
+  positive: boolean;
+  /** Where a slider starts, ends and steps. */
+  slider: [number, number, number];
+}
+/** One parameter as the method table describes it, with the method's default. */
+export type SolverParameterDescription = SolverParameterCommon &
+  (
+    | { kind: 'number' | 'integer'; default: number }
+    | { kind: 'boolean'; default: boolean }
+    | { kind: 'choice'; default: LimitsMode; choices: LimitsMode[] }
+    | { kind: 'numbers'; default: number[] }
+  );
+
+/** One method of the core's table. */
+export interface SolverMethodDescription {
+  name: SolverMethodName;
+  /** "Damped least squares". */
+  label: string;
+  /** One line: how it works. */
+  summary: string;
+  /** Its update rule, in TeX. */
+  formulas: string[];
+  supports: MethodSupport;
+  /** What it reads: the common parameters first (tolerances, limits of a solve), then its own. */
+  parameters: SolverParameterDescription[];
 }
 export interface CreateSolverOptions extends SolverOptions {
   targets?: TargetJson[];
@@ -233,8 +302,12 @@ export interface EffectorError {
 export interface StepReport {
   iteration: number;
   status: SolverStatus;
-  /** Norm of the stacked, weighted error after the step. */
+  /** Why the solver stopped, in words; empty while running. */
+  reason: string;
+  /** Norm of the stacked, weighted error after the step (rows of a target scaled by sqrt(weight)). */
   error: number;
+  /** The smallest error so far. */
+  closestError: number;
   errors: EffectorError[];
   delta: Float64Array;
   stepNorm: number;
@@ -248,13 +321,19 @@ export interface StepReport {
 
 export interface SolveResult {
   status: SolverStatus;
+  /** Why it stopped, in words. */
+  reason: string;
   iterations: number;
   restarts: number;
+  /** The closest approach seen: the pose of the smallest error (the last when converged). */
   pose: Float64Array;
   error: number;
   errors: EffectorError[];
+  /** The same as `pose`. */
   closestPose: Float64Array;
   closestError: number;
+  /** The last iterate (solver.pose()), from where stepping on would continue. */
+  lastPose: Float64Array;
   /** analytic2: both elbow solutions; `pose` is the first. */
   solutions: Float64Array[];
   /** analytic2 when the target is outside the annulus: the nearest reachable point. */
@@ -266,9 +345,10 @@ export interface JacobianReport {
   cols: number;
   /** Row-major rows x cols. */
   data: Float64Array;
-  /** Row-major cols x rows: J+ or, for dls and lm, the damped inverse. */
+  /** Row-major cols x rows: the matrix the method applies to the error in its current state; empty without one. */
   inverse: Float64Array;
-  inverseKind: 'pseudoinverse' | 'damped';
+  /** What `inverse` is, e.g. "Jᵀ(JJᵀ + λ²I)⁻¹, λ = 0.05"; empty for methods no single matrix describes. */
+  inverseKind: string;
   singularValues: Float64Array;
   manipulability: number;
   /** Infinity at a singularity. */
@@ -296,12 +376,15 @@ export interface TraceEntry {
 }
 
 export declare class Solver {
-  readonly method: SolverName;
+  readonly method: SolverMethodName;
   readonly options: Required<Omit<SolverOptions, 'nullspaceGains'>> & { nullspaceGains: number[] };
   readonly targets: TargetJson[];
   readonly status: SolverStatus;
   readonly iteration: number;
   step(): StepReport;
+  /** Where the solver stands without iterating: the iteration-0 report, on the same weighted scale as the steps. */
+  report(): StepReport;
+  /** Iterates to a stop; `pose` is the closest approach, `lastPose` (and pose()) the last iterate. */
   solve(): SolveResult;
   reset(pose?: PoseLike): void;
   pose(): Float64Array;
@@ -335,7 +418,8 @@ export interface BenchmarkSummary {
 export interface Ikplay {
   Scene: typeof Scene;
   Solver: typeof Solver;
-  readonly solverMethods: SolverName[];
+  /** The method table: every method with its label, summary, formulas, support and parameters. */
+  readonly solverMethods: SolverMethodDescription[];
   readonly solverDefaults: Required<SolverOptions>;
   runBenchmark(set: BenchmarkSet | string): {
     summary: BenchmarkSummary;
@@ -362,5 +446,3 @@ export declare function universalJointLinks(
   axis1: Vec3,
   axis2: Vec3,
 ): LinkJson[];
-
-export type SolverName = 'analytic2' | 'transpose' | 'pinv' | 'pinv-svd' | 'dls' | 'sdls' | 'lm' | 'ccd' | 'fabrik';

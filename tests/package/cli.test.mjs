@@ -6,6 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
+import { loadIkplay } from 'ikplay';
 import { badScenes, robot, robotScene, twoLink } from './fixtures.mjs';
 
 const cli = fileURLToPath(new URL('../../wasm_bindings/cli.mjs', import.meta.url));
@@ -86,8 +87,9 @@ test('solve prints status, iterations, pose, effectors with errors, and a trace 
   const r = ikplay('solve', file(reachable()), '--solver', 'dls', '--trace');
   assert.equal(r.code, 0, r.stderr);
   const out = JSON.parse(r.stdout);
-  assert.deepEqual(Object.keys(out), ['status', 'iterations', 'pose', 'effectors', 'trace']);
+  assert.deepEqual(Object.keys(out), ['status', 'reason', 'iterations', 'pose', 'effectors', 'trace']);
   assert.equal(out.status, 'converged');
+  assert.match(out.reason, /within tolerance/);
   assert.equal(out.trace.length, out.iterations);
   for (const t of out.trace) assert.deepEqual(Object.keys(t), ['iteration', 'error', 'stepNorm']);
   const hand = out.effectors[0];
@@ -156,4 +158,59 @@ test('bench: a malformed set exits 2 with one line naming the field', () => {
     ikplay('bench', file({ scene, seed: [0, 0, 0, 0, 0, 0], targets: [{ effector: 'tool', position: [0, 'x', 0] }] })),
     /^ikplay: targets\[0\]\.position/,
   );
+});
+
+/** The `name=value` pairs of a help text's lines, by the method (or "every method") whose block they are in. */
+function helpBlocks(text, names) {
+  const blocks = new Map();
+  let block = null;
+  for (const line of text.split('\n')) {
+    const head = /^ {2}(\S.*?):? {2,}/.exec(line)?.[1];
+    if (head === 'every method' || names.includes(head)) blocks.set((block = head), { line, values: new Map() });
+    if (block === null) continue;
+    for (const [, key, value] of line.matchAll(/(\w+)=(\S+)/g)) blocks.get(block).values.set(key, value);
+  }
+  return blocks;
+}
+
+for (const args of [['--help'], ['solve', '--help'], ['bench', '-h']]) {
+  test(`${args.join(' ')} lists every method of the table with its label and its parameters' defaults, exit 0`, async () => {
+    const ik = await loadIkplay();
+    const r = ikplay(...args);
+    assert.equal(r.code, 0, r.stderr);
+    assert.equal(r.stderr, '');
+    assert.match(
+      r.stdout,
+      args[0] === '--help' ? /^usage: ikplay fk .*\n.*ikplay solve .*\n.*ikplay bench /s : /^usage: ikplay /,
+    );
+    const blocks = helpBlocks(
+      r.stdout,
+      ik.solverMethods.map((m) => m.name),
+    );
+    const every = blocks.get('every method').values;
+    for (const method of ik.solverMethods) {
+      const block = blocks.get(method.name);
+      assert.ok(block, `${method.name} is listed`);
+      assert.ok(block.line.endsWith(method.label), `${method.name}'s label: ${block.line}`);
+      for (const p of method.parameters) {
+        const shown = block.values.get(p.name) ?? every.get(p.name);
+        const expected = typeof p.default === 'string' ? p.default : JSON.stringify(p.default);
+        assert.equal(shown, expected, `${method.name}.${p.name}`);
+      }
+      const read = new Set(method.parameters.map((p) => p.name));
+      for (const key of block.values.keys())
+        assert.ok(read.has(key), `${method.name} lists only what it reads: ${key}`);
+    }
+  });
+}
+
+test('fk --help shows its usage only; --version prints the package version', () => {
+  const r = ikplay('fk', '--help');
+  assert.equal(r.code, 0);
+  assert.match(r.stdout, /^usage: ikplay fk SCENE\.json/);
+  assert.doesNotMatch(r.stdout, /solve|dls/);
+  const version = ikplay('--version');
+  assert.equal(version.code, 0);
+  const pkg = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8'));
+  assert.equal(version.stdout, `${pkg.version}\n`);
 });

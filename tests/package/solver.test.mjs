@@ -51,6 +51,57 @@ test('step() runs exactly one iteration and reports what it did', () => {
   scene.dispose();
 });
 
+test("report() is iteration 0 on the steps' scale: the weighted stacked error norm of the enabled targets", () => {
+  const scene = ik.loadScene({
+    ...twoLink(),
+    effectors: [
+      { name: 'hand', link: 'fore', offset: [0.7, 0, 0] },
+      { name: 'elbow', link: 'upper', offset: [1, 0, 0] },
+      { name: 'mid', link: 'fore', offset: [0.3, 0, 0] },
+    ],
+  });
+  const half = 0.2; // the hand's target turned 0.4 rad about z
+  const targets = [
+    { effector: 'hand', position: [0.9, 0.8, 0], quaternion: [0, 0, Math.sin(half), Math.cos(half)], weight: 4 },
+    { effector: 'elbow', position: [0.2, 0.9, 0.1], weight: 0.25 },
+    { effector: 'mid', position: [5, 5, 5], enabled: false },
+  ];
+  // sqrt(sum of weight * (distance^2 + angle^2)) over the enabled targets, from forward kinematics alone.
+  const expected = (pose) => {
+    const frames = new Map(scene.frames(pose).effectors.map((f) => [f.name, f]));
+    let sum = 0;
+    for (const t of targets.filter((t) => t.enabled !== false)) {
+      const f = frames.get(t.effector);
+      const dot = t.quaternion ? Math.abs(t.quaternion.reduce((a, v, k) => a + v * f.quaternion[k], 0)) : 1;
+      const angle = 2 * Math.acos(Math.min(1, dot));
+      sum += (t.weight ?? 1) * (distance(f.position, t.position) ** 2 + angle ** 2);
+    }
+    return Math.sqrt(sum);
+  };
+  const solver = scene.createSolver({ method: 'dls', targets, pose: [0.3, 0.5] });
+  const start = solver.report();
+  assert.equal(start.iteration, 0);
+  assert.equal(start.status, 'running');
+  assert.equal(start.reason, '');
+  assert.ok(Math.abs(start.error - expected([0.3, 0.5])) < 1e-12 * expected([0.3, 0.5]), `${start.error}`);
+  assert.equal(start.closestError, start.error);
+  assert.deepEqual(Array.from(start.pose), [0.3, 0.5]);
+  assert.deepEqual(Array.from(start.delta), [0, 0]);
+  assert.equal(start.singularValues.length, 2, 'of the 9-row stacked Jacobian at the pose');
+  const hand = scene.frames([0.3, 0.5]).effectors[0].position;
+  assert.ok(Math.abs(start.errors[0].position - distance(hand, targets[0].position)) < 1e-12, 'errors unweighted');
+  assert.equal(start.errors.length, 3);
+  const step = solver.step();
+  const after = solver.report();
+  assert.equal(after.iteration, 1);
+  assert.equal(after.error, step.error, 'the same scale as the steps');
+  assert.ok(Math.abs(after.error - expected(solver.pose())) < 1e-12 * after.error);
+  solver.reset();
+  assert.equal(solver.report().error, start.error);
+  solver.dispose();
+  scene.dispose();
+});
+
 test('analytic2 returns both elbows, and unreachable with the nearest point outside the annulus', () => {
   const scene = ik.loadScene(withTarget(twoLink(), { effector: 'hand', position: [0.9, 0.8, 0] }));
   const solver = scene.createSolver({ method: 'analytic2' });

@@ -1,22 +1,135 @@
-// The hand-written TypeScript declarations compile against a usage file, as a TypeScript user would see them.
+// The hand-written TypeScript declarations compile against a usage file, as a TypeScript user would see them, and
+// say exactly what the runtime has: the method table's methods and parameters, and the statuses solvers report.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, relative } from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
+import { loadIkplay } from 'ikplay';
+import { twoLink } from './fixtures.mjs';
+
+const ik = await loadIkplay();
+const tsc = fileURLToPath(new URL('../../node_modules/typescript/bin/tsc', import.meta.url));
+const declarations = fileURLToPath(new URL('../../wasm_bindings/index.js', import.meta.url)); // tsc reads index.d.ts
+
+/** Runs tsc on `project`; a failure quotes the lines of `source` that tsc names (check.ts(line,column)). */
+function typeCheck(project, source = '') {
+  const r = spawnSync(process.execPath, [tsc, '--noEmit', '-p', project], { encoding: 'utf8' });
+  const lines = source.split('\n');
+  const quoted = [...r.stdout.matchAll(/check\.ts\((\d+),\d+\)/g)].map((m) => lines[m[1] - 1]?.slice(0, 160));
+  assert.equal(r.status, 0, [r.stdout + r.stderr, ...new Set(quoted)].join('\n'));
+}
+
+/** Type-checks `source` (TypeScript importing the declarations as `./ikplay`'s path) in a scratch project. */
+function typeCheckSource(source) {
+  const dir = mkdtempSync(join(tmpdir(), 'ikplay-types-'));
+  try {
+    const from = relative(dir, declarations).split('\\').join('/');
+    const text = source.replaceAll('IKPLAY', from);
+    writeFileSync(join(dir, 'check.ts'), text);
+    writeFileSync(
+      join(dir, 'tsconfig.json'),
+      JSON.stringify({
+        compilerOptions: {
+          target: 'es2022',
+          module: 'nodenext',
+          moduleResolution: 'nodenext',
+          strict: true,
+          types: [],
+        },
+        files: ['check.ts'],
+      }),
+    );
+    typeCheck(join(dir, 'tsconfig.json'), text);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+const union = (names) => [...names].map((n) => JSON.stringify(n)).join(' | ');
+
+/**
+ * The TypeScript types a parameter of the table may be declared with, from its kind: at least `lower`, at most
+ * `upper` (a list is also read as one number for every joint, which only some lists can use).
+ */
+function declaredTypes(parameter) {
+  switch (parameter.kind) {
+    case 'number':
+    case 'integer':
+      return ['number', 'number'];
+    case 'boolean':
+      return ['boolean', 'boolean'];
+    case 'choice':
+      return [union(parameter.choices), union(parameter.choices)];
+    case 'numbers':
+      return ['number[]', 'number | number[]'];
+    default:
+      throw new Error(`${parameter.name}: unknown kind ${parameter.kind}`);
+  }
+}
+
+/** Every status, each from a problem that stops that way (the core has no list of them to read). */
+function statusesSeen() {
+  const scene = ik.loadScene(twoLink());
+  const near = [{ effector: 'hand', position: [0.9, 0.8, 0] }];
+  const problems = [
+    { method: 'dls' },
+    { method: 'dls', targets: [{ effector: 'hand', position: [5, 0, 0] }] },
+    { method: 'dls', damping: 2, stallIterations: 1, stallTolerance: 1 },
+    { method: 'transpose', stepSize: 50, stallIterations: 1, maxTargetDistance: 0, maxJointStep: 0 },
+    { method: 'dls', maxIterations: 1 },
+    { method: 'pinv', pose: [0, 0], targets: [{ effector: 'hand', position: [1, 1, 0] }] },
+    { method: 'dls', damping: 2, stallTolerance: 0, maxIterations: 1e6, timeBudgetMs: 1e-9 },
+  ];
+  const seen = new Map();
+  for (const problem of problems) {
+    const solver = scene.createSolver({ targets: near, ...problem });
+    if (!seen.has(solver.status)) seen.set(solver.status, 'before any iteration');
+    const result = solver.solve();
+    seen.set(result.status, JSON.stringify(problem));
+    solver.dispose();
+  }
+  scene.dispose();
+  return seen;
+}
 
 test('index.d.ts type-checks the usage file with tsc --noEmit', () => {
-  const tsc = fileURLToPath(new URL('../../node_modules/typescript/bin/tsc', import.meta.url));
-  const project = fileURLToPath(new URL('./tsconfig.json', import.meta.url));
-  const r = spawnSync(process.execPath, [tsc, '--noEmit', '-p', project], { encoding: 'utf8' });
-  assert.equal(r.status, 0, r.stdout + r.stderr);
+  typeCheck(fileURLToPath(new URL('./tsconfig.json', import.meta.url)));
 });
 
-test('the declared SolverOptions are exactly the parameters the core knows', async () => {
-  const { loadIkplay } = await import('ikplay');
-  const ik = await loadIkplay();
-  const text = readFileSync(new URL('../../wasm_bindings/index.d.ts', import.meta.url), 'utf8');
-  const body = text.match(/export interface SolverOptions \{([^}]*)\}/)[1];
-  const declared = [...body.matchAll(/^\s*(\w+)\?:/gm)].map((m) => m[1]).sort();
-  assert.deepEqual(declared, Object.keys(ik.solverDefaults).sort());
+test('the declared SolverOptions are exactly the parameters of the method table, with their kinds', () => {
+  const parameters = new Map();
+  for (const method of ik.solverMethods) for (const p of method.parameters) parameters.set(p.name, p);
+  assert.deepEqual(
+    [...parameters.keys()].sort(),
+    Object.keys(ik.solverDefaults)
+      .filter((k) => k !== 'method')
+      .sort(),
+  );
+  const members = [...parameters.values()].map((p) => {
+    const [lower, upper] = declaredTypes(p);
+    return `const ${p.name}: Within<NonNullable<SolverOptions['${p.name}']>, ${lower}, ${upper}> = true;`;
+  });
+  typeCheckSource(`import type { SolverOptions, SolverParameterName } from 'IKPLAY';
+type Same<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
+type Within<T, Lower, Upper> = [Lower] extends [T] ? ([T] extends [Upper] ? true : false) : false;
+const names: Same<SolverParameterName, ${union(parameters.keys())}> = true;
+const keys: Same<keyof SolverOptions, 'method' | SolverParameterName> = true;
+${members.join('\n')}
+`);
+});
+
+test('the declared method names and descriptions are the table’s, and the declared statuses are those solvers report', () => {
+  const statuses = statusesSeen();
+  assert.equal(statuses.size, 8, `one problem per status: ${JSON.stringify([...statuses])}`);
+  typeCheckSource(`import type { SolverMethodName, SolverMethodDescription, SolverName, SolverStatus, Ikplay } from 'IKPLAY';
+type Same<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
+const methods: Same<SolverMethodName, ${union(ik.solverMethods.map((m) => m.name))}> = true;
+const alias: Same<SolverName, SolverMethodName> = true;
+const statuses: Same<SolverStatus, ${union(statuses.keys())}> = true;
+const table: Same<Ikplay['solverMethods'][number]['name'], SolverMethodName> = true;
+const described: SolverMethodDescription[] = ${JSON.stringify(ik.solverMethods)};
+`);
 });

@@ -23,8 +23,14 @@ export async function run(): Promise<number> {
   const solver = model.createSolver({ method: 'lm', maxIterations: 50 });
   const report = solver.step();
   const total: number = report.error + report.iteration;
+  const start: number = solver.report().error;
   const result = solver.solve();
-  const status: string = result.status;
+  const status: string = result.status + result.reason + result.lastPose.length;
+  const dls = ik.solverMethods.find((m) => m.name === 'dls');
+  const damping = dls?.parameters.find((p) => p.name === 'damping');
+  const slider: number = damping && damping.kind === 'number' ? damping.default + damping.slider[2] : start;
+  const choices = dls?.parameters.flatMap((p) => (p.kind === 'choice' ? p.choices : [])) ?? [];
+  solver.setOptions({ method: 'dogleg', trustRadius: 0.2, limits: choices[0] ?? 'clamp' });
   const j = solver.jacobian();
   const entries: number = j.rows * j.cols + j.data.length + j.singularValues.length;
   const radius: number = j.ellipsoid ? j.ellipsoid.radii[0] + j.ellipsoid.axes[8] : 0;
@@ -38,6 +44,6 @@ export async function run(): Promise<number> {
   const joints: string = model.complexJoints.map((c) => c.kind + c.links.length).join();
   solver.dispose();
   model.dispose();
-  const extra = radius + steps + count + samples.dextrous[0] + (normal ? normal[2] : 0) + joints.length;
+  const extra = radius + steps + count + samples.dextrous[0] + (normal ? normal[2] : 0) + joints.length + slider;
   return x + total + entries + name.length + status.length + extra;
 }

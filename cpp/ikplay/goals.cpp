@@ -21,34 +21,34 @@ int stackedRows(const std::vector<Goal>& goals) {
   return rows;
 }
 
-void checkGoals(const Model& model, std::vector<Goal>& goals, const std::string& field) {
-  for (size_t i = 0; i < goals.size(); ++i) {
-    Goal& goal = goals[i];
-    const std::string path = field + "[" + std::to_string(i) + "]";
-    if (goal.effector < 0 || goal.effector >= static_cast<int>(model.effectors.size())) {
-      throw InvalidInput(path + ".effector: no effector with index " + std::to_string(goal.effector));
-    }
-    if (!goal.position && !goal.orientation) throw InvalidInput(path + ": needs a position or a quaternion");
-    if (goal.position) {
-      for (int k = 0; k < 3; ++k) {
-        if (!finiteAndBounded((*goal.position)[k])) {
-          throw InvalidInput(path + ".position: must hold finite numbers of magnitude at most 1e9");
-        }
+void checkGoal(const Model& model, Goal& goal, const std::string& path) {
+  if (goal.effector < 0 || goal.effector >= static_cast<int>(model.effectors.size())) {
+    throw InvalidInput(path + ".effector: no effector with index " + std::to_string(goal.effector));
+  }
+  if (!goal.position && !goal.orientation) throw InvalidInput(path + ": needs a position or a quaternion");
+  if (goal.position) {
+    for (int k = 0; k < 3; ++k) {
+      if (!finiteAndBounded((*goal.position)[k])) {
+        throw InvalidInput(path + ".position: must hold finite numbers of magnitude at most 1e9");
       }
-    }
-    if (goal.orientation) {
-      glm::dquat& q = *goal.orientation;
-      for (int k = 0; k < 4; ++k) {
-        if (!finiteAndBounded(q[k])) throw InvalidInput(path + ".quaternion: must hold finite numbers");
-      }
-      const double length = glm::length(q);
-      if (!(length > 1e-12)) throw InvalidInput(path + ".quaternion: must have non-zero length");
-      q = q / length;
-    }
-    if (!std::isfinite(goal.weight) || goal.weight < 0.0 || goal.weight > kMaxMagnitude) {
-      throw InvalidInput(path + ".weight: must be a finite number >= 0");
     }
   }
+  if (goal.orientation) {
+    glm::dquat& q = *goal.orientation;
+    for (int k = 0; k < 4; ++k) {
+      if (!finiteAndBounded(q[k])) throw InvalidInput(path + ".quaternion: must hold finite numbers");
+    }
+    const double length = glm::length(q);
+    if (!(length > 1e-12)) throw InvalidInput(path + ".quaternion: must have non-zero length");
+    q = q / length;
+  }
+  if (!std::isfinite(goal.weight) || goal.weight < 0.0 || goal.weight > kMaxMagnitude) {
+    throw InvalidInput(path + ".weight: must be a finite number >= 0");
+  }
+}
+
+void checkGoals(const Model& model, std::vector<Goal>& goals, const std::string& field) {
+  for (size_t i = 0; i < goals.size(); ++i) checkGoal(model, goals[i], field + "[" + std::to_string(i) + "]");
 }
 
 glm::dvec3 orientationError(const glm::dmat3& current, const glm::dquat& target) {

@@ -31,6 +31,8 @@ int stackedRows(const std::vector<Goal>& goals);
 // Throws InvalidInput naming `field` ("targets[1].effector: ...") for an unknown effector, a non-finite or huge
 // number, a zero-length quaternion, a negative or non-finite weight. Normalises the quaternions.
 void checkGoals(const Model& model, std::vector<Goal>& goals, const std::string& field = "targets");
+// The same for one goal, named `path` ("targets[3]").
+void checkGoal(const Model& model, Goal& goal, const std::string& path);
 
 // Rotation vector (axis times angle, world frame) that turns `current` into `target`: log(R_target R_current^T).
 glm::dvec3 orientationError(const glm::dmat3& current, const glm::dquat& target);

@@ -42,6 +42,14 @@ function updateTable(table, m, digits) {
   });
 }
 
+/** What the articulation J of each joint type is, in words. */
+const JOINT_NOTES = {
+  revolute: (axis, theta) => `rotation about ${axis} by ${theta}`,
+  prismatic: (axis, theta) => `translation along ${axis} by ${theta}`,
+  helical: (axis, theta) => `screw motion: rotation about ${axis} by ${theta}, with the translation its pitch gives`,
+  fixed: () => 'fixed joint: identity',
+};
+
 const K = (i) => `K_{${i + 1}}`;
 const T = (i) => `T_{${i + 1}}`;
 
@@ -266,12 +274,7 @@ export class FkPanel {
       : `origin: move (${x}, ${y}, ${z})${rotates(f.A) ? ', then rotate' : ''}`;
     const theta =
       poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${type === 'prismatic' ? '' : ' rad'}` : '';
-    const jointNote =
-      type === 'revolute'
-        ? `rotation about ${axisName(axis)} by ${theta}`
-        : type === 'prismatic'
-          ? `translation along ${axisName(axis)} by ${theta}`
-          : 'fixed joint: identity';
+    const jointNote = JOINT_NOTES[type]?.(axisName(axis), theta) ?? `${type} joint`;
     this.detail.replaceChildren(
       h(
         'div',

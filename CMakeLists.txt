@@ -36,7 +36,7 @@ if(EMSCRIPTEN)
   # what it built when it throws InvalidInput. The numeric code only throws on invalid input before it starts work;
   # such a throw still reaches the binding's catch, unwinding those frames without landing pads.
   set_source_files_properties(
-    cpp/ikplay/scene.cpp cpp/ikplay/json_fields.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
+    cpp/ikplay/scene.cpp cpp/ikplay/json_reader.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
     cpp/ikplay/model.cpp cpp/ikplay/dh.cpp
     PROPERTIES COMPILE_OPTIONS -fexceptions)
 endif()

@@ -6,15 +6,19 @@
 #include <cmath>
 
 #include "ikplay/forward_kinematics.hpp"
-#include "ikplay/json_fields.hpp"
+#include "ikplay/goals_json.hpp"
+#include "ikplay/json_reader.hpp"
 
 namespace ikplay {
+
+using namespace json;
+
 namespace {
 
 // Tolerances and the budget must be usable by the solver, which refuses zero and negative ones.
 double readPositive(const Json& value, const std::string& path) {
   const double number = readNumber(value, path);
-  if (!(number > 0.0)) failField(path, "must be a number > 0");
+  if (!(number > 0.0)) fail(path, "must be a number > 0, got " + describe(value));
   return number;
 }
 
@@ -52,46 +56,34 @@ double median(std::vector<double> values) {
 }  // namespace
 
 BenchmarkSet parseBenchmarkSet(const std::string& json) {
-  const Json document = parseJsonText(json, "set");
-  requireObject(document, "set");
-  rejectUnknownKeys(document, "", {"scene", "seed", "targets", "positionOnly", "tolerance", "budgetMs"});
+  const Json document = parseJson(json, "set");
+  const JsonObject top(document, "", {"scene", "seed", "targets", "positionOnly", "tolerance", "budgetMs"}, "set");
   BenchmarkSet set;
-  if (!document.contains("scene")) failField("scene", "missing");
-  try {
-    set.scene = parseScene(document["scene"].dump());
-    set.model = buildModel(set.scene);
-  } catch (const InvalidInput& error) {
-    const std::string message = error.what();
-    throw InvalidInput(message.rfind("scene", 0) == 0 ? message : "scene." + message);
-  }
-  if (!document.contains("seed")) failField("seed", "missing");
-  set.seed = readNumbers(document["seed"], "seed");
+  set.scene = readScene(top.require("scene", "a scene"), "scene");
+  set.model = buildModel(set.scene, "scene");
+  set.seed = readNumbers(top.require("seed", "a pose"), "seed");
   set.model.checkPose(set.seed, "seed");
-  if (document.contains("positionOnly")) set.positionOnly = readBool(document["positionOnly"], "positionOnly");
-  if (document.contains("tolerance")) {
-    const Json& tolerance = requireObject(document["tolerance"], "tolerance");
-    rejectUnknownKeys(tolerance, "tolerance", {"position", "orientation"});
-    if (tolerance.contains("position")) {
-      set.positionTolerance = readPositive(tolerance["position"], "tolerance.position");
+  if (const Json* positionOnly = top.find("positionOnly")) set.positionOnly = readBool(*positionOnly, "positionOnly");
+  if (const Json* toleranceValue = top.find("tolerance")) {
+    const JsonObject tolerance(*toleranceValue, "tolerance", {"position", "orientation"});
+    if (const Json* position = tolerance.find("position")) {
+      set.positionTolerance = readPositive(*position, tolerance.path("position"));
     }
-    if (tolerance.contains("orientation")) {
-      set.orientationTolerance = readPositive(tolerance["orientation"], "tolerance.orientation");
+    if (const Json* orientation = tolerance.find("orientation")) {
+      set.orientationTolerance = readPositive(*orientation, tolerance.path("orientation"));
     }
   }
-  if (document.contains("budgetMs")) set.budgetMs = readPositive(document["budgetMs"], "budgetMs");
-  if (!document.contains("targets")) failField("targets", "missing");
-  const Json& targets = requireArray(document["targets"], "targets");
+  if (const Json* budget = top.find("budgetMs")) set.budgetMs = readPositive(*budget, "budgetMs");
+  const Json& targets = readArray(top.require("targets", "an array of targets"), "targets");
   for (size_t i = 0; i < targets.size(); ++i) {
-    const std::string path = fieldElement("targets", i);
+    const std::string path = element("targets", i);
     std::vector<Goal> goals;
     if (targets[i].is_array()) {
       for (size_t k = 0; k < targets[i].size(); ++k) {
-        goals.push_back(readTarget(set.model, targets[i][k], fieldElement(path, k), set.positionOnly));
+        goals.push_back(readTarget(set.model, targets[i][k], element(path, k), set.positionOnly));
       }
-      checkGoals(set.model, goals, path);
     } else {
       goals.push_back(readTarget(set.model, targets[i], path, set.positionOnly));
-      checkGoals(set.model, goals, "targets");
     }
     set.targets.push_back(std::move(goals));
   }

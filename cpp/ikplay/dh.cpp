@@ -3,7 +3,7 @@
 
 namespace ikplay {
 
-Model modelFromDh(const DhChain& chain, const Transform& root) {
+Model modelFromDh(const DhChain& chain, const Transform& root, const std::string& field) {
   Model model;
   model.root = root;
   const bool standard = chain.convention == DhConvention::Standard;
@@ -20,12 +20,12 @@ Model modelFromDh(const DhChain& chain, const Transform& root) {
     const Transform fixed = rotationZ(row.theta) * translation({0.0, 0.0, row.d});
     const Transform twist = rotationX(row.alpha) * translation({row.a, 0.0, 0.0});
     const Transform origin = standard ? tail : tail * twist;
-    parent =
-        model.addLink("link" + std::to_string(i + 1), parent, origin, joint, "dh.joints[" + std::to_string(i) + "]");
+    parent = model.addLink("link" + std::to_string(i + 1), parent, origin, joint,
+                           field + ".joints[" + std::to_string(i) + "]");
     tail = standard ? fixed * twist : fixed;
   }
   const Transform tool = chain.tool ? tail * *chain.tool : tail;
-  const int toolLink = model.addLink("tool", parent, tool, Joint{}, "dh.tool");
+  const int toolLink = model.addLink("tool", parent, tool, Joint{}, field + ".tool");
   model.addEffector("tool", toolLink, glm::dvec3(0.0));
   return model;
 }

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ikplay/model.hpp"
@@ -10,6 +11,12 @@
 namespace ikplay {
 
 enum class DhConvention { Standard, Modified };
+
+// The scene format's names (enum_names.hpp).
+constexpr std::pair<DhConvention, const char*> kDhConventionNames[] = {
+    {DhConvention::Standard, "standard"},
+    {DhConvention::Modified, "modified"},
+};
 
 struct DhJoint {
   JointType type = JointType::Revolute;  // revolute: theta = q + theta; prismatic: d = q + d
@@ -29,6 +36,7 @@ struct DhChain {
 // Links "link1".."linkN" (one per row) and a fixed link "tool" at the last frame (after `tool` when given), which
 // carries the effector "tool". Standard: T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
 // Modified: T_i = Rx(alpha_i) Tx(a_i) Rz(theta_i) Tz(d_i), with row i holding a_{i-1}, alpha_{i-1} as Craig writes it.
-Model modelFromDh(const DhChain& chain, const Transform& root = Transform{});
+// Errors name the rows as "<field>.joints[i]" and the tool as "<field>.tool".
+Model modelFromDh(const DhChain& chain, const Transform& root = Transform{}, const std::string& field = "dh");
 
 }  // namespace ikplay

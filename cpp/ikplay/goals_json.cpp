@@ -1,44 +1,63 @@
 // The `targets` and `solver` sections of a scene, read and written.
 #include "ikplay/goals_json.hpp"
 
+#include <climits>
 #include <type_traits>
 #include <utility>
 #include <variant>
 
 #include "ikplay/enum_names.hpp"
-#include "ikplay/json_fields.hpp"
+#include "ikplay/json_reader.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
+
+using namespace json;
+
 namespace {
 
 Json vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
 
-// Reads and writes a parameter's value by the type of its SolverOptions member.
+// Reads a parameter's value by the type of its SolverOptions member. Ranges are the table's (checkSolverOptions);
+// here only what the member could not hold is refused.
 struct ReadMember {
   const Json& value;
   const std::string& path;
   SolverOptions& options;
   void operator()(double SolverOptions::*m) const { options.*m = readNumber(value, path); }
-  void operator()(int SolverOptions::*m) const { options.*m = readInteger(value, path); }
+  void operator()(int SolverOptions::*m) const {
+    const double number = readWholeNumber(value, path);
+    if (number < INT_MIN || number > INT_MAX)
+      fail(path, "must be an integer from -2147483648 to 2147483647, got " + describe(value));
+    options.*m = static_cast<int>(number);
+  }
   void operator()(bool SolverOptions::*m) const { options.*m = readBool(value, path); }
   void operator()(std::uint64_t SolverOptions::*m) const {
-    const int number = readInteger(value, path);
+    const double number = readWholeNumber(value, path);
     // An unsigned member would wrap a negative number round silently.
-    if (number < 0) failField(path, "must be at least 0");
+    if (number < 0) fail(path, "must be at least 0, got " + describe(value));
     options.*m = static_cast<std::uint64_t>(number);
   }
   void operator()(LimitsMode SolverOptions::*m) const {
-    const std::string name = readString(value, path);
-    const std::optional<LimitsMode> mode = enumFromName(kLimitsModeNames, name);
-    if (!mode) failField(path, "unknown limits mode \"" + name + "\" (allowed: " + enumNames(kLimitsModeNames) + ")");
-    options.*m = *mode;
+    options.*m = readEnum(value, path, "limits mode", kLimitsModeNames);
   }
   // One number stands for every joint (nullspaceGains).
   void operator()(std::vector<double> SolverOptions::*m) const {
+    if (!value.is_number() && !value.is_array())
+      fail(path, "must be a number or an array of numbers, got " + describe(value));
     options.*m = value.is_number() ? std::vector<double>{readNumber(value, path)} : readNumbers(value, path);
   }
 };
+
+// The solver section's keys: the method and every parameter of the table.
+const std::vector<const char*>& solverKeys() {
+  static const std::vector<const char*> keys = [] {
+    std::vector<const char*> list = {"method"};
+    for (const SolverParameter& p : solverParameters()) list.push_back(p.name);
+    return list;
+  }();
+  return keys;
+}
 
 struct WriteMember {
   const SolverOptions& options;
@@ -79,34 +98,35 @@ Json parameterJson(const SolverParameter& p, const SolverOptions& defaults) {
 }  // namespace
 
 Goal readGoal(const Model& model, const Json& value, const std::string& path) {
-  requireObject(value, path);
-  rejectUnknownKeys(value, path, {"effector", "position", "quaternion", "weight", "enabled"});
-  if (model.effectors.empty()) failField(path, "the scene has no effectors");
+  const JsonObject object(value, path, {"effector", "position", "quaternion", "weight", "enabled"});
+  if (model.effectors.empty()) fail(path, "the scene has no effectors");
   Goal goal;
-  if (value.contains("effector")) {
-    const std::string name = readString(value["effector"], path + ".effector");
+  if (const Json* effector = object.find("effector")) {
+    const std::string name = readString(*effector, object.path("effector"));
     goal.effector = model.findEffector(name);
-    if (goal.effector < 0) failField(path + ".effector", "unknown effector \"" + name + "\"");
+    if (goal.effector < 0) fail(object.path("effector"), "unknown effector " + describe(name));
   }
-  if (value.contains("position")) goal.position = readVec3(value["position"], path + ".position");
-  if (value.contains("quaternion")) {
-    const std::vector<double> q = readNumbers(value["quaternion"], path + ".quaternion");
-    if (q.size() != 4) failField(path + ".quaternion", "must hold 4 numbers [x, y, z, w]");
+  if (const Json* position = object.find("position")) goal.position = readVec3(*position, object.path("position"));
+  if (const Json* quaternion = object.find("quaternion")) {
+    const std::vector<double> q = readNumbers(*quaternion, object.path("quaternion"), 4);
     goal.orientation = glm::dquat(q[3], q[0], q[1], q[2]);
   }
-  if (!goal.position && !goal.orientation) failField(path, "needs a position or a quaternion");
-  if (value.contains("weight")) goal.weight = readNumber(value["weight"], path + ".weight");
-  if (value.contains("enabled")) goal.enabled = readBool(value["enabled"], path + ".enabled");
+  if (!goal.position && !goal.orientation) fail(path, "needs a position or a quaternion");
+  if (const Json* weight = object.find("weight")) goal.weight = readNumber(*weight, object.path("weight"));
+  if (const Json* enabled = object.find("enabled")) goal.enabled = readBool(*enabled, object.path("enabled"));
+  checkGoal(model, goal, path);
   return goal;
 }
 
-std::vector<Goal> parseGoals(const Model& model, const std::string& json, const std::string& field) {
-  const Json document = parseJsonText(json, field);
-  requireArray(document, field);
+std::vector<Goal> readGoals(const Model& model, const Json& value, const std::string& path) {
+  readArray(value, path);
   std::vector<Goal> goals;
-  for (size_t i = 0; i < document.size(); ++i) goals.push_back(readGoal(model, document[i], fieldElement(field, i)));
-  checkGoals(model, goals, field);
+  for (size_t i = 0; i < value.size(); ++i) goals.push_back(readGoal(model, value[i], element(path, i)));
   return goals;
+}
+
+std::vector<Goal> parseGoals(const Model& model, const std::string& json, const std::string& field) {
+  return readGoals(model, parseJson(json, field, field), field);
 }
 
 std::string writeGoals(const Model& model, const std::vector<Goal>& goals) {
@@ -125,21 +145,23 @@ std::string writeGoals(const Model& model, const std::vector<Goal>& goals) {
   return document.dump();
 }
 
-SolverOptions parseSolverOptions(const std::string& json, const std::string& field) {
-  const Json document = parseJsonText(json, field);
-  requireObject(document, field);
+SolverOptions readSolverOptions(const Json& value, const std::string& path) {
+  const JsonObject object(value, path, solverKeys());
   // The method first: its own defaults apply to every key not given.
   std::string method = SolverOptions{}.method;
-  if (document.contains("method")) method = readString(document["method"], fieldMember(field, "method"));
-  requireSolverMethod(method, fieldMember(field, "method"));
+  if (const Json* name = object.find("method")) method = readChoice(*name, object.path("method"), solverMethodNames());
+  requireSolverMethod(method, object.path("method"));
   SolverOptions options = defaultSolverOptions(method);
-  for (const auto& item : document.items()) {
+  for (const auto& item : value.items()) {
     if (item.key() == "method") continue;
-    const SolverParameter* parameter = findSolverParameter(item.key());
-    if (!parameter) failField(fieldMember(field, item.key()), "unknown key");
-    std::visit(ReadMember{item.value(), fieldMember(field, item.key()), options}, parameter->member);
+    std::visit(ReadMember{item.value(), object.path(item.key()), options}, findSolverParameter(item.key())->member);
   }
+  checkSolverOptions(options, path);
   return options;
+}
+
+SolverOptions parseSolverOptions(const std::string& json, const std::string& field) {
+  return readSolverOptions(parseJson(json, field, field), field);
 }
 
 std::string writeSolverOptions(const SolverOptions& options) {

@@ -1,217 +1,21 @@
-// Scene JSON format "ikplay-scene" version 1: parsing with field-path errors, building the tree, writing.
+// Scene JSON format "ikplay-scene" version 1: reading with field-path errors, building the tree, writing.
 #include "ikplay/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
-#include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "ikplay/enum_names.hpp"
+#include "ikplay/goals_json.hpp"
 #include "ikplay/joints/joint_type.hpp"
+#include "ikplay/json_reader.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
+
+using namespace json;
+
 namespace {
-
-// Ordered, so unknown keys are reported in document order and reserved sections keep their key order.
-using Json = nlohmann::ordered_json;
-
-[[noreturn]] void fail(const std::string& path, const std::string& problem) {
-  throw InvalidInput(path + ": " + problem);
-}
-
-std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-
-std::string element(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }
-
-std::string quoted(const std::string& text) { return "\"" + text + "\""; }
-
-std::string describe(const Json& value) {
-  if (value.is_array())
-    return "array of " + std::to_string(value.size()) + (value.size() == 1 ? " element" : " elements");
-  return value.type_name();
-}
-
-constexpr const char* kRangeProblem = "must be finite and at most 1e9 in magnitude";
-
-// Walks the document again after a failed parse, keeping the path of the value being read, so that a number too
-// large for a double (which nlohmann rejects while parsing) is reported at its field like any other bad number.
-class ErrorLocator : public nlohmann::json_sax<Json> {
- public:
-  explicit ErrorLocator(const std::string& text) : text_(text) {}
-
-  [[noreturn]] void report() const {
-    if (overflow_) fail(path(), kRangeProblem);
-    const size_t end = std::min(errorByte_, text_.size());
-    const size_t line = 1 + std::count(text_.begin(), text_.begin() + end, '\n');
-    const size_t lineStart = text_.rfind('\n', end == 0 ? 0 : end - 1);
-    const size_t column = lineStart == std::string::npos || end == 0 ? errorByte_ : errorByte_ - lineStart - 1;
-    fail("scene",
-         "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + detail_);
-  }
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t, const string_t&) override { return value(); }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override { return open(false); }
-  bool key(string_t& key) override {
-    levels_.back().key = key;
-    return true;
-  }
-  bool end_object() override { return close(); }
-  bool start_array(std::size_t) override { return open(true); }
-  bool end_array() override { return close(); }
-  bool parse_error(std::size_t position, const std::string&, const Json::exception& error) override {
-    overflow_ = error.id == 406;
-    errorByte_ = position;
-    // nlohmann's message repeats its own position ("... at line 1, column 6: detail"); keep the detail.
-    const std::string message = error.what();
-    const size_t column = message.find("column ");
-    const size_t colon = message.find(": ", column == std::string::npos ? 0 : column);
-    detail_ = colon == std::string::npos ? message : message.substr(colon + 2);
-    return false;
-  }
-
- private:
-  struct Level {
-    bool array;
-    size_t index;
-    std::string key;
-  };
-
-  bool value() {
-    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
-    return true;
-  }
-  bool open(bool array) {
-    levels_.push_back({array, 0, ""});
-    return true;
-  }
-  bool close() {
-    levels_.pop_back();
-    return value();
-  }
-  std::string path() const {
-    std::string result;
-    for (const Level& level : levels_) result = level.array ? element(result, level.index) : member(result, level.key);
-    return result.empty() ? "scene" : result;
-  }
-
-  const std::string& text_;
-  std::vector<Level> levels_;
-  bool overflow_ = false;
-  size_t errorByte_ = 0;
-  std::string detail_;
-};
-
-// Far deeper than the format nests (5 levels), yet shallow enough for nlohmann's dump and copy, which recurse once
-// per level: a pasted document nested 100,000 deep would otherwise overflow the stack (WebAssembly's is small).
-constexpr int kMaxDepth = 64;
-
-void checkDepth(const std::string& text) {
-  int depth = 0;
-  bool inString = false;
-  size_t line = 1;
-  size_t lineStart = 0;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (c == '\\') {
-        ++i;  // the escaped character cannot end the string
-      } else if (c == '"') {
-        inString = false;
-      }
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '\n') {
-      ++line;
-      lineStart = i + 1;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxDepth) {
-        fail("scene", "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(i - lineStart + 1) +
-                          ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-}
-
-Json parseJson(const std::string& text) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) fail("scene", "empty document");
-  checkDepth(text);
-  try {
-    return Json::parse(text);
-  } catch (const Json::exception&) {
-    ErrorLocator locator(text);
-    Json::sax_parse(text, &locator);
-    locator.report();
-  }
-}
-
-// An object's members, after checking that it is an object and has no keys beyond `allowed`.
-class Object {
- public:
-  Object(const Json& value, const std::string& path, std::initializer_list<const char*> allowed)
-      : value_(value), path_(path) {
-    if (!value.is_object()) fail(path.empty() ? "scene" : path, "must be an object, got " + describe(value));
-    for (const auto& entry : value.items()) {
-      bool known = false;
-      for (const char* key : allowed) known = known || entry.key() == key;
-      if (known) continue;
-      std::string list;
-      for (const char* key : allowed) list += (list.empty() ? "" : ", ") + std::string(key);
-      fail(member(path, entry.key()), "unknown key (allowed: " + list + ")");
-    }
-  }
-
-  const Json* find(const char* key) const {
-    const auto found = value_.find(key);
-    return found == value_.end() ? nullptr : &*found;
-  }
-  const Json& require(const char* key, const std::string& expected) const {
-    const Json* found = find(key);
-    if (!found) fail(path(key), "missing (must be " + expected + ")");
-    return *found;
-  }
-  std::string path(const char* key) const { return member(path_, key); }
-
- private:
-  const Json& value_;
-  std::string path_;
-};
-
-double readNumber(const Json& value, const std::string& path) {
-  if (!value.is_number()) fail(path, "must be a number, got " + describe(value));
-  const double number = value.get<double>();
-  if (!std::isfinite(number) || std::abs(number) > kMaxMagnitude) fail(path, kRangeProblem);
-  return number;
-}
-
-std::vector<double> readNumbers(const Json& value, const std::string& path, size_t count) {
-  if (!value.is_array() || value.size() != count) {
-    fail(path, "must be an array of " + std::to_string(count) + " numbers, got " + describe(value));
-  }
-  std::vector<double> numbers;
-  for (size_t i = 0; i < count; ++i) numbers.push_back(readNumber(value[i], element(path, i)));
-  return numbers;
-}
-
-glm::dvec3 readVec3(const Json& value, const std::string& path) {
-  const std::vector<double> v = readNumbers(value, path, 3);
-  return {v[0], v[1], v[2]};
-}
-
-std::string readName(const Json& value, const std::string& path) {
-  if (!value.is_string() || value.get_ref<const std::string&>().empty()) {
-    fail(path,
-         "must be a non-empty string, got " + (value.is_string() ? std::string("empty string") : describe(value)));
-  }
-  return value.get<std::string>();
-}
 
 JointLimits readLimits(const Json& value, const std::string& path) {
   const std::vector<double> v = readNumbers(value, path, 2);
@@ -222,8 +26,7 @@ JointLimits readLimits(const Json& value, const std::string& path) {
 // A joint type of the registry (joints/), or one of the scene's complex joints (expanded by buildModel).
 JointType readJointType(const Json& value, const std::string& path, bool dh, std::string* complex) {
   const std::string allowed = dh ? "revolute, prismatic" : jointTypeNames() + ", spherical, universal";
-  if (!value.is_string()) fail(path, "must be a string (one of " + allowed + "), got " + describe(value));
-  const std::string& name = value.get_ref<const std::string&>();
+  const std::string name = readChoice(value, path, allowed);
   const std::optional<JointType> type = jointTypeFromName(name);
   if (dh && type && (*type == JointType::Revolute || *type == JointType::Prismatic)) return *type;
   if (!dh && type) return *type;
@@ -231,24 +34,19 @@ JointType readJointType(const Json& value, const std::string& path, bool dh, std
     *complex = name;
     return JointType::Revolute;
   }
-  fail(path, "unknown joint type " + quoted(name) + " (allowed: " + allowed + ")");
+  failUnknown(path, "joint type", name, allowed);
 }
 
 void readXyzRpy(const Json& value, const std::string& path, glm::dvec3& xyz, glm::dvec3& rpy) {
-  const Object object(value, path, {"xyz", "rpy"});
+  const JsonObject object(value, path, {"xyz", "rpy"});
   if (const Json* v = object.find("xyz")) xyz = readVec3(*v, object.path("xyz"));
   if (const Json* v = object.find("rpy")) rpy = readVec3(*v, object.path("rpy"));
 }
 
-const Json& readArray(const Json& value, const std::string& path) {
-  if (!value.is_array()) fail(path, "must be an array, got " + describe(value));
-  return value;
-}
-
 LinkSpec readLink(const Json& value, const std::string& path) {
-  const Object object(value, path, {"name", "parent", "origin", "joint"});
+  const JsonObject object(value, path, {"name", "parent", "origin", "joint"});
   LinkSpec link;
-  link.name = readName(object.require("name", "a non-empty string"), object.path("name"));
+  link.name = readNonEmptyString(object.require("name", "a non-empty string"), object.path("name"));
   if (const Json* parent = object.find("parent"); parent && !parent->is_null()) {
     if (!parent->is_string() || parent->get_ref<const std::string&>().empty()) {
       fail(object.path("parent"), "must be null or the name of a link, got " + describe(*parent));
@@ -258,7 +56,7 @@ LinkSpec readLink(const Json& value, const std::string& path) {
   if (const Json* origin = object.find("origin")) readXyzRpy(*origin, object.path("origin"), link.xyz, link.rpy);
   // A link without a joint section is rigidly attached.
   if (const Json* jointValue = object.find("joint")) {
-    const Object joint(*jointValue, object.path("joint"), {"type", "axis", "axis2", "pitch", "limits", "value"});
+    const JsonObject joint(*jointValue, object.path("joint"), {"type", "axis", "axis2", "pitch", "limits", "value"});
     link.type = readJointType(joint.require("type", "one of " + jointTypeNames() + ", spherical, universal"),
                               joint.path("type"), false, &link.complex);
     const auto nonZeroAxis = [&](const char* key, glm::dvec3& axis) {
@@ -285,24 +83,14 @@ LinkSpec readLink(const Json& value, const std::string& path) {
   return link;
 }
 
-DhChain readDh(const Json& value) {
-  const Object object(value, "dh", {"convention", "joints", "tool"});
+DhChain readDh(const Json& value, const std::string& path) {
+  const JsonObject object(value, path, {"convention", "joints", "tool"});
   DhChain chain;
-  const Json& convention = object.require("convention", "one of standard, modified");
-  if (!convention.is_string()) {
-    fail(object.path("convention"), "must be a string (one of standard, modified), got " + describe(convention));
-  }
-  if (convention == "standard") {
-    chain.convention = DhConvention::Standard;
-  } else if (convention == "modified") {
-    chain.convention = DhConvention::Modified;
-  } else {
-    fail(object.path("convention"),
-         "unknown convention " + quoted(convention.get<std::string>()) + " (allowed: standard, modified)");
-  }
+  chain.convention = readEnum(object.require("convention", "one of " + enumNames(kDhConventionNames)),
+                              object.path("convention"), "convention", kDhConventionNames);
   const Json& joints = readArray(object.require("joints", "an array"), object.path("joints"));
   for (size_t i = 0; i < joints.size(); ++i) {
-    const Object row(joints[i], element(object.path("joints"), i), {"type", "a", "alpha", "d", "theta", "limits"});
+    const JsonObject row(joints[i], element(object.path("joints"), i), {"type", "a", "alpha", "d", "theta", "limits"});
     DhJoint joint;
     if (const Json* type = row.find("type")) joint.type = readJointType(*type, row.path("type"), true, nullptr);
     joint.a = readNumber(row.require("a", "a number"), row.path("a"));
@@ -321,37 +109,40 @@ DhChain readDh(const Json& value) {
 }
 
 EffectorSpec readEffector(const Json& value, const std::string& path) {
-  const Object object(value, path, {"name", "link", "offset"});
+  const JsonObject object(value, path, {"name", "link", "offset"});
   EffectorSpec effector;
-  effector.name = readName(object.require("name", "a non-empty string"), object.path("name"));
-  effector.link = readName(object.require("link", "the name of a link"), object.path("link"));
+  effector.name = readNonEmptyString(object.require("name", "a non-empty string"), object.path("name"));
+  effector.link = readNonEmptyString(object.require("link", "the name of a link"), object.path("link"));
   if (const Json* offset = object.find("offset")) effector.offset = readVec3(*offset, object.path("offset"));
   return effector;
 }
 
-Transform rootTransform(const Scene& scene) {
+Transform rootTransform(const Scene& scene, const std::string& path) {
   const glm::dquat& q = scene.rootQuaternion;
   const double length = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  if (!std::isfinite(length) || length == 0.0) fail("root.quaternion", "must be finite with non-zero length");
+  if (!std::isfinite(length) || length == 0.0) {
+    fail(member(path, "root.quaternion"), "must be finite with non-zero length");
+  }
   return fromPositionQuaternion(scene.rootPosition, q);
 }
 
 // Adds the links parent before child. Each link comes right after its not yet placed ancestors, so a list that is
 // already in order keeps it. Walks up the parent chain iteratively: deep chains need no recursion.
-void addLinks(const std::vector<LinkSpec>& specs, Model& model) {
+void addLinks(const std::vector<LinkSpec>& specs, const std::string& path, Model& model) {
+  const std::string links = member(path, "links");
   const size_t n = specs.size();
   std::unordered_map<std::string, int> byName;
   for (size_t i = 0; i < n; ++i) {
-    if (specs[i].name.empty()) fail(element("links", i) + ".name", "must be a non-empty string");
+    if (specs[i].name.empty()) fail(element(links, i) + ".name", "must be a non-empty string");
     if (!byName.emplace(specs[i].name, static_cast<int>(i)).second) {
-      fail(element("links", i) + ".name", "duplicate link name " + quoted(specs[i].name));
+      fail(element(links, i) + ".name", "duplicate link name " + describe(specs[i].name));
     }
   }
   std::vector<int> parentOf(n, -1);
   for (size_t i = 0; i < n; ++i) {
     if (specs[i].parent.empty()) continue;
     const auto found = byName.find(specs[i].parent);
-    if (found == byName.end()) fail(element("links", i) + ".parent", "unknown link " + quoted(specs[i].parent));
+    if (found == byName.end()) fail(element(links, i) + ".parent", "unknown link " + describe(specs[i].parent));
     parentOf[i] = found->second;
   }
 
@@ -366,8 +157,8 @@ void addLinks(const std::vector<LinkSpec>& specs, Model& model) {
       if (state[j] == State::OnWalk) {
         std::string cycle;
         for (auto k = std::find(walk.begin(), walk.end(), j); k != walk.end(); ++k)
-          cycle += quoted(specs[*k].name) + " -> ";
-        fail(element("links", j) + ".parent", "cycle through " + cycle + quoted(specs[j].name));
+          cycle += describe(specs[*k].name) + " -> ";
+        fail(element(links, j) + ".parent", "cycle through " + cycle + describe(specs[j].name));
       }
       state[j] = State::OnWalk;
       walk.push_back(j);
@@ -378,10 +169,10 @@ void addLinks(const std::vector<LinkSpec>& specs, Model& model) {
       const Transform origin = fromXyzRpy(spec.xyz, spec.rpy);
       const size_t before = model.links.size();
       if (spec.complex == "spherical") {
-        modelIndex[*k] = model.addSphericalJoint(spec.name, parent, origin, spec.limits, element("links", *k));
+        modelIndex[*k] = model.addSphericalJoint(spec.name, parent, origin, spec.limits, element(links, *k));
       } else if (spec.complex == "universal") {
-        modelIndex[*k] = model.addUniversalJoint(spec.name, parent, origin, spec.axis, spec.axis2, spec.limits,
-                                                 element("links", *k));
+        modelIndex[*k] =
+            model.addUniversalJoint(spec.name, parent, origin, spec.axis, spec.axis2, spec.limits, element(links, *k));
       } else {
         Joint joint;
         joint.type = spec.type;
@@ -389,7 +180,7 @@ void addLinks(const std::vector<LinkSpec>& specs, Model& model) {
         joint.limits = spec.limits;
         joint.value = spec.value.value_or(0.0);
         joint.pitch = spec.pitch;
-        modelIndex[*k] = model.addLink(spec.name, parent, origin, joint, element("links", *k));
+        modelIndex[*k] = model.addLink(spec.name, parent, origin, joint, element(links, *k));
       }
       for (size_t link = before; link < model.links.size(); ++link) linksOf[*k].push_back(static_cast<int>(link));
       state[*k] = State::Placed;
@@ -407,77 +198,82 @@ Json xyzRpy(const glm::dvec3& xyz, const glm::dvec3& rpy) { return {{"xyz", vec3
 
 Json limits(const JointLimits& l) { return Json::array({l.min, l.max}); }
 
-Json reserved(const std::string& text, const char* key) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::exception& error) {
-    fail(key, std::string("invalid JSON: ") + error.what());
-  }
-}
+// A kept section, parsed back from the text parseScene made of it.
+Json section(const std::string& text, const std::string& key) { return parseJson(text, key, key); }
 
 }  // namespace
 
-Scene parseScene(const std::string& text) {
-  const Json document = parseJson(text);
-  const Object top(document, "",
-                   {"format", "version", "name", "root", "links", "dh", "effectors", "targets", "solver"});
+Scene parseScene(const std::string& text) { return readScene(parseJson(text, "scene"), ""); }
+
+Scene readScene(const Json& value, const std::string& path) {
+  const JsonObject top(value, path,
+                       {"format", "version", "name", "root", "links", "dh", "effectors", "targets", "solver"}, "scene");
   const Json& format = top.require("format", "\"ikplay-scene\"");
-  if (format != "ikplay-scene") fail("format", "must be \"ikplay-scene\", got " + format.dump());
+  if (format != "ikplay-scene") fail(top.path("format"), "must be \"ikplay-scene\", got " + describe(format));
   const Json& version = top.require("version", "1");
-  if (!version.is_number() || version.get<double>() != 1.0) fail("version", "must be 1, got " + version.dump());
+  if (!version.is_number() || version.get<double>() != 1.0)
+    fail(top.path("version"), "must be 1, got " + describe(version));
 
   Scene scene;
-  if (const Json* name = top.find("name")) {
-    if (!name->is_string()) fail("name", "must be a string, got " + describe(*name));
-    scene.name = name->get<std::string>();
-  }
+  if (const Json* name = top.find("name")) scene.name = readString(*name, top.path("name"));
   if (const Json* rootValue = top.find("root")) {
-    const Object root(*rootValue, "root", {"position", "quaternion"});
-    if (const Json* position = root.find("position")) scene.rootPosition = readVec3(*position, "root.position");
+    const JsonObject root(*rootValue, top.path("root"), {"position", "quaternion"});
+    if (const Json* position = root.find("position")) scene.rootPosition = readVec3(*position, root.path("position"));
     if (const Json* quaternion = root.find("quaternion")) {
-      const std::vector<double> q = readNumbers(*quaternion, "root.quaternion", 4);
-      const glm::dquat value(q[3], q[0], q[1], q[2]);
-      const double length = glm::length(value);
-      if (length == 0.0) fail("root.quaternion", "must have non-zero length");
-      scene.rootQuaternion = value / length;
+      const std::vector<double> q = readNumbers(*quaternion, root.path("quaternion"), 4);
+      const glm::dquat rotation(q[3], q[0], q[1], q[2]);
+      const double length = glm::length(rotation);
+      if (length == 0.0) fail(root.path("quaternion"), "must have non-zero length");
+      scene.rootQuaternion = rotation / length;
     }
   }
 
   const Json* links = top.find("links");
   const Json* dh = top.find("dh");
-  if (links && dh) fail("scene", "must have exactly one of links or dh, not both");
-  if (!links && !dh) fail("scene", "must have links or dh");
+  if (links && dh) fail(top.name(), "must have exactly one of links or dh, not both");
+  if (!links && !dh) fail(top.name(), "must have links or dh");
   if (links) {
-    readArray(*links, "links");
-    for (size_t i = 0; i < links->size(); ++i) scene.links.push_back(readLink((*links)[i], element("links", i)));
+    readArray(*links, top.path("links"));
+    for (size_t i = 0; i < links->size(); ++i) {
+      scene.links.push_back(readLink((*links)[i], element(top.path("links"), i)));
+    }
   } else {
-    scene.dh = readDh(*dh);
+    scene.dh = readDh(*dh, top.path("dh"));
   }
   if (const Json* effectors = top.find("effectors")) {
-    readArray(*effectors, "effectors");
+    readArray(*effectors, top.path("effectors"));
     for (size_t i = 0; i < effectors->size(); ++i) {
-      scene.effectors.push_back(readEffector((*effectors)[i], element("effectors", i)));
+      scene.effectors.push_back(readEffector((*effectors)[i], element(top.path("effectors"), i)));
     }
   }
-  if (const Json* targets = top.find("targets")) scene.targetsJson = targets->dump();
-  if (const Json* solver = top.find("solver")) scene.solverJson = solver->dump();
+  // The targets name effectors, so buildModel reads them; the solver section is complete in itself.
+  if (const Json* targets = top.find("targets")) scene.targetsJson = readArray(*targets, top.path("targets")).dump();
+  if (const Json* solver = top.find("solver")) {
+    readSolverOptions(*solver, top.path("solver"));
+    scene.solverJson = solver->dump();
+  }
   return scene;
 }
 
-Model buildModel(const Scene& scene) {
-  const Transform root = rootTransform(scene);
+Model buildModel(const Scene& scene, const std::string& path) {
+  const Transform root = rootTransform(scene, path);
   Model model;
   if (scene.dh) {
-    model = modelFromDh(*scene.dh, root);
+    model = modelFromDh(*scene.dh, root, member(path, "dh"));
   } else {
     model.root = root;
-    addLinks(scene.links, model);
+    addLinks(scene.links, path, model);
   }
+  const std::string effectors = member(path, "effectors");
   for (size_t i = 0; i < scene.effectors.size(); ++i) {
     const EffectorSpec& spec = scene.effectors[i];
     const int link = model.findLink(spec.link);
-    if (link < 0) fail(element("effectors", i) + ".link", "unknown link " + quoted(spec.link));
-    model.addEffector(spec.name, link, spec.offset, element("effectors", i));
+    if (link < 0) fail(element(effectors, i) + ".link", "unknown link " + describe(spec.link));
+    model.addEffector(spec.name, link, spec.offset, element(effectors, i));
+  }
+  if (!scene.targetsJson.empty()) parseGoals(model, scene.targetsJson, member(path, "targets"));
+  if (!scene.solverJson.empty()) {
+    checkSolverOptions(parseSolverOptions(scene.solverJson, member(path, "solver")), model);
   }
   return model;
 }
@@ -494,8 +290,7 @@ std::string writeScene(const Scene& scene) {
       if (row.limits) joint["limits"] = limits(*row.limits);
       joints.push_back(joint);
     }
-    Json dh = {{"convention", scene.dh->convention == DhConvention::Standard ? "standard" : "modified"},
-               {"joints", joints}};
+    Json dh = {{"convention", enumName(kDhConventionNames, scene.dh->convention)}, {"joints", joints}};
     if (scene.dh->tool) dh["tool"] = xyzRpy(scene.dh->tool->translation, rpyFromRotation(scene.dh->tool->rotation));
     document["dh"] = dh;
   } else {
@@ -519,8 +314,8 @@ std::string writeScene(const Scene& scene) {
     effectors.push_back({{"name", spec.name}, {"link", spec.link}, {"offset", vec3(spec.offset)}});
   }
   document["effectors"] = effectors;
-  if (!scene.targetsJson.empty()) document["targets"] = reserved(scene.targetsJson, "targets");
-  if (!scene.solverJson.empty()) document["solver"] = reserved(scene.solverJson, "solver");
+  if (!scene.targetsJson.empty()) document["targets"] = section(scene.targetsJson, "targets");
+  if (!scene.solverJson.empty()) document["solver"] = section(scene.solverJson, "solver");
   return document.dump(2, ' ', false, Json::error_handler_t::replace);
 }
 

@@ -1,6 +1,7 @@
 // Scene JSON, format "ikplay-scene" version 1: reading with validation errors that name the field path, and writing.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,17 +41,24 @@ struct Scene {
   std::vector<LinkSpec> links;
   std::optional<DhChain> dh;
   std::vector<EffectorSpec> effectors;  // for a dh scene: those besides the automatic "tool"
-  // Sections a later format revision defines, kept as compact JSON text (empty when absent) so they round-trip.
+  // The targets and solver sections as compact JSON text (empty when absent), kept as written so they round-trip.
+  // parseScene checks the solver section, buildModel the targets (they name effectors) and the solver's per-joint
+  // lists; goals_json reads them.
   std::string targetsJson;
   std::string solverJson;
 };
 
-// Checks everything one field decides (types, unknown keys, ranges, zero axes, limit order) and throws InvalidInput:
+// Checks everything one field decides (JSON syntax, duplicate keys, types, unknown keys, ranges, zero axes, limit
+// order, the solver section's parameters) and throws InvalidInput:
 // "scene: invalid JSON at line 1, column 7: ..." or "<field path>: <what is wrong>".
 Scene parseScene(const std::string& json);
-// Validates what needs several fields (parents, cycles, duplicate names, effector links) and builds the tree, links
-// sorted parent before child and the pose in the scene's joint order.
-Model buildModel(const Scene& scene);
+// The same for a scene inside a larger document already parsed by json_reader: its fields are named "<path>.links[0]"
+// (path "scene" in a benchmark set; "" for a document of its own).
+Scene readScene(const nlohmann::ordered_json& value, const std::string& path);
+// Validates what needs several fields (parents, cycles, duplicate names, effector links, the targets' effectors, the
+// solver section's per-joint lists) and builds the tree, links sorted parent before child and the pose in the
+// scene's joint order. `path` as for readScene.
+Model buildModel(const Scene& scene, const std::string& path = "");
 // Full double precision, so parseScene reads it back to the same model.
 std::string writeScene(const Scene& scene);
 

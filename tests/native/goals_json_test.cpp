@@ -42,15 +42,15 @@ TEST(GoalsJson, BadTargetsAreRefusedWithTheFieldPath) {
   EXPECT_EQ(
       errorOf([&] { parseGoals(model, R"([{"position": [0, 0, 0]}, {"effector": "foo", "position": [0, 0, 0]}])"); }),
       "targets[1].effector: unknown effector \"foo\"");
-  // Overflowing numbers never parse (the scene reader locates them in a whole scene); the section is still named.
-  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, 1e999, 0]}])"); }).rfind("targets: invalid JSON", 0),
-            0u);
+  // A number too large for a double never parses; the reader still names its field.
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, 1e999, 0]}])"); }),
+            "targets[0].position[1]: must be finite and at most 1e9 in magnitude");
   EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, "x", 0]}])"); }),
-            "targets[0].position[1]: must be a number, not string");
+            "targets[0].position[1]: must be a number, got \"x\"");
   EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"weight": 1}])"); }), "targets[0]: needs a position or a quaternion");
   EXPECT_EQ(errorOf([&] { parseGoals(model, R"([{"position": [0, 0, 0], "colour": 1}])"); }),
-            "targets[0].colour: unknown key");
-  EXPECT_EQ(errorOf([&] { parseGoals(model, R"({"position": [0, 0, 0]})"); }), "targets: must be an array, not object");
+            "targets[0].colour: unknown key (allowed: effector, position, quaternion, weight, enabled)");
+  EXPECT_EQ(errorOf([&] { parseGoals(model, R"({"position": [0, 0, 0]})"); }), "targets: must be an array, got object");
 }
 
 TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
@@ -70,11 +70,13 @@ TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"method": "x"})"); }),
             "solver.method: unknown solver \"x\" (allowed: analytic2, transpose, pinv, pinv-svd, dls, sdls, lm, "
             "dogleg, ccd, fabrik)");
-  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"speed": 1})"); }), "solver.speed: unknown key");
+  EXPECT_EQ(
+      errorOf([] { parseSolverOptions(R"({"speed": 1})"); }).rfind("solver.speed: unknown key (allowed: method, ", 0),
+      0u);
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"limits": "soft"})"); }),
             "solver.limits: unknown limits mode \"soft\" (allowed: off, clamp, nullspace)");
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"maxIterations": 2.5})"); }),
-            "solver.maxIterations: must be an integer");
+            "solver.maxIterations: must be an integer, got 2.5");
 }
 
 TEST(BenchmarkSet, RoundTripsAndScoresSolutionsByForwardKinematics) {

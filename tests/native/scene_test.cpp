@@ -79,7 +79,7 @@ TEST(Scene, WrittenLinksSceneReadsBackToTheSameModelAndKeepsReservedSections) {
   json["links"][1]["joint"]["type"] = "prismatic";
   json["links"][1]["joint"]["axis"] = {1, 2, 3};
   json["links"].push_back({{"name", "wrist"}, {"parent", "fore"}, {"joint", {{"type", "fixed"}}}});
-  json["targets"] = {{"hand", {{"position", {1, 2, 3}}}}, {"a", nullptr}};
+  json["targets"] = Json::parse(R"([{"effector": "hand", "position": [1, 2, 3], "enabled": false}])");
   json["solver"] = {{"method", "dls"}, {"damping", 0.1}};
   const Scene scene = parseScene(json.dump());
   const Scene again = parseScene(writeScene(scene));
@@ -124,6 +124,17 @@ TEST(Scene, LinksMayComeBeforeTheirParentsAndThePoseKeepsTheScenesOrder) {
   EXPECT_NEAR(glm::length(a.effectors[0].translation - b.effectors[0].translation), 0.0, 1e-15);
 }
 
+TEST(Scene, BothDhConventionsAreWrittenByTheirNames) {
+  for (const char* convention : {"standard", "modified"}) {
+    Json json = Json::parse(kDhArm);
+    json["dh"]["convention"] = convention;
+    const Scene scene = parseScene(json.dump());
+    EXPECT_EQ(scene.dh->convention,
+              std::string(convention) == "standard" ? DhConvention::Standard : DhConvention::Modified);
+    EXPECT_EQ(Json::parse(writeScene(scene))["dh"]["convention"], convention);
+  }
+}
+
 TEST(Scene, CheckPoseRejectsAPoseOfTheWrongLength) {
   const Model model = buildModel(parseScene(fixtures::kTwoLinkArm));
   try {
@@ -146,6 +157,57 @@ std::string changed(const char* base, const std::function<void(Json&)>& change) 
   Json json = Json::parse(base);
   change(json);
   return json.dump(2);
+}
+
+// The targets and solver sections are checked when the scene is loaded, not first when a solver is made from them.
+TEST(Scene, TargetsAndSolverSectionsAreValidatedWhenTheSceneIsLoaded) {
+  const auto errorOf = [](const std::function<void(Json&)>& change) -> std::string {
+    try {
+      buildModel(parseScene(changed(fixtures::kTwoLinkArm, change)));
+    } catch (const InvalidInput& error) {
+      return error.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["solver"] = {{"maxIterations", -5}};
+            }),
+            "solver.maxIterations: must be a finite number >= 1 and <= 1000000000");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["solver"] = {{"recordTrace", "yes"}};
+            }),
+            "solver.recordTrace: must be true or false, got \"yes\"");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["solver"] = {{"method", "dls"}, {"damping", "x"}};
+            }),
+            "solver.damping: must be a number, got \"x\"");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["solver"] = {{"method", 3}};
+            }).rfind("solver.method: must be a string (one of analytic2, ", 0),
+            0u);
+  EXPECT_EQ(errorOf([](Json& j) { j["solver"] = "dls"; }), "solver: must be an object, got \"dls\"");
+  // What needs the model: a rest pose of the wrong length, an effector the scene does not have.
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["solver"] = {{"restPose", {0, 0, 0}}};
+            }),
+            "solver.restPose: must have 2 values (one per moving joint), got 3");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["targets"] = {{{"effector", "ghost"}, {"position", {1, 0, 0}}}};
+            }),
+            "targets[0].effector: unknown effector \"ghost\"");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["targets"] = {{"position", {1, 0, 0}}};
+            }),
+            "targets: must be an array, got object");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["targets"] = {{{"position", {1, 0, 0}}, {"quaternion", {0, 0, 0, 0}}}};
+            }),
+            "targets[0].quaternion: must have non-zero length");
+  EXPECT_EQ(errorOf([](Json& j) {
+              j["targets"] = {{{"effector", "hand"}, {"position", {1, 0, 0}}}};
+              j["solver"] = {{"method", "dls"}, {"nullspaceGains", {0.1, 0.2}}, {"recordTrace", true}};
+            }),
+            "");
 }
 
 class SceneBadInput : public testing::TestWithParam<BadInput> {};
@@ -173,7 +235,7 @@ std::vector<BadInput> badInputs() {
       {"EmptyDocument", "", "scene: empty document"},
       {"BlankDocument", " \n\t ", "scene: empty document"},
       {"ArrayDocument", "[1, 2]", "scene: must be an object, got array of 2 elements"},
-      {"NumberDocument", "42", "scene: must be an object, got number"},
+      {"NumberDocument", "42", "scene: must be an object, got 42"},
       {"MissingFormat", changed(arm, [](Json& j) { j.erase("format"); }), "format: missing"},
       {"WrongFormat", changed(arm, [](Json& j) { j["format"] = "urdf"; }), "format: must be \"ikplay-scene\""},
       {"WrongVersion", changed(arm, [](Json& j) { j["version"] = 2; }), "version: must be 1, got 2"},
@@ -238,7 +300,7 @@ std::vector<BadInput> badInputs() {
       {"HugeRootPosition", changed(arm, [](Json& j) { j["root"]["position"][2] = 1e300; }),
        "root.position[2]: must be finite and at most 1e9 in magnitude"},
       {"StringForAVector", changed(arm, [](Json& j) { j["links"][0]["origin"]["xyz"] = "0 0 0"; }),
-       "links[0].origin.xyz: must be an array of 3 numbers, got string"},
+       "links[0].origin.xyz: must be an array of 3 numbers, got \"0 0 0\""},
       {"ShortVector",
        changed(arm,
                [](Json& j) {
@@ -246,20 +308,20 @@ std::vector<BadInput> badInputs() {
                }),
        "links[0].origin.rpy: must be an array of 3 numbers, got array of 2 elements"},
       {"BooleanInAVector", changed(arm, [](Json& j) { j["effectors"][0]["offset"][1] = true; }),
-       "effectors[0].offset[1]: must be a number, got boolean"},
+       "effectors[0].offset[1]: must be a number, got true"},
       {"NumberForAName", changed(arm, [](Json& j) { j["links"][0]["name"] = 7; }),
-       "links[0].name: must be a non-empty string, got number"},
+       "links[0].name: must be a non-empty string, got 7"},
       {"EmptyName", changed(arm, [](Json& j) { j["links"][0]["name"] = ""; }), "links[0].name: must be a non-empty"},
       {"NumberForAParent", changed(arm, [](Json& j) { j["links"][1]["parent"] = 0; }),
-       "links[1].parent: must be null or the name of a link, got number"},
+       "links[1].parent: must be null or the name of a link, got 0"},
       {"ObjectForLinks", changed(arm, [](Json& j) { j["links"] = Json::object(); }),
        "links: must be an array, got object"},
       {"StringForAJoint", changed(arm, [](Json& j) { j["links"][0]["joint"] = "revolute"; }),
-       "links[0].joint: must be an object, got string"},
+       "links[0].joint: must be an object, got \"revolute\""},
       {"StringForALimit", changed(arm, [](Json& j) { j["links"][0]["joint"]["limits"][0] = "-pi"; }),
-       "links[0].joint.limits[0]: must be a number, got string"},
+       "links[0].joint.limits[0]: must be a number, got \"-pi\""},
       {"StringForTheSceneName", changed(arm, [](Json& j) { j["name"] = Json::array(); }),
-       "name: must be a string, got array"},
+       "name: must be a string, got array of 0 elements"},
       {"MissingJointType", changed(arm, [](Json& j) { j["links"][0]["joint"].erase("type"); }),
        "links[0].joint.type: missing"},
       {"UnknownJointType", changed(arm, [](Json& j) { j["links"][1]["joint"]["type"] = "ball"; }),
@@ -271,7 +333,7 @@ std::vector<BadInput> badInputs() {
        "dh.convention: unknown convention \"distal\" (allowed: standard, modified)"},
       {"MissingDhLength", changed(dh, [](Json& j) { j["dh"]["joints"][1].erase("a"); }), "dh.joints[1].a: missing"},
       {"StringForDhTool", changed(dh, [](Json& j) { j["dh"]["tool"] = "flange"; }),
-       "dh.tool: must be an object, got string"},
+       "dh.tool: must be an object, got \"flange\""},
       {"EffectorOnAMissingLink", changed(arm, [](Json& j) { j["effectors"][0]["link"] = "nowhere"; }),
        "effectors[0].link: unknown link \"nowhere\""},
       {"EffectorOnAMissingDhLink",

@@ -1,0 +1,237 @@
+// The one JSON reader: parsing with the nesting cap and duplicate keys refused, typed values, objects with fixed keys.
+#include "ikplay/json_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace ikplay::json {
+namespace {
+
+constexpr const char* kRangeProblem = "must be finite and at most 1e9 in magnitude";
+
+// "line 3, column 13" of byte `byte` (1-based, as nlohmann counts; one past the end for an unexpected end of input).
+std::string position(const std::string& text, size_t byte) {
+  const size_t end = std::min(byte, text.size());
+  const size_t line = 1 + std::count(text.begin(), text.begin() + end, '\n');
+  const size_t lineStart = end == 0 ? std::string::npos : text.rfind('\n', end - 1);
+  const size_t column = lineStart == std::string::npos ? byte : byte - lineStart - 1;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Before parsing: nlohmann's parser does not recurse, but the tree it builds would be dumped and copied recursively.
+void checkNesting(const std::string& text, const std::string& name) {
+  int depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') {
+        ++i;  // the escaped character cannot end the string
+      } else if (c == '"') {
+        inString = false;
+      }
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) {
+        fail(name, "invalid JSON at " + position(text, i + 1) + ": nested deeper than " + std::to_string(kMaxNesting) +
+                       " levels");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+// Follows the parse as nlohmann's callback reports it, keeping the path of the value being read: a repeated key is
+// refused where it stands, and a number too large for a double (which nlohmann refuses while parsing) is reported
+// at its field like any other bad number.
+class PathTracker {
+ public:
+  PathTracker(const std::string& root, const std::string& name) : root_(root), name_(name) {}
+
+  bool visit(Json::parse_event_t event, const Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        levels_.push_back({false, 0, "", {}});
+        break;
+      case Json::parse_event_t::array_start:
+        levels_.push_back({true, 0, "", {}});
+        break;
+      case Json::parse_event_t::key: {
+        Level& level = levels_.back();
+        level.key = parsed.get<std::string>();
+        if (!level.keys.insert(level.key).second) fail(path(), "duplicate key");
+        break;
+      }
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        levels_.pop_back();
+        valueRead();
+        break;
+      case Json::parse_event_t::value:
+        valueRead();
+        break;
+    }
+    return true;
+  }
+
+  std::string path() const {
+    std::string result = root_;
+    for (const Level& level : levels_) result = level.array ? element(result, level.index) : member(result, level.key);
+    return result.empty() ? name_ : result;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    size_t index;  // of the element being read
+    std::string key;
+    std::unordered_set<std::string> keys;
+  };
+
+  void valueRead() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+  }
+
+  std::string root_;
+  std::string name_;
+  std::vector<Level> levels_;
+};
+
+}  // namespace
+
+Json parseJson(const std::string& text, const std::string& name, const std::string& root) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) fail(name, "empty document");
+  checkNesting(text, name);
+  PathTracker tracker(root, name);
+  try {
+    return Json::parse(text,
+                       [&](int, Json::parse_event_t event, Json& parsed) { return tracker.visit(event, parsed); });
+  } catch (const Json::parse_error& error) {
+    // nlohmann's message repeats its own position ("... at line 1, column 6: detail"); keep the detail.
+    const std::string message = error.what();
+    const size_t column = message.find("column ");
+    const size_t colon = message.find(": ", column == std::string::npos ? 0 : column);
+    fail(name, "invalid JSON at " + position(text, error.byte) + ": " +
+                   (colon == std::string::npos ? message : message.substr(colon + 2)));
+  } catch (const Json::out_of_range&) {
+    fail(tracker.path(), kRangeProblem);  // a number overflowing a double: the only range error a parse raises
+  }
+}
+
+void fail(const std::string& path, const std::string& problem) { throw InvalidInput(path + ": " + problem); }
+
+std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string element(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }
+
+std::string describe(const Json& value) {
+  if (value.is_array())
+    return "array of " + std::to_string(value.size()) + (value.size() == 1 ? " element" : " elements");
+  if (value.is_object()) return "object";
+  if (value.is_string()) {
+    constexpr size_t kLongest = 40;
+    const std::string& text = value.get_ref<const std::string&>();
+    // Replacing invalid UTF-8 also mends a character cut in two by the shortening.
+    const Json shown = text.size() <= kLongest ? text : text.substr(0, kLongest - 3) + "...";
+    return shown.dump(-1, ' ', false, Json::error_handler_t::replace);
+  }
+  return value.dump();
+}
+
+void failUnknown(const std::string& path, const std::string& what, const std::string& name,
+                 const std::string& allowed) {
+  fail(path, "unknown " + what + " " + describe(name) + " (allowed: " + allowed + ")");
+}
+
+double readNumber(const Json& value, const std::string& path) {
+  if (!value.is_number()) fail(path, "must be a number, got " + describe(value));
+  const double number = value.get<double>();
+  if (!std::isfinite(number) || std::abs(number) > kMaxMagnitude) fail(path, kRangeProblem);
+  return number;
+}
+
+std::vector<double> readNumbers(const Json& value, const std::string& path) {
+  if (!value.is_array()) fail(path, "must be an array of numbers, got " + describe(value));
+  std::vector<double> numbers;
+  numbers.reserve(value.size());
+  for (size_t i = 0; i < value.size(); ++i) numbers.push_back(readNumber(value[i], element(path, i)));
+  return numbers;
+}
+
+std::vector<double> readNumbers(const Json& value, const std::string& path, size_t count) {
+  if (!value.is_array() || value.size() != count) {
+    fail(path, "must be an array of " + std::to_string(count) + " numbers, got " + describe(value));
+  }
+  return readNumbers(value, path);
+}
+
+glm::dvec3 readVec3(const Json& value, const std::string& path) {
+  const std::vector<double> v = readNumbers(value, path, 3);
+  return {v[0], v[1], v[2]};
+}
+
+double readWholeNumber(const Json& value, const std::string& path) {
+  constexpr double kLargestExact = 9007199254740992.0;  // 2^53
+  if (!value.is_number()) fail(path, "must be an integer, got " + describe(value));
+  const double number = value.get<double>();
+  if (number != std::floor(number) || std::abs(number) > kLargestExact) {
+    fail(path, "must be an integer, got " + describe(value));
+  }
+  return number;
+}
+
+bool readBool(const Json& value, const std::string& path) {
+  if (!value.is_boolean()) fail(path, "must be true or false, got " + describe(value));
+  return value.get<bool>();
+}
+
+std::string readString(const Json& value, const std::string& path) {
+  if (!value.is_string()) fail(path, "must be a string, got " + describe(value));
+  return value.get<std::string>();
+}
+
+std::string readNonEmptyString(const Json& value, const std::string& path) {
+  if (!value.is_string() || value.get_ref<const std::string&>().empty()) {
+    fail(path, "must be a non-empty string, got " + describe(value));
+  }
+  return value.get<std::string>();
+}
+
+const Json& readArray(const Json& value, const std::string& path) {
+  if (!value.is_array()) fail(path, "must be an array, got " + describe(value));
+  return value;
+}
+
+std::string readChoice(const Json& value, const std::string& path, const std::string& allowed) {
+  if (!value.is_string()) fail(path, "must be a string (one of " + allowed + "), got " + describe(value));
+  return value.get<std::string>();
+}
+
+JsonObject::JsonObject(const Json& value, const std::string& path, const std::vector<const char*>& allowed,
+                       const std::string& name)
+    : value_(value), path_(path), name_(name.empty() ? path : name) {
+  if (!value.is_object()) fail(name_, "must be an object, got " + describe(value));
+  for (const auto& entry : value.items()) {
+    const auto known = [&](const char* key) { return entry.key() == key; };
+    if (std::any_of(allowed.begin(), allowed.end(), known)) continue;
+    std::string list;
+    for (const char* key : allowed) list += (list.empty() ? "" : ", ") + std::string(key);
+    fail(member(path, entry.key()), "unknown key (allowed: " + list + ")");
+  }
+}
+
+const Json* JsonObject::find(const char* key) const {
+  const auto found = value_.find(key);
+  return found == value_.end() ? nullptr : &*found;
+}
+
+const Json& JsonObject::require(const char* key, const std::string& expected) const {
+  const Json* found = find(key);
+  if (!found) fail(path(key), "missing (must be " + expected + ")");
+  return *found;
+}
+
+}  // namespace ikplay::json

@@ -492,7 +492,8 @@ Json dhScene(const std::string& file, const Json& targets, const Json& solver) {
 Json pumaScene() {
   return dhScene("puma560.json",
                  Json::parse(R"([ { "effector": "tool", "position": [0.4, -0.1, 0.5], "quaternion": [0, 0, 0, 1] } ])"),
-                 Json::parse(R"({ "method": "pinv-svd", "svdCutoff": 1e-6, "maxJointStep": 0.2, "stepSize": 1 })"));
+                 Json::parse(R"({ "method": "pinv-svd", "svdCutoff": 1e-6, "maxJointStep": 0.2, "stepSize": 1,
+                                   "maxIterations": 50 })"));
 }
 
 Json pandaScene() {
@@ -500,7 +501,7 @@ Json pandaScene() {
                  Json::parse(R"([ { "effector": "tool", "position": [0.5, 0.1, 0.4], "quaternion": [1, 0, 0, 0] },
                                   { "effector": "flange", "position": [0.1, 0, 0.6], "weight": 0.1 } ])"),
                  Json::parse(R"({ "method": "dls", "adaptiveDamping": true, "adaptiveThreshold": 0.05,
-                                  "maxTargetDistance": 0.3, "restPose": [0, 0, 0, -1.5, 0, 1.8, 0] })"));
+                                  "maxTargetDistance": 0.3, "maxIterations": 50, "restPose": [0, 0, 0, -1.5, 0, 1.8, 0] })"));
 }
 
 // A scene without targets, so mutants stop after forward kinematics (the path the viewer takes).
@@ -563,7 +564,7 @@ TEST(Robustness, BaseScenesExerciseTheWholePipeline) {
     EXPECT_FALSE(scene.targetsJson.empty());
     IkSolver solver(model, parseGoals(model, scene.targetsJson), parseSolverOptions(scene.solverJson),
                     model.defaultPose());
-    EXPECT_EQ(exerciseSolver(solver), "");
+    EXPECT_EQ(exerciseSolver(solver), "") << scene.solverJson;
   }
 }
 

@@ -92,7 +92,9 @@ INSTANTIATE_TEST_SUITE_P(
                       ArmCase{"iiwa14.json", "sdls", true}, ArmCase{"puma560.json", "lm", true},
                       ArmCase{"ur5.json", "lm", true}, ArmCase{"iiwa14.json", "lm", true},
                       ArmCase{"puma560.json", "ccd", false}, ArmCase{"iiwa14.json", "ccd", false},
-                      ArmCase{"ur5.json", "fabrik", false}, ArmCase{"iiwa14.json", "fabrik", false}),
+                      ArmCase{"ur5.json", "fabrik", false}, ArmCase{"iiwa14.json", "fabrik", false},
+                      ArmCase{"puma560.json", "dogleg", true}, ArmCase{"ur5.json", "dogleg", true},
+                      ArmCase{"iiwa14.json", "dogleg", true}),
     [](const ::testing::TestParamInfo<ArmCase>& info) {
       std::string name =
           std::string(info.param.file).substr(0, std::string(info.param.file).find('.')) + "_" + info.param.method;

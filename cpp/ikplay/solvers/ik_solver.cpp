@@ -32,6 +32,10 @@ void checkGoalsForMethod(const SolverMethodInfo& method, const Model& model, std
   }
 }
 
+// A window that ends above this multiple of the error it began with has diverged; below it, a window that did not
+// fall is a stall (small rises are the oscillation of a search that cannot improve, not a run-away).
+constexpr double kDivergence = 1.1;
+
 }  // namespace
 
 const char* statusName(SolveStatus status) { return enumName(kSolveStatusNames, status); }
@@ -185,7 +189,7 @@ struct IkSolver::State {
           const double started = windowError;
           windowCount = 0;
           windowError = error;
-          if (error > started) {
+          if (error > kDivergence * started) {
             return endSearch(SolveStatus::Diverged, "the error grew from " + number(started) + " to " + number(error) +
                                                         " over the last " + std::to_string(c.options.stallIterations) +
                                                         " iterations");

@@ -21,7 +21,7 @@ namespace ikplay {
 //    iteration or time limit) and the evidence of reach_evidence.hpp holds;
 //  - stalled: a window of stallIterations iterations lowered the error by less than stallTolerance, or the method
 //    can make no further progress, without that evidence;
-//  - diverged: a window ended with a larger error than it began with;
+//  - diverged: a window ended with an error more than 10 % larger than it began with;
 //  - singular: no step can be solved at this pose (pinv's LU on a singular J, a vanishing step);
 //  - max-iterations, timeout: the limits, while still improving.
 class IkSolver {

@@ -21,7 +21,7 @@ std::string format(double value) {
 
 }  // namespace
 
-ReachEvidence::ReachEvidence(const Model& model) {
+ReachEvidence::ReachEvidence(const Model& model) : model_(&model) {
   KinematicsData data;
   const std::vector<double> zero(model.dof(), 0.0);
   forwardKinematics(model, zero, data);
@@ -105,13 +105,26 @@ std::string ReachEvidence::stationaryPointingAt(const std::vector<Goal>& goals, 
     const Chain& chain = chains_[goal.effector];
     if (chain.baseLink < 0) return {};
     const glm::dvec3 base = point.data.links[chain.baseLink].translation;
-    const glm::dvec3 arm = point.data.effectors[goal.effector].translation - base;
+    const glm::dvec3 tip = point.data.effectors[goal.effector].translation;
     const glm::dvec3 toTarget = *goal.position - base;
-    const double cosine = glm::dot(arm, toTarget) / (glm::length(arm) * glm::length(toTarget) + 1e-300);
-    // Pointing at the target from inside its reach: the gap lies along the arm, where no joint can move it.
-    if (cosine < 1.0 - 1e-4 || glm::length(toTarget) < glm::length(arm)) return {};
+    const double reach = glm::length(tip - base);
+    if (glm::length(toTarget) <= reach) return {};
+    const glm::dvec3 line = toTarget / glm::length(toTarget);
+    // Stretched toward the target: every moving joint of the chain on the line from the base to the tip, in order.
+    // A chain folded back along the line is stationary too, but shorter than it can be; so is a tree whose goals
+    // pull against each other, which proves nothing.
+    const double slack = 1e-6 * (reach + 1.0);
+    if (glm::length(tip - base - line * reach) > slack) return {};
+    double along = reach;
+    for (int link = model_->effectors[goal.effector].link; link >= 0; link = model_->links[link].parent) {
+      if (model_->links[link].poseCount == 0) continue;
+      const glm::dvec3 p = point.data.links[link].translation - base;
+      const double t = glm::dot(p, line);
+      if (glm::length(p - line * t) > slack || t > along + slack || t < -slack) return {};
+      along = t;
+    }
   }
-  return "the error's gradient vanishes with the arm pointing at the target: no pose nearby does better";
+  return "the error's gradient vanishes with the arm stretched toward the target: no pose does better";
 }
 
 }  // namespace ikplay

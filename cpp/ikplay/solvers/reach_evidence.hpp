@@ -5,9 +5,11 @@
 //     or helical joint; no bound when such a joint has no limits), or inside a planar two-link arm's inner circle
 //     |L1 - L2|;
 //  2. plane: the chain moves in a plane (chain_analysis.hpp) and a position goal lies off the effector's plane;
-//  3. stationary and pointing: at the closest approach the error's gradient J^T e vanishes (|J^T e| <= 1e-3 |J| |e|)
-//     and, for every position goal still out of tolerance, the effector lies on the line from its chain's first
-//     moving joint toward the target (the arm points at it: cosine >= 1 - 1e-4).
+//  3. stationary and stretched: at the closest approach the error's gradient J^T e vanishes (|J^T e| <= 1e-3 |J| |e|)
+//     and, for every position goal still out of tolerance, the effector and every moving joint of its chain lie in
+//     order on the line from the chain's first moving joint toward the target, beyond the effector (the arm points
+//     at it, stretched). Where the chain has offsets that keep its joints off that line the rule says nothing, and
+//     the stop is `stalled`: the words may under-claim, never over-claim.
 #pragma once
 
 #include <string>
@@ -19,7 +21,7 @@ namespace ikplay {
 
 class ReachEvidence {
  public:
-  // Measures every effector's chain once; the bounds do not depend on the pose.
+  // Measures every effector's chain once; the bounds do not depend on the pose. Keeps a reference to `model`.
   explicit ReachEvidence(const Model& model);
   // The largest finite reach of an effector's chain (the chain's size; 1 when none is finite).
   double largestReach() const;
@@ -36,6 +38,7 @@ class ReachEvidence {
     double reach = 0.0;         // upper bound on |effector - base|
     double innerRadius = -1.0;  // a planar two-link arm's |L1 - L2| (-1: no inner bound known)
   };
+  const Model* model_;
   std::vector<Chain> chains_;  // per effector
   bool planar_ = false;
   glm::dvec3 normal_{0.0};

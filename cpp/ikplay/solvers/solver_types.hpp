@@ -50,8 +50,8 @@ struct SolverOptions {
   bool adaptiveDamping = false;
   double adaptiveThreshold = 0.1;
   double svdCutoff = 1e-6;
-  double maxJointStep = 0.0;
-  double maxTargetDistance = -1.0;  // -1: automatic, a quarter of the chain's reach; 0: off
+  double maxJointStep = 0.7853981633974483;  // pi / 4, Buss and Kim's gamma_max
+  double maxTargetDistance = -1.0;           // -1: automatic, a quarter of the chain's reach; 0: off
   double stepSize = 1.0;
   std::vector<double> nullspaceGains;
   std::vector<double> restPose;

@@ -3,6 +3,8 @@
 // only its velocity.
 #pragma once
 
+#include <vector>
+
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
@@ -20,7 +22,14 @@ class VelocityStep : public MethodStep {
                         Eigen::VectorXd& velocity) = 0;
 
  private:
+  bool solveWithinLimits(SolverContext& context);
+
   Eigen::VectorXd step_;
+  std::vector<bool> held_;     // joints held at a limit in this step
+  Eigen::MatrixXd masked_;     // J without the held joints' columns
+  Eigen::VectorXd remaining_;  // the error less the held joints' motion
+  Eigen::VectorXd heldStep_;
+  Eigen::VectorXd free_;  // the step before the last masked solve
 };
 
 }  // namespace ikplay

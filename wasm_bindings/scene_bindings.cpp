@@ -10,6 +10,7 @@
 #include "ikplay/arc_transforms.hpp"
 #include "ikplay/chain_analysis.hpp"
 #include "ikplay/depth_first_traversal.hpp"
+#include "ikplay/enum_names.hpp"
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/pose.hpp"
@@ -167,7 +168,7 @@ val SceneModel::traversalEvents() const {
   val out = val::array();
   for (const TraversalEvent& e : ikplay::traversalEvents(model)) {
     val event = val::object();
-    event.set("kind", std::string(e.step == TraversalStep::Push ? "push" : "pop"));
+    event.set("kind", std::string(enumName(kTraversalStepNames, e.step)));
     event.set("link", e.link);
     out.call<void>("push", event);
   }
@@ -244,7 +245,8 @@ val SceneModel::planeNormal() const {
 
 val SceneModel::interpolate(const val& from, const val& to, double t) const {
   return guarded([&] {
-    return toFloat64Array(interpolatePose(model, poseArgument(model, from, "from"), poseArgument(model, to, "to"), t));
+    // interpolatePose checks both poses (and names them), so they cross unchecked here.
+    return toFloat64Array(interpolatePose(model, toVector(from), toVector(to), t));
   });
 }
 

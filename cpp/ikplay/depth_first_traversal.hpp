@@ -47,6 +47,12 @@ void depthFirstTraversal(const Model& model, Push&& push, Pop&& pop) {
 
 enum class TraversalStep { Push, Pop };
 
+// Their names for interfaces (enum_names.hpp).
+constexpr std::pair<TraversalStep, const char*> kTraversalStepNames[] = {
+    {TraversalStep::Push, "push"},
+    {TraversalStep::Pop, "pop"},
+};
+
 struct TraversalEvent {
   TraversalStep step;
   int link;

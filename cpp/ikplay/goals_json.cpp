@@ -75,7 +75,7 @@ Json parameterJson(const SolverParameter& p, const SolverOptions& defaults) {
               {"positive", p.positive}, {"slider", Json::array({p.sliderMin, p.sliderMax, p.sliderStep})}};
   std::visit(
       [&](auto member) {
-        using T = std::remove_reference_t<decltype(defaults.*member)>;
+        using T = std::decay_t<decltype(defaults.*member)>;  // defaults is const: the member type without const
         if constexpr (std::is_same_v<T, bool>) {
           out["kind"] = "boolean";
         } else if constexpr (std::is_same_v<T, LimitsMode>) {

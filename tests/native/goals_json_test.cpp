@@ -3,20 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <nlohmann/json.hpp>
+
 #include "ikplay/benchmark_set.hpp"
+#include "invalid_input_message.hpp"
 #include "kinematic_fixtures.hpp"
 
 namespace ikplay {
 namespace {
-
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "";
-}
 
 TEST(GoalsJson, ReadsPositionQuaternionWeightAndEnabled) {
   const Model model = fixtures::planarArm({1.0, 0.5});
@@ -79,6 +74,23 @@ TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
             "solver.maxIterations: must be an integer, got 2.5");
 }
 
+// The kind of each parameter is the type of its SolverOptions member, which interfaces choose their controls by.
+TEST(SolverJson, TheMethodTableDescribesEachParameterByItsMembersKind) {
+  const nlohmann::json methods = nlohmann::json::parse(solverMethodsJson());
+  std::map<std::string, std::string> kinds;
+  for (const auto& method : methods) {
+    for (const auto& p : method["parameters"]) kinds[p["name"]] = p["kind"];
+  }
+  EXPECT_EQ(kinds["recordTrace"], "boolean");
+  EXPECT_EQ(kinds["adaptiveDamping"], "boolean");
+  EXPECT_EQ(kinds["limits"], "choice");
+  EXPECT_EQ(kinds["nullspaceGains"], "numbers");
+  EXPECT_EQ(kinds["restPose"], "numbers");
+  EXPECT_EQ(kinds["damping"], "number");
+  EXPECT_EQ(kinds["maxIterations"], "integer");
+  EXPECT_EQ(kinds["seed"], "integer");
+}
+
 TEST(BenchmarkSet, RoundTripsAndScoresSolutionsByForwardKinematics) {
   const std::string text = R"({"scene": {"format": "ikplay-scene", "version": 1, "name": "arm",
       "links": [{"name": "a", "parent": null, "joint": {"type": "revolute", "axis": [0, 0, 1], "limits": [-3, 3]}},
@@ -105,6 +117,35 @@ TEST(BenchmarkSet, RoundTripsAndScoresSolutionsByForwardKinematics) {
   EXPECT_NE(benchmarkSummaryJson(summary).find("\"median_iterations\""), std::string::npos);
   EXPECT_NE(benchmarkSolutionsJson(solutions).find("\"converged\""), std::string::npos);
   EXPECT_EQ(errorOf([&] { parseBenchmarkSet(R"({"scene": {}, "seed": [], "targets": []})"); }).rfind("scene", 0), 0u);
+}
+
+TEST(BenchmarkSet, ErrorsNameTheFieldInTheSetIncludingTheScenesOwn) {
+  const std::string scene = fixtures::kTwoLinkArm;
+  const auto setWith = [&](const std::string& sceneText, const std::string& targets) {
+    return R"({"scene": )" + sceneText + R"(, "seed": [0, 0], "targets": )" + targets + "}";
+  };
+  const std::string fine = R"({"position": [1, 0.5, 0]})";
+  EXPECT_EQ(errorOf([&] {
+              parseBenchmarkSet(setWith(scene, "[" + fine + ", " + fine + R"(, {"quaternion": [0, 0, 0, 0]}])"));
+            }),
+            "targets[2].quaternion: must have non-zero length");
+  EXPECT_EQ(errorOf([&] {
+              parseBenchmarkSet(
+                  setWith(scene, "[" + fine + R"(, [)" + fine + R"(, {"weight": -1, "position": [0, 0, 0]}]])"));
+            }),
+            "targets[1][1].weight: must be a finite number >= 0");
+  const std::string badParent =
+      std::string(scene).replace(scene.find(R"("parent": "upper")"), 17, R"("parent": "nobody")");
+  EXPECT_EQ(errorOf([&] { parseBenchmarkSet(setWith(badParent, "[]")); }),
+            "scene.links[1].parent: unknown link \"nobody\"");
+  const std::string dh =
+      R"({"format": "ikplay-scene", "version": 1, "dh": {"convention": "modified", "joints": [{"a": 1, "alpha": 0, "limits": [1, -1]}]}})";
+  EXPECT_EQ(errorOf([&] { parseBenchmarkSet(R"({"scene": )" + dh + R"(, "seed": [0], "targets": []})"); }),
+            "scene.dh.joints[0].limits: min must not exceed max, got [1,-1]");
+  EXPECT_EQ(errorOf([&] { parseBenchmarkSet(R"({"scene": )" + scene + R"(, "seed": [0, 1e999], "targets": []})"); }),
+            "seed[1]: must be finite and at most 1e9 in magnitude");
+  EXPECT_EQ(errorOf([&] { parseBenchmarkSet(R"({"seed": [0, 0], "targets": []})"); }),
+            "scene: missing (must be a scene)");
 }
 
 }  // namespace

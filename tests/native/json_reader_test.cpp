@@ -10,21 +10,13 @@
 #include "ikplay/benchmark_set.hpp"
 #include "ikplay/goals_json.hpp"
 #include "ikplay/scene.hpp"
+#include "invalid_input_message.hpp"
 #include "kinematic_fixtures.hpp"
 
 namespace ikplay {
 namespace {
 
 using json::Json;
-
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "";
-}
 
 // `base` with the first `from` replaced by `to` (fails the test when `from` is not there).
 std::string edited(const std::string& base, const std::string& from, const std::string& to) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ikplay/forward_kinematics.hpp"
+#include "invalid_input_message.hpp"
 #include "kinematic_fixtures.hpp"
 
 namespace ikplay {
@@ -161,49 +162,44 @@ std::string changed(const char* base, const std::function<void(Json&)>& change) 
 
 // The targets and solver sections are checked when the scene is loaded, not first when a solver is made from them.
 TEST(Scene, TargetsAndSolverSectionsAreValidatedWhenTheSceneIsLoaded) {
-  const auto errorOf = [](const std::function<void(Json&)>& change) -> std::string {
-    try {
-      buildModel(parseScene(changed(fixtures::kTwoLinkArm, change)));
-    } catch (const InvalidInput& error) {
-      return error.what();
-    }
-    return "";
+  const auto loadError = [](const std::function<void(Json&)>& change) {
+    return errorOf([&] { buildModel(parseScene(changed(fixtures::kTwoLinkArm, change))); });
   };
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"maxIterations", -5}};
             }),
             "solver.maxIterations: must be a finite number >= 1 and <= 1000000000");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"recordTrace", "yes"}};
             }),
             "solver.recordTrace: must be true or false, got \"yes\"");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"method", "dls"}, {"damping", "x"}};
             }),
             "solver.damping: must be a number, got \"x\"");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"method", 3}};
             }).rfind("solver.method: must be a string (one of analytic2, ", 0),
             0u);
-  EXPECT_EQ(errorOf([](Json& j) { j["solver"] = "dls"; }), "solver: must be an object, got \"dls\"");
+  EXPECT_EQ(loadError([](Json& j) { j["solver"] = "dls"; }), "solver: must be an object, got \"dls\"");
   // What needs the model: a rest pose of the wrong length, an effector the scene does not have.
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"restPose", {0, 0, 0}}};
             }),
             "solver.restPose: must have 2 values (one per moving joint), got 3");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["targets"] = {{{"effector", "ghost"}, {"position", {1, 0, 0}}}};
             }),
             "targets[0].effector: unknown effector \"ghost\"");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["targets"] = {{"position", {1, 0, 0}}};
             }),
             "targets: must be an array, got object");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["targets"] = {{{"position", {1, 0, 0}}, {"quaternion", {0, 0, 0, 0}}}};
             }),
             "targets[0].quaternion: must have non-zero length");
-  EXPECT_EQ(errorOf([](Json& j) {
+  EXPECT_EQ(loadError([](Json& j) {
               j["targets"] = {{{"effector", "hand"}, {"position", {1, 0, 0}}}};
               j["solver"] = {{"method", "dls"}, {"nullspaceGains", {0.1, 0.2}}, {"recordTrace", true}};
             }),

@@ -629,8 +629,8 @@ TEST(RobustnessDeathTest, DeeplyNestedSceneIsAnErrorNotAStackOverflow) {
   }
 }
 
-// SOLVER SIDE (benchmark_set.cpp, json_fields.cpp): parseBenchmarkSet dumps the `scene` member back to text before
-// parseScene can refuse it, and nlohmann's dump recurses once per level.
+// SOLVER SIDE (benchmark_set.cpp, json_reader.cpp): a set holds a whole scene one level down; the reader's nesting cap
+// counts over the set's text before anything is built, copied or dumped (each of which recurses once per level).
 TEST(RobustnessSolverSideDeathTest, DeeplyNestedBenchmarkSetIsAnErrorNotAStackOverflow) {
   EXPECT_EXIT(std::exit(runSet(R"({"scene": )" + deeplyNested() + "}").empty() ? 0 : 1), ::testing::ExitedWithCode(0),
               "");

@@ -29,7 +29,8 @@ export class Hud {
     }
   }
 
-  set({ mode, status, iteration, error, ms, solutions }) {
+  /** `status`: the solver's status (it colours the field); `word`: what to show for it (the status itself if absent). */
+  set({ mode, status, word, iteration, error, ms, solutions }) {
     const f = this.fields;
     if (solutions !== undefined) {
       f.solutions.parentElement.hidden = !solutions;
@@ -37,7 +38,7 @@ export class Hud {
     }
     if (mode !== undefined) f.mode.textContent = mode;
     if (status !== undefined) {
-      f.status.textContent = status;
+      f.status.textContent = word ?? status;
       f.status.dataset.status = status;
     }
     if (iteration !== undefined) f.iteration.textContent = String(iteration);

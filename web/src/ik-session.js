@@ -1,6 +1,7 @@
 // Inverse kinematics mode: the targets drive the solvers; their recorded iterations drive the view (pose, ghosts, race
 // competitor, elbow solutions), the plot, the Jacobian tables, the manipulability ellipsoid and the HUD.
 import { SolverRunner } from './solver-runner.js';
+import { STATUS_WORDS } from './solver-status.js';
 import { OVERLAY_COLORS } from './scene-view.js';
 import { twoLinkGeometry, annulusObject, ellipsoidObject, solutionCount } from './overlays.js';
 
@@ -201,7 +202,8 @@ export class IkSession {
       onPlay: () => (this.runner.playing ? this.pause() : this.play()),
     });
     this.scrubber.setPlaying(runner.playing);
-    this.hud.set({ status: a.status, iteration: entry.iteration, error: entry.error, ms: runner.msPerFrame });
+    const word = STATUS_WORDS[a.status];
+    this.hud.set({ status: a.status, word, iteration: entry.iteration, error: entry.error, ms: runner.msPerFrame });
     // The Jacobian tables at most ten times a second while iterating.
     if (now - this.#jacobianTime > 100 || !runner.playing) {
       this.#jacobianTime = now;

@@ -81,8 +81,17 @@ export class JacobianView {
     const joints = scene.joints.map((j, i) => ({ text: `\u03b8${i + 1}`, title: `${j.name} (${j.type})` }));
     const sv = Array.from(report.singularValues);
     const svMax = Math.max(...sv, 1e-12);
-    const inverseName =
-      report.inverseKind === 'damped' ? ['Damped inverse ', tex(TEX.dls)] : ['Pseudoinverse ', tex(TEX.pseudoinverse)];
+    // The core names the matrix the method applies in its current state (none for ccd, fabrik, analytic2...).
+    const inverse = report.inverseKind
+      ? matrixTable(
+          [`Applied: ${report.inverseKind} (${report.cols}\u00d7${report.rows})`],
+          report.cols,
+          report.rows,
+          report.inverse,
+          joints,
+          rowLabels,
+        )
+      : h('p', { class: 'hint' }, 'This method applies no single matrix to the error.');
     this.container.replaceChildren(
       h(
         'div',
@@ -123,14 +132,7 @@ export class JacobianView {
         rowLabels,
         joints,
       ),
-      matrixTable(
-        [...inverseName, ` (${report.cols}\u00d7${report.rows})`],
-        report.cols,
-        report.rows,
-        report.inverse,
-        joints,
-        rowLabels,
-      ),
+      inverse,
     );
   }
 }

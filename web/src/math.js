@@ -33,17 +33,13 @@ export function typesetAll(root = document) {
   }
 }
 
-/** The formulas of the lecture and the solvers, in one place. */
+/** The lecture's formulas the panels show (each method's own update rule comes with the method table). */
 export const TEX = {
   velocity: String.raw`V = J(\theta)\,\dot\theta`,
-  pseudoinverse: String.raw`J^{+} = J^{\mathsf T}\,(JJ^{\mathsf T})^{-1}`,
   nullspace: String.raw`\dot\theta = J^{+}V + (I - J^{+}J)\,z`,
   bias: String.raw`z = \alpha\,(\theta_{\mathrm{rest}} - \theta)`,
-  dls: String.raw`J^{\mathsf T}(JJ^{\mathsf T} + \lambda^{2} I)^{-1}`,
   manipulability: String.raw`\sqrt{\det(JJ^{\mathsf T})}`,
   condition: String.raw`\sigma_{\max}/\sigma_{\min}`,
   annulus: String.raw`|L_1 - L_2| \le \sqrt{X^2 + Y^2} \le L_1 + L_2`,
-  transpose: String.raw`\Delta\theta = \alpha\, J^{\mathsf T} e`,
-  bussAlpha: String.raw`\alpha = \frac{\langle e,\, JJ^{\mathsf T}e\rangle}{\langle JJ^{\mathsf T}e,\, JJ^{\mathsf T}e\rangle}`,
   euler: String.raw`\theta \leftarrow \theta + h\,\dot\theta`,
 };

@@ -1,141 +1,38 @@
-// The solver controls: method and its parameters (lil-gui), a second solver for a race, Step / Play-Pause / Solve /
+// The solver controls, built from the core's method table (ik.solverMethods): the method menu, its update rule and
+// summary, its parameters (lil-gui), the null-space editor, a second solver for a race, Step / Play-Pause / Solve /
 // Reset with the play rate, and the status in words.
 import GUI from 'lil-gui';
 import { h, formatNumber, parseNumber } from './elements.js';
 import { tex, TEX } from './math.js';
+import { describeRun } from './solver-status.js';
 
-export const METHOD_LABELS = {
-  analytic2: 'Analytic two-link (closed form)',
-  transpose: 'Jacobian transpose',
-  pinv: 'Pseudoinverse J\u207a (LU)',
-  'pinv-svd': 'Pseudoinverse J\u207a (SVD)',
-  dls: 'Damped least squares',
-  sdls: 'Selectively damped LS',
-  lm: 'Levenberg\u2013Marquardt',
-  ccd: 'Cyclic coordinate descent',
-  fabrik: 'FABRIK',
-};
-
-const NULLSPACE = ['nullspaceGain', 'restPoseKind'];
-const NULLSPACE_METHODS = new Set(['transpose', 'pinv', 'pinv-svd', 'dls', 'sdls']);
-const STEP = ['stepSize', 'maxJointStep', 'maxTargetDistance'];
+const DEFAULT_METHOD = 'dls';
 const REST_KINDS = ['mid-limits', 'zero', 'start pose', 'custom'];
+// The page records every step itself, so solve()'s trace option has nothing to show here.
+const PAGE_RECORDS = new Set(['recordTrace']);
+// A slider across more steps than this (tolerances: 1e-8 to 1e-2) is a number field instead.
+const MAX_SLIDER_STEPS = 5000;
 
-/** Each method's update rule, typeset above its parameters. */
-const METHOD_TEX = {
-  analytic2: [String.raw`\cos(\pi - \theta_2) = \dfrac{L_1^2 + L_2^2 - (X^2 + Y^2)}{2L_1L_2}`],
-  transpose: [TEX.transpose, String.raw`${TEX.bussAlpha}\quad\text{(Buss)}`],
-  pinv: [String.raw`\dot\theta = J^{+}e`, TEX.pseudoinverse],
-  'pinv-svd': [String.raw`\dot\theta = J^{+}e`, String.raw`J^{+} = V\Sigma^{+}U^{\mathsf T}`],
-  dls: [String.raw`\dot\theta = ${TEX.dls}\,e`],
-  sdls: [
-    String.raw`\dot\theta = \textstyle\sum_i \operatorname{clamp}_{\gamma_i}\!\big(\sigma_i^{-1} v_i u_i^{\mathsf T} e\big)`,
-  ],
-  lm: [String.raw`\Delta\theta = (J^{\mathsf T}J + \mu I)^{-1} J^{\mathsf T} e`],
-  ccd: [],
-  fabrik: [],
-};
-const METHOD_NOTES = {
-  analytic2: 'Closed form for a planar two-link arm: both elbow solutions at once.',
-  ccd: 'One joint at a time, leaf to root, each turned to best align the effector with its target.',
-  fabrik: 'Forward and backward passes over the joint positions, then joint values fitted to them.',
-  lm: 'Nielsen\u2019s damping update; random restarts when it stalls.',
-  sdls: 'Each singular direction damped by how far it would move the effectors (Buss and Kim).',
-};
-/** Methods whose step is a joint velocity integrated by an Euler step θ ← θ + hθ̇. */
-const EULER = NULLSPACE_METHODS;
-/** Which parameters each method reads, besides the common ones. */
-const METHOD_PARAMS = {
-  analytic2: [],
-  transpose: [...STEP, ...NULLSPACE],
-  pinv: [...STEP, ...NULLSPACE],
-  'pinv-svd': ['svdCutoff', ...STEP, ...NULLSPACE],
-  dls: ['damping', 'adaptiveDamping', 'adaptiveThreshold', ...STEP, ...NULLSPACE],
-  sdls: ['maxJointStep', 'stepSize', ...NULLSPACE],
-  lm: ['damping', 'maxRestarts', 'timeBudgetMs', 'seed'],
-  ccd: [],
-  fabrik: [],
-};
-const COMMON = ['maxIterations', 'positionTolerance', 'orientationTolerance', 'limits'];
-
-const CONTROLS = {
-  damping: { args: [0, 2, 0.001], name: 'damping \u03bb' },
-  adaptiveDamping: { name: 'adaptive \u03bb' },
-  adaptiveThreshold: { args: [0, 1, 0.01], name: 'adaptive threshold' },
-  svdCutoff: { name: 'SVD cutoff' },
-  stepSize: { args: [0.01, 1, 0.01], name: 'Euler step h' },
-  maxJointStep: { args: [0, 1, 0.01], name: 'max joint step (0: off)' },
-  maxTargetDistance: { args: [0, 2, 0.01], name: 'max target distance (0: off)' },
-  nullspaceGain: { args: [0, 1, 0.01], name: 'gain \u03b1 (all joints)' },
-  restPoseKind: { args: [REST_KINDS], name: 'rest pose \u03b8\u1d63\u2091\u209b\u209c' },
-  maxRestarts: { args: [0, 200, 1], name: 'random restarts' },
-  timeBudgetMs: { args: [0, 50, 1], name: 'time budget ms (0: none)' },
-  seed: { args: [0, 1000, 1], name: 'random seed' },
-  maxIterations: { args: [1, 2000, 1], name: 'max iterations' },
-  positionTolerance: { name: 'position tolerance' },
-  orientationTolerance: { name: 'orientation tolerance (rad)' },
-  limits: { args: [['clamp', 'nullspace', 'off']], name: 'joint limits' },
-};
-
-const STATUS_TEXT = {
-  running: 'Running',
-  converged: 'Converged',
-  unreachable: 'Unreachable',
-  'max-iterations': 'Iteration cap reached',
-  singular: 'Singular',
-  timeout: 'Time budget spent',
-};
-
-/** The status of one run in words, for the panel and the HUD. */
-export function describeRun(run, scene, options) {
-  if (!run) return { word: '\u2014', text: '' };
-  const last = run.trace[run.trace.length - 1];
-  const err = formatNumber(last.error, 6);
-  const atLimit = (run.last?.atLimit ?? []).map((i) => `\u03b8${i + 1} ${scene.joints[i]?.name ?? ''}`.trim());
-  const word = STATUS_TEXT[run.status] ?? run.status;
-  const limits = atLimit.length ? ` At a joint limit: ${atLimit.join(', ')}.` : '';
-  switch (run.status) {
-    case 'converged':
-      return {
-        word,
-        text: `Within tolerance after ${last.iteration} iteration${last.iteration === 1 ? '' : 's'}; error ${err}.${limits}`,
-      };
-    case 'unreachable': {
-      const near = run.nearestReachable
-        ? ` Nearest reachable point (${Array.from(run.nearestReachable, (v) => formatNumber(v, 3)).join(', ')}).`
-        : '';
-      return {
-        word,
-        text: `The target is out of reach; stalled at the closest approach, error ${err}.${near}${limits}`,
-      };
-    }
-    case 'max-iterations':
-      return { word, text: `Stopped at ${options.maxIterations} iterations with error ${err}.${limits}` };
-    case 'singular':
-      return {
-        word,
-        text: `The Jacobian is singular here: no progress possible (error ${err}). Try damping (DLS) or move off the singular pose.`,
-      };
-    case 'timeout':
-      return { word, text: `The time budget ran out; error ${err}.${limits}` };
-    default:
-      return {
-        word,
-        text: last.iteration
-          ? `Iteration ${last.iteration}, error ${err}.${limits}`
-          : `Ready: error ${err}. Step, Play or Solve.`,
-      };
-  }
-}
+/** The parameters of a method the generic controls show: the per-joint lists have the null-space editor. */
+const controlled = (method) => method.parameters.filter((p) => p.kind !== 'numbers' && !PAGE_RECORDS.has(p.name));
 
 export class SolverPanel extends EventTarget {
   /** `container`: the transport and the status; `paramsContainer`: the update rule and the parameters. */
   constructor(container, ik, paramsContainer = container) {
     super();
     this.ik = ik;
-    this.defaults = ik.solverDefaults;
-    this.methods = ik.solverMethods.map((m) => m.name);
-    this.params = { method: 'dls', ...this.#paramDefaults() };
+    this.methods = new Map(ik.solverMethods.map((m) => [m.name, m]));
+    // The parameters every method reads (tolerances, limits of a run), shown apart from a method's own.
+    this.common = new Set(
+      ik.solverMethods[0].parameters
+        .map((p) => p.name)
+        .filter((name) => ik.solverMethods.every((m) => m.parameters.some((p) => p.name === name))),
+    );
+    // What the user or the scene's solver section set; every other parameter is the method's own default.
+    this.chosen = {};
+    // The values lil-gui shows and edits: the method, its parameters, and the null-space editor's one gain and
+    // rest-pose kind.
+    this.params = { method: DEFAULT_METHOD, nullspaceGain: 0, restPoseKind: 'mid-limits' };
     // Per-joint null-space gains (null: the one gain applies to all) and the custom rest pose.
     this.perJoint = { gains: null, rest: null };
     this.context = { scene: null, start: null }; // the scene and start pose of the last options()
@@ -202,11 +99,20 @@ export class SolverPanel extends EventTarget {
     this.#build();
   }
 
-  #paramDefaults() {
-    const d = this.defaults;
-    const pick = Object.fromEntries([...COMMON, ...Object.keys(CONTROLS)].filter((k) => k in d).map((k) => [k, d[k]]));
-    // The core's rest pose by default is the middle of each joint's limits (0 without limits).
-    return { ...pick, nullspaceGain: 0, restPoseKind: 'mid-limits' };
+  /** The method's entry in the table; an unknown name is an error naming the field. */
+  #method(name = this.params.method) {
+    const method = this.methods.get(name);
+    if (!method) throw new Error(`solver.method: unknown method "${name}" (allowed: ${[...this.methods.keys()]})`);
+    return method;
+  }
+
+  /** The parameter `name` of the table (the null-space editor's labels and slider). */
+  #parameter(name) {
+    for (const method of this.methods.values()) {
+      const p = method.parameters.find((q) => q.name === name);
+      if (p) return p;
+    }
+    throw new Error(`solver: the method table has no parameter "${name}"`);
   }
 
   #emit(type, detail) {
@@ -216,47 +122,60 @@ export class SolverPanel extends EventTarget {
   #build() {
     this.gui.controllersRecursive().forEach((c) => c.destroy());
     this.gui.foldersRecursive().forEach((f) => f.destroy());
-    const options = Object.fromEntries(this.methods.map((m) => [METHOD_LABELS[m] ?? m, m]));
-    this.gui
-      .add(this.params, 'method', options)
+    const method = this.#method();
+    for (const p of controlled(method)) this.params[p.name] = this.chosen[p.name] ?? p.default;
+    const menu = Object.fromEntries([...this.methods.values()].map((m) => [m.label, m.name]));
+    const choice = this.gui
+      .add(this.params, 'method', menu)
       .name('method')
       .onChange(() => {
         this.#build();
         this.#emit('change');
       });
-    const method = this.params.method;
+    choice.domElement.dataset.parameter = 'method';
     this.#showFormula(method);
-    const keys = [...(METHOD_PARAMS[method] ?? []), ...COMMON].filter((k) => !NULLSPACE.includes(k));
-    const params = this.gui.addFolder(`Parameters: ${METHOD_LABELS[method] ?? method}`);
-    for (const key of keys) {
-      if (!(key in this.params)) continue;
-      const spec = CONTROLS[key] ?? {};
-      params
-        .add(this.params, key, ...(spec.args ?? []))
-        .name(spec.name ?? key)
-        .onFinishChange(() => this.#emit('change'));
-    }
-    if (NULLSPACE_METHODS.has(method)) this.#nullspaceFolder();
+    const own = this.gui.addFolder(`Parameters: ${method.label}`);
+    const stopping = this.gui.addFolder('When to stop');
+    for (const p of controlled(method)) this.#control(this.common.has(p.name) ? stopping : own, p);
+    if (!own.controllers.length) own.destroy();
+    if (method.supports.nullspace) this.#nullspaceFolder();
     const race = this.gui.addFolder('Race a second solver').close();
     race
       .add(this.race, 'enabled')
       .name('race')
       .onChange(() => this.#emit('change'));
     race
-      .add(this.race, 'method', options)
+      .add(this.race, 'method', menu)
       .name('second method')
       .onChange(() => this.#emit('change'));
     if (this.race.enabled) race.open();
   }
 
+  /** The control of parameter `p`: a checkbox, a dropdown of its choices, a slider or a number field. */
+  #control(folder, p) {
+    const [low, high, step] = p.slider;
+    let control;
+    if (p.kind === 'boolean') control = folder.add(this.params, p.name);
+    else if (p.kind === 'choice') control = folder.add(this.params, p.name, p.choices);
+    else if ((high - low) / step <= MAX_SLIDER_STEPS) control = folder.add(this.params, p.name, low, high, step);
+    // A field: lil-gui draws a slider whenever both ends are set.
+    else control = folder.add(this.params, p.name).min(p.min).step(step);
+    control.name(p.label).onFinishChange((value) => {
+      this.chosen[p.name] = value;
+      this.#emit('change');
+    });
+    control.domElement.title = p.doc;
+    control.domElement.dataset.parameter = p.name;
+    return control;
+  }
+
   #showFormula(method) {
-    const rules = [...(METHOD_TEX[method] ?? [])];
-    if (EULER.has(method)) rules.push(`${TEX.euler}\\quad(h:\\ \\text{Euler step})`);
+    const rules = [...method.formulas];
+    if (method.supports.velocityStep) rules.push(`${TEX.euler}\\quad(h:\\ \\text{Euler step})`);
     this.formula.replaceChildren(
       ...rules.map((r) => h('div', {}, tex(r))),
-      METHOD_NOTES[method] ? h('p', { class: 'hint' }, METHOD_NOTES[method]) : '',
+      h('p', { class: 'hint', dataset: { summary: method.name } }, method.summary),
     );
-    this.formula.hidden = !this.formula.childElementCount;
   }
 
   /** The null space folder: one gain α by default, per-joint gains and the rest pose in an expander. */
@@ -266,14 +185,17 @@ export class SolverPanel extends EventTarget {
     folder.$children.append(
       h('div', { class: 'formula inset' }, h('div', {}, tex(TEX.nullspace)), h('div', {}, tex(TEX.bias))),
     );
+    const gains = this.#parameter('nullspaceGains');
     const gain = folder
-      .add(this.params, 'nullspaceGain', ...CONTROLS.nullspaceGain.args)
-      .name(CONTROLS.nullspaceGain.name)
+      .add(this.params, 'nullspaceGain', ...gains.slider)
+      .name(`${gains.label} (all joints)`)
       .onFinishChange(() => this.#emit('change'));
-    if (perJointGains) gain.disable().name('gain \u03b1: per joint');
+    gain.domElement.title = gains.doc;
+    if (perJointGains) gain.disable().name(`${gains.label}: per joint`);
+    const rest = this.#parameter('restPose');
     folder
-      .add(this.params, 'restPoseKind', ...CONTROLS.restPoseKind.args)
-      .name(CONTROLS.restPoseKind.name)
+      .add(this.params, 'restPoseKind', REST_KINDS)
+      .name(rest.label)
       .onChange(() => {
         if (this.params.restPoseKind === 'custom') this.perJoint.rest ??= this.#restValues();
         this.#build();
@@ -421,8 +343,8 @@ export class SolverPanel extends EventTarget {
     });
   }
 
-  #nullspaceOn() {
-    return NULLSPACE_METHODS.has(this.params.method) && this.#gainValues().some((g) => g !== 0);
+  #nullspaceOn(method) {
+    return method.supports.nullspace && this.#gainValues().some((g) => g !== 0);
   }
 
   /** Shows the reachable annulus of a two-link arm (null: not a two-link scene). */
@@ -457,8 +379,10 @@ export class SolverPanel extends EventTarget {
 
   /** Sets method and parameters (from a preset's or a scene's solver section, or automation). */
   setSection(section = {}) {
-    const { method, nullspaceGains, restPose, ...rest } = section;
-    this.params = { ...this.params, ...this.#paramDefaults(), ...rest, method: method ?? this.params.method };
+    const { method = this.params.method, nullspaceGains, restPose, ...rest } = section;
+    this.#method(method);
+    this.params = { method, nullspaceGain: 0, restPoseKind: 'mid-limits' };
+    this.chosen = rest;
     this.perJoint = { gains: null, rest: null };
     if (typeof nullspaceGains === 'number') this.params.nullspaceGain = nullspaceGains;
     else if (Array.isArray(nullspaceGains) && nullspaceGains.length) {
@@ -472,31 +396,48 @@ export class SolverPanel extends EventTarget {
     this.#build();
   }
 
-  /** The scene's solver section for the current settings: the method and what differs from the defaults. */
+  /** The parameters chosen for `method` that it reads, where they differ from its own defaults. */
+  #chosenFor(method) {
+    const out = {};
+    for (const p of controlled(method)) {
+      if (p.name in this.chosen && this.chosen[p.name] !== p.default) out[p.name] = this.chosen[p.name];
+    }
+    return out;
+  }
+
+  /** The null-space bias for `method`: its gains and rest pose when it has one and a gain is not 0, else none. */
+  #nullspaceFor(method) {
+    if (!this.#nullspaceOn(method)) return { nullspaceGains: [], restPose: [] };
+    return {
+      nullspaceGains: this.perJoint.gains ? this.#gainValues() : this.params.nullspaceGain,
+      restPose: this.#restValues(),
+    };
+  }
+
+  /** The scene's solver section for the current settings: the method and what differs from its defaults. */
   section() {
-    const { method, nullspaceGain, restPoseKind, ...rest } = this.params;
-    const out = { method };
-    for (const [k, v] of Object.entries(rest)) if (this.defaults[k] !== v) out[k] = v;
+    const method = this.#method();
+    const out = { method: method.name, ...this.#chosenFor(method) };
+    if (!method.supports.nullspace) return out;
     if (this.perJoint.gains) out.nullspaceGains = this.#gainValues();
-    else if (nullspaceGain) out.nullspaceGains = nullspaceGain;
+    else if (this.params.nullspaceGain) out.nullspaceGains = this.params.nullspaceGain;
     // Mid-limits is the core's default; other rest poses are written out (a start pose as its values).
-    if (out.nullspaceGains !== undefined && restPoseKind !== 'mid-limits' && this.context.scene)
+    if (out.nullspaceGains !== undefined && this.params.restPoseKind !== 'mid-limits' && this.context.scene)
       out.restPose = this.#restValues();
     return out;
   }
 
-  /** Solver options for `method` over `scene` whose runs start at `start`. */
-  options(scene, start, method = this.params.method) {
+  /**
+   * Solver options for `method` over `scene` whose runs start at `start`: every parameter it reads, so that nothing
+   * of the solver section the scene was loaded with (createSolver's defaults) outlives the panel's settings.
+   */
+  options(scene, start, name = this.params.method) {
     const rebuild = scene !== this.context.scene;
     this.context = { scene, start: Array.from(start) };
     if (rebuild) this.#build(); // the per-joint table follows the scene
-    const { nullspaceGain, restPoseKind, ...rest } = this.params;
-    const options = { ...rest, method };
-    if (this.#nullspaceOn() && NULLSPACE_METHODS.has(method)) {
-      options.nullspaceGains = this.perJoint.gains ? this.#gainValues() : nullspaceGain;
-      options.restPose = this.#restValues();
-    }
-    return options;
+    const method = this.#method(name);
+    const values = controlled(method).map((p) => [p.name, this.chosen[p.name] ?? p.default]);
+    return { method: name, ...Object.fromEntries(values), ...this.#nullspaceFor(method) };
   }
 
   specs(scene, start) {
@@ -521,7 +462,7 @@ export class SolverPanel extends EventTarget {
     const [a, b] = runs;
     const show = (el, run, tag) => {
       if (!run) return el.replaceChildren();
-      const { word, text } = describeRun(run, scene, this.params);
+      const { word, text } = describeRun(run, scene);
       el.className = `status ${run.status}${tag === 'B' ? ' race' : ''}`;
       el.dataset.status = run.status;
       el.replaceChildren(

@@ -1,7 +1,6 @@
 // Runs one or two solvers (a race) on the current scene: single steps, play at a rate, solve to a stop, all in slices
 // that keep each frame within its budget. Records every iteration (error and pose) for the plot and the scrubber.
-
-export const TERMINAL = new Set(['converged', 'unreachable', 'max-iterations', 'singular', 'timeout']);
+import { TERMINAL } from './solver-status.js';
 
 /** One competitor: a core Solver and the iterations it has recorded. */
 class SolverRun {
@@ -12,12 +11,14 @@ class SolverRun {
     this.#restart();
   }
 
+  // Iteration 0 is the core's own report: the weighted error over the enabled targets, the steps' scale, and a
+  // status that is already `converged` when the start pose reaches the targets.
   #restart() {
-    const errors = this.solver.errors();
-    const error = Math.hypot(...errors.map((e) => Math.hypot(e.position, e.orientation)));
-    this.trace = [{ n: 0, iteration: 0, error, errors, pose: Float64Array.from(this.start), status: 'running' }];
-    this.status = 'running';
-    this.last = null;
+    const report = this.solver.report();
+    const { error, errors, status } = report;
+    this.trace = [{ n: 0, iteration: 0, error, errors, pose: Float64Array.from(this.start), status }];
+    this.status = status;
+    this.last = report;
     this.solutions = null;
     this.nearestReachable = null;
   }
@@ -61,9 +62,11 @@ class SolverRun {
     });
   }
 
+  /** New targets, going on from the current pose: the core restarts its count there (converged if reached). */
   setTargets(targets) {
     this.solver.setTargets(targets);
-    this.status = 'running';
+    this.last = this.solver.report();
+    this.status = this.last.status;
   }
 
   reset(pose) {

@@ -41,7 +41,9 @@ function wrap(lead, items) {
   return lines.join('\n');
 }
 
-const shown = (value) => (typeof value === 'string' ? value : JSON.stringify(value));
+/** `name=value` for each [name, value], strings as they are and other values as JSON. */
+const assignments = (pairs) =>
+  pairs.map(([name, value]) => `${name}=${typeof value === 'string' ? value : JSON.stringify(value)}`);
 
 /**
  * The methods of the core's table with their labels and the parameters each reads, with defaults: the parameters
@@ -58,21 +60,14 @@ function solversHelp(ik) {
   const parts = [
     'solvers (--solver NAME or the scene\'s solver.method; parameters go in the scene\'s "solver" section),',
     'with the parameters each reads and their defaults:',
-    wrap(
-      lead(every),
-      common.map((name) => `${name}=${shown(plain[name])}`),
-    ),
+    wrap(lead(every), assignments(common.map((name) => [name, plain[name]]))),
   ];
   for (const method of methods) {
-    const own = method.parameters.filter((p) => !common.includes(p.name) || shown(p.default) !== shown(plain[p.name]));
+    const own = method.parameters.filter(
+      (p) => !common.includes(p.name) || JSON.stringify(p.default) !== JSON.stringify(plain[p.name]),
+    );
     parts.push(lead(method.name) + method.label);
-    if (own.length)
-      parts.push(
-        wrap(
-          lead(''),
-          own.map((p) => `${p.name}=${shown(p.default)}`),
-        ),
-      );
+    if (own.length) parts.push(wrap(lead(''), assignments(own.map((p) => [p.name, p.default]))));
   }
   return parts.join('\n');
 }

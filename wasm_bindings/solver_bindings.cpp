@@ -140,18 +140,26 @@ class SolverHandle {
       const Model& model = solver_.model();
       forwardKinematics(model, solver_.pose(), data_);
       stackedJacobian(model, data_, solver_.goals(), jacobian_);
+      // Over the task directions: a planar chain's J is its rows in the plane (P J), and the inverse the step applies
+      // maps those rows back (A P^T), so the figures leave out the rows no pose can move.
+      const TaskSpace& task = solver_.taskSpace();
+      const Eigen::MatrixXd taskJacobian = task.projection * jacobian_;
       const AppliedInverse inverse = solver_.appliedInverse(jacobian_);
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rowMajor = jacobian_;
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverseRowMajor = inverse.matrix;
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rowMajor = taskJacobian;
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverseRowMajor;
+      if (inverse.matrix.size() > 0) inverseRowMajor = inverse.matrix * task.projection.transpose();
       val out = val::object();
-      out.set("rows", static_cast<int>(jacobian_.rows()));
-      out.set("cols", static_cast<int>(jacobian_.cols()));
+      out.set("rows", static_cast<int>(taskJacobian.rows()));
+      out.set("cols", static_cast<int>(taskJacobian.cols()));
       out.set("data", toFloat64Array(rowMajor.data(), rowMajor.size()));
+      out.set("rowLabels", toStringArray(task.labels));
+      out.set("planar", task.planar);
+      out.set("space", task.description);
       out.set("inverse", toFloat64Array(inverseRowMajor.data(), inverseRowMajor.size()));
       out.set("inverseKind", inverse.kind);
-      out.set("singularValues", toFloat64(singularValues(jacobian_)));
-      out.set("manipulability", manipulability(jacobian_));
-      out.set("condition", conditionNumber(jacobian_));
+      out.set("singularValues", toFloat64(singularValues(taskJacobian)));
+      out.set("manipulability", manipulability(taskJacobian));
+      out.set("condition", conditionNumber(taskJacobian));
       out.set("ellipsoid", ellipsoid(model));
       return out;
     });

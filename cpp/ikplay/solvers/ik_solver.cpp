@@ -10,6 +10,7 @@
 #include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/solvers/reach_evidence.hpp"
+#include "ikplay/task_space.hpp"
 
 namespace ikplay {
 namespace {
@@ -47,6 +48,7 @@ struct IkSolver::State {
   std::unique_ptr<MethodStep> step;
   std::optional<ReachEvidence> evidence;
   std::string beyondReach;  // rules 1 and 2 of the evidence for the current goals (empty: none)
+  TaskSpace task;           // the directions the goals can move in, for the Jacobian's figures
   std::vector<double> start;
 
   int iteration = 0;
@@ -97,6 +99,14 @@ struct IkSolver::State {
       throw;
     }
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
+    task = ikplay::taskSpace(c.model, c.goals);
+  }
+
+  // Singular values of the Jacobian over the task directions (a planar arm's zero rows left out).
+  std::vector<double> taskSingularValues() const {
+    if (!c.usesJacobian) return {};
+    const Eigen::VectorXd sigma = singularValues(task.projection * c.point.jacobian);
+    return std::vector<double>(sigma.data(), sigma.data() + sigma.size());
   }
 
   void restart(const std::vector<double>& pose) {
@@ -238,10 +248,7 @@ struct IkSolver::State {
     r.jointsAtLimit = jointsAtLimit();
     r.closestError = closestError;
     r.delta.assign(c.model.dof(), 0.0);
-    if (c.usesJacobian) {
-      const Eigen::VectorXd sigma = singularValues(c.point.jacobian);
-      r.singularValues.assign(sigma.data(), sigma.data() + sigma.size());
-    }
+    r.singularValues = taskSingularValues();
     return r;
   }
 };
@@ -268,11 +275,7 @@ IkSolver& IkSolver::operator=(IkSolver&&) noexcept = default;
 StepReport IkSolver::step() {
   State& s = *state_;
   if (s.status != SolveStatus::Running) return s.report();
-  std::vector<double> singular;
-  if (s.c.usesJacobian) {
-    const Eigen::VectorXd sigma = singularValues(s.c.point.jacobian);
-    singular.assign(sigma.data(), sigma.data() + sigma.size());
-  }
+  std::vector<double> singular = s.taskSingularValues();
   s.iterate();
   StepReport report = s.report();
   report.singularValues = std::move(singular);  // where the step started
@@ -351,6 +354,8 @@ const Model& IkSolver::model() const { return state_->c.model; }
 const std::vector<Goal>& IkSolver::goals() const { return state_->c.goals; }
 const SolverOptions& IkSolver::options() const { return state_->options; }
 const SolverMethodInfo& IkSolver::method() const { return *state_->method; }
+
+const TaskSpace& IkSolver::taskSpace() const { return state_->task; }
 
 AppliedInverse IkSolver::appliedInverse(const Eigen::MatrixXd& jacobian) const {
   return state_->step->inverse(state_->c, jacobian);

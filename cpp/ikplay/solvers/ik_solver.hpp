@@ -11,6 +11,7 @@
 #include "ikplay/model.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 #include "ikplay/solvers/solver_types.hpp"
+#include "ikplay/task_space.hpp"
 
 namespace ikplay {
 
@@ -61,6 +62,9 @@ class IkSolver {
   const std::vector<Goal>& goals() const;
   const SolverOptions& options() const;
   const SolverMethodInfo& method() const;
+  // The directions the goals can move in (a planar chain's plane), over which the figures are computed: the step
+  // reports' singular values are those of taskSpace().projection * J.
+  const TaskSpace& taskSpace() const;
   // The matrix the method applies to the error at `jacobian` in its current state (for display).
   AppliedInverse appliedInverse(const Eigen::MatrixXd& jacobian) const;
 

@@ -71,16 +71,17 @@ struct SolverOptions {
 struct StepReport {
   int iteration = 0;  // 1 for the first step
   SolveStatus status = SolveStatus::Running;
-  std::vector<GoalError> errors;       // per goal, at the pose after the step
-  double error = 0.0;                  // norm of the stacked weighted error after the step
-  std::vector<double> delta;           // the change of the pose this step made (after clamping)
-  double stepNorm = 0.0;               // |delta|
-  double damping = 0.0;                // lambda used (dls; lm: mu), 0 for undamped methods
-  std::vector<double> singularValues;  // of the stacked Jacobian where the step started (empty for ccd, fabrik)
-  std::vector<int> jointsAtLimit;      // pose indices at a limit after the step
-  bool restarted = false;              // lm: this step jumped to a random pose
-  std::string reason;                  // why the solver stopped, in words (empty while running)
-  double closestError = 0.0;           // the smallest error seen so far (solve() returns that pose)
+  std::vector<GoalError> errors;  // per goal, at the pose after the step
+  double error = 0.0;             // norm of the stacked weighted error after the step
+  std::vector<double> delta;      // the change of the pose this step made (after clamping)
+  double stepNorm = 0.0;          // |delta|
+  double damping = 0.0;           // lambda used (dls; lm: mu), 0 for undamped methods
+  // Of the Jacobian over the task directions (task_space.hpp) where the step started; empty for methods without J.
+  std::vector<double> singularValues;
+  std::vector<int> jointsAtLimit;  // pose indices at a limit after the step
+  bool restarted = false;          // lm: this step jumped to a random pose
+  std::string reason;              // why the solver stopped, in words (empty while running)
+  double closestError = 0.0;       // the smallest error seen so far (solve() returns that pose)
 };
 
 struct TraceEntry {

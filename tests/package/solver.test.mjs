@@ -102,6 +102,42 @@ test("report() is iteration 0 on the steps' scale: the weighted stacked error no
   scene.dispose();
 });
 
+test('jacobian().inverse is the matrix the method applies: dls J^T(JJ^T + λ²I)^-1 at its λ; none for ccd', () => {
+  const scene = ik.loadScene(withTarget(twoLink(), { effector: 'hand', position: [0.9, 0.8, 0] }));
+  const lambda = 0.3;
+  const dls = scene.createSolver({ method: 'dls', damping: lambda, pose: [0.3, 0.5] });
+  const { rows, cols, data, inverse, inverseKind } = dls.jacobian();
+  assert.match(inverseKind, /λ = 0\.3/);
+  assert.equal(cols, 2);
+  // J^T(JJ^T + λ²I)^-1 = (J^TJ + λ²I)^-1 J^T: a 2×2 inverse in closed form.
+  const at = (r, c) => data[r * cols + c];
+  const g = [0, 1].map((i) =>
+    [0, 1].map((j) => {
+      let sum = i === j ? lambda * lambda : 0;
+      for (let r = 0; r < rows; r++) sum += at(r, i) * at(r, j);
+      return sum;
+    }),
+  );
+  const det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+  const gi = [
+    [g[1][1] / det, -g[0][1] / det],
+    [-g[1][0] / det, g[0][0] / det],
+  ];
+  assert.equal(inverse.length, rows * cols);
+  for (let i = 0; i < cols; i++)
+    for (let r = 0; r < rows; r++) {
+      const expected = gi[i][0] * at(r, 0) + gi[i][1] * at(r, 1);
+      assert.ok(Math.abs(inverse[i * rows + r] - expected) < 1e-12, `inverse[${i}][${r}]`);
+    }
+  const ccd = scene.createSolver({ method: 'ccd' });
+  const none = ccd.jacobian();
+  assert.equal(none.inverseKind, '');
+  assert.equal(none.inverse.length, 0);
+  dls.dispose();
+  ccd.dispose();
+  scene.dispose();
+});
+
 test('analytic2 returns both elbows, and unreachable with the nearest point outside the annulus', () => {
   const scene = ik.loadScene(withTarget(twoLink(), { effector: 'hand', position: [0.9, 0.8, 0] }));
   const solver = scene.createSolver({ method: 'analytic2' });

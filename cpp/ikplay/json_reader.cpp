@@ -44,43 +44,53 @@ void checkNesting(const std::string& text, const std::string& name) {
   }
 }
 
-// Follows the parse as nlohmann's callback reports it, keeping the path of the value being read: a repeated key is
-// refused where it stands, and a number too large for a double (which nlohmann refuses while parsing) is reported
-// at its field like any other bad number.
-class PathTracker {
+// Builds the tree as nlohmann's own parser does, keeping the path of the value being read: a repeated key is refused
+// where it stands (nlohmann would keep the last silently), a number too large for a double (which nlohmann refuses
+// while parsing) is reported at its field like any other bad number, and a syntax error by its line and column.
+class TrackingParser : public nlohmann::json_sax<Json> {
  public:
-  PathTracker(const std::string& root, const std::string& name) : root_(root), name_(name) {}
+  TrackingParser(const std::string& text, const std::string& name, const std::string& root, Json& result)
+      : text_(text), name_(name), root_(root), dom_(result) {}
 
-  bool visit(Json::parse_event_t event, const Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-        levels_.push_back({false, 0, "", {}});
-        break;
-      case Json::parse_event_t::array_start:
-        levels_.push_back({true, 0, "", {}});
-        break;
-      case Json::parse_event_t::key: {
-        Level& level = levels_.back();
-        level.key = parsed.get<std::string>();
-        if (!level.keys.insert(level.key).second) fail(path(), "duplicate key");
-        break;
-      }
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        levels_.pop_back();
-        valueRead();
-        break;
-      case Json::parse_event_t::value:
-        valueRead();
-        break;
-    }
-    return true;
+  bool null() override { return valueRead() && dom_.null(); }
+  bool boolean(bool value) override { return valueRead() && dom_.boolean(value); }
+  bool number_integer(number_integer_t value) override { return valueRead() && dom_.number_integer(value); }
+  bool number_unsigned(number_unsigned_t value) override { return valueRead() && dom_.number_unsigned(value); }
+  bool number_float(number_float_t value, const string_t& text) override {
+    return valueRead() && dom_.number_float(value, text);
   }
-
-  std::string path() const {
-    std::string result = root_;
-    for (const Level& level : levels_) result = level.array ? element(result, level.index) : member(result, level.key);
-    return result.empty() ? name_ : result;
+  bool string(string_t& value) override { return valueRead() && dom_.string(value); }
+  bool binary(binary_t& value) override { return valueRead() && dom_.binary(value); }
+  bool start_object(std::size_t size) override {
+    levels_.push_back({false, 0, "", {}});
+    return dom_.start_object(size);
+  }
+  bool key(string_t& key) override {
+    Level& level = levels_.back();
+    level.key = key;
+    if (!level.keys.insert(key).second) fail(path(), "duplicate key");
+    return dom_.key(key);
+  }
+  bool end_object() override {
+    levels_.pop_back();
+    return valueRead() && dom_.end_object();
+  }
+  bool start_array(std::size_t size) override {
+    levels_.push_back({true, 0, "", {}});
+    return dom_.start_array(size);
+  }
+  bool end_array() override {
+    levels_.pop_back();
+    return valueRead() && dom_.end_array();
+  }
+  bool parse_error(std::size_t byte, const std::string&, const Json::exception& error) override {
+    if (error.id == 406) fail(path(), kRangeProblem);  // number overflow: the only range error a parse raises
+    // nlohmann's message repeats its own position ("... at line 1, column 6: detail"); keep the detail.
+    const std::string message = error.what();
+    const size_t column = message.find("column ");
+    const size_t colon = message.find(": ", column == std::string::npos ? 0 : column);
+    fail(name_, "invalid JSON at " + position(text_, byte) + ": " +
+                    (colon == std::string::npos ? message : message.substr(colon + 2)));
   }
 
  private:
@@ -91,12 +101,23 @@ class PathTracker {
     std::unordered_set<std::string> keys;
   };
 
-  void valueRead() {
+  // Counts the value in its array; the next one there has the next index. Always true (the parse goes on).
+  bool valueRead() {
     if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    return true;
   }
 
-  std::string root_;
-  std::string name_;
+  // The path of the value being read: before a value is complete its array index has not been counted yet.
+  std::string path() const {
+    std::string result = root_;
+    for (const Level& level : levels_) result = level.array ? element(result, level.index) : member(result, level.key);
+    return result.empty() ? name_ : result;
+  }
+
+  const std::string& text_;
+  const std::string& name_;
+  const std::string& root_;
+  nlohmann::detail::json_sax_dom_parser<Json> dom_;
   std::vector<Level> levels_;
 };
 
@@ -105,20 +126,10 @@ class PathTracker {
 Json parseJson(const std::string& text, const std::string& name, const std::string& root) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) fail(name, "empty document");
   checkNesting(text, name);
-  PathTracker tracker(root, name);
-  try {
-    return Json::parse(text,
-                       [&](int, Json::parse_event_t event, Json& parsed) { return tracker.visit(event, parsed); });
-  } catch (const Json::parse_error& error) {
-    // nlohmann's message repeats its own position ("... at line 1, column 6: detail"); keep the detail.
-    const std::string message = error.what();
-    const size_t column = message.find("column ");
-    const size_t colon = message.find(": ", column == std::string::npos ? 0 : column);
-    fail(name, "invalid JSON at " + position(text, error.byte) + ": " +
-                   (colon == std::string::npos ? message : message.substr(colon + 2)));
-  } catch (const Json::out_of_range&) {
-    fail(tracker.path(), kRangeProblem);  // a number overflowing a double: the only range error a parse raises
-  }
+  Json result;
+  TrackingParser parser(text, name, root, result);
+  Json::sax_parse(text, &parser);
+  return result;
 }
 
 void fail(const std::string& path, const std::string& problem) { throw InvalidInput(path + ": " + problem); }

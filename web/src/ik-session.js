@@ -220,7 +220,7 @@ export class IkSession {
       this.jacobian.clear(`No Jacobian: ${error.message}`);
       return;
     }
-    this.jacobian.show(report, this.app.scene, this.app.targets);
+    this.jacobian.show(report, this.app.scene);
     if (this.options.ellipsoid && report.ellipsoid) {
       this.view.setOverlay('ellipsoid', ellipsoidObject(report.ellipsoid, 0.12));
     } else this.view.setOverlay('ellipsoid', null);

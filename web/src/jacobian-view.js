@@ -4,18 +4,6 @@
 import { h, formatNumber } from './elements.js';
 import { tex, TEX } from './math.js';
 
-/** Row labels of the stacked Jacobian: per enabled target, v x y z for a position, ω x y z for an orientation. */
-export function jacobianRowLabels(targets) {
-  const rows = [];
-  for (const t of targets) {
-    if (t.enabled === false) continue;
-    if (t.position) rows.push(...['x', 'y', 'z'].map((c) => ({ effector: t.effector, kind: 'v', text: `v${c}` })));
-    if (t.quaternion)
-      rows.push(...['x', 'y', 'z'].map((c) => ({ effector: t.effector, kind: 'w', text: `\u03c9${c}` })));
-  }
-  return rows;
-}
-
 function cellColor(value, max) {
   const m = max > 0 ? Math.min(1, Math.abs(value) / max) : 0;
   const hue = value >= 0 ? '210 90% 60%' : '20 95% 60%';
@@ -68,15 +56,15 @@ export class JacobianView {
     );
   }
 
-  /** Shows `report` (solver.jacobian()) for `scene` and its `targets`. */
-  show(report, scene, targets) {
+  /** Shows `report` (solver.jacobian()) for `scene`. */
+  show(report, scene) {
     this.report = report;
-    const rowInfo = jacobianRowLabels(targets);
-    const rowLabels = Array.from({ length: report.rows }, (_, r) => {
-      const info = rowInfo[r];
-      return info
-        ? { text: info.text, title: `${info.effector}: ${info.kind === 'v' ? 'linear' : 'angular'} velocity` }
-        : { text: `${r + 1}` };
+    // The core's task rows: "hand vx" is the effector and the direction (a planar chain keeps only its plane's).
+    const rowLabels = Array.from(report.rowLabels, (label) => {
+      const split = label.lastIndexOf(' ');
+      const direction = label.slice(split + 1);
+      const kind = direction.startsWith('v') ? 'linear' : 'angular';
+      return { text: direction, title: `${label.slice(0, split)}: ${kind} velocity` };
     });
     const joints = scene.joints.map((j, i) => ({ text: `\u03b8${i + 1}`, title: `${j.name} (${j.type})` }));
     const sv = Array.from(report.singularValues);
@@ -93,6 +81,13 @@ export class JacobianView {
         )
       : h('p', { class: 'hint' }, 'This method applies no single matrix to the error.');
     this.container.replaceChildren(
+      h(
+        'p',
+        { class: 'hint', dataset: { space: report.planar ? 'planar' : '3d' } },
+        report.planar
+          ? `Planar chain: J, its inverse and the figures are taken over ${report.space}; the rows it can never move are left out.`
+          : `Over all task directions (${report.space}).`,
+      ),
       h(
         'div',
         { class: 'measures' },

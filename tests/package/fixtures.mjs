@@ -75,5 +75,16 @@ export const badScenes = () => {
     ],
     ['effector on a missing link', withLinks((s) => (s.effectors[0].link = 'ghost')), /^effectors\[0\]\.link: .*ghost/],
     ['unknown key', withLinks((s) => (s.links[0].joint.axes = [0, 0, 1])), /^links\[0\]\.joint\.axes: /],
+    [
+      'duplicate key',
+      JSON.stringify(twoLink()).replace('"name":"fore",', '"name":"fore","name":"elbow",'),
+      /^links\[1\]\.name: duplicate key$/,
+    ],
+    ['solver out of range', withLinks((s) => (s.solver = { maxIterations: -5 })), /^solver\.maxIterations: /],
+    [
+      'target on a missing effector',
+      withLinks((s) => (s.targets = [{ effector: 'ghost', position: [1, 0, 0] }])),
+      /^targets\[0\]\.effector: .*ghost/,
+    ],
   ];
 };

@@ -340,11 +340,21 @@ export interface SolveResult {
   nearestReachable?: Float64Array;
 }
 
+/**
+ * The stacked Jacobian over the task directions at the current pose: for a planar chain only the rows in its plane
+ * (the others are zero at every pose), else every row of every enabled target.
+ */
 export interface JacobianReport {
   rows: number;
   cols: number;
   /** Row-major rows x cols. */
   data: Float64Array;
+  /** Per row: the target's effector and direction, e.g. "hand vx", "hand ωz". */
+  rowLabels: string[];
+  /** The chain moves in a plane, and the rows are its in-plane directions. */
+  planar: boolean;
+  /** The task directions in words: "the plane x-y (...)" or "3D". */
+  space: string;
   /** Row-major cols x rows: the matrix the method applies to the error in its current state; empty without one. */
   inverse: Float64Array;
   /** What `inverse` is, e.g. "Jᵀ(JJᵀ + λ²I)⁻¹, λ = 0.05"; empty for methods no single matrix describes. */

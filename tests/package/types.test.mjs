@@ -133,3 +133,23 @@ const table: Same<Ikplay['solverMethods'][number]['name'], SolverMethodName> = t
 const described: SolverMethodDescription[] = ${JSON.stringify(ik.solverMethods)};
 `);
 });
+
+test('the declared reports have exactly the keys the runtime’s step(), report(), solve() and jacobian() return', () => {
+  const scene = ik.loadScene({ ...twoLink(), targets: [{ effector: 'hand', position: [0.9, 0.8, 0] }] });
+  const solver = scene.createSolver({ method: 'dls' });
+  const steps = [solver.report(), solver.step()];
+  const results = [solver.solve()];
+  const jacobian = solver.jacobian();
+  const closedForm = scene.createSolver({ method: 'analytic2', targets: [{ effector: 'hand', position: [5, 0, 0] }] });
+  results.push(closedForm.solve()); // with nearestReachable
+  solver.dispose();
+  closedForm.dispose();
+  scene.dispose();
+  const keys = (objects) => union(new Set(objects.flatMap((o) => Object.keys(o))));
+  typeCheckSource(`import type { StepReport, SolveResult, JacobianReport } from 'IKPLAY';
+type Same<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
+const step: Same<keyof StepReport, ${keys(steps)}> = true;
+const result: Same<keyof SolveResult, ${keys(results)}> = true;
+const jacobian: Same<keyof JacobianReport, ${keys([jacobian])}> = true;
+`);
+});

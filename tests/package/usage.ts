@@ -32,7 +32,7 @@ export async function run(): Promise<number> {
   const choices = dls?.parameters.flatMap((p) => (p.kind === 'choice' ? p.choices : [])) ?? [];
   solver.setOptions({ method: 'dogleg', trustRadius: 0.2, limits: choices[0] ?? 'clamp' });
   const j = solver.jacobian();
-  const entries: number = j.rows * j.cols + j.data.length + j.singularValues.length;
+  const entries: number = j.rows * j.cols + j.data.length + j.singularValues.length + j.rowLabels.length;
   const radius: number = j.ellipsoid ? j.ellipsoid.radii[0] + j.ellipsoid.axes[8] : 0;
   const arcs = model.arcs();
   const steps: number = arcs.frames.length + model.traversalEvents().filter((e) => e.kind === 'push').length;

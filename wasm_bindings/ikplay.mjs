@@ -38,6 +38,7 @@ export function createApi(core) {
   let defaults;
   const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
   let methods;
+  let jointTypes;
 
   /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
   class Solver {
@@ -336,6 +337,10 @@ export function createApi(core) {
     /** The method table: name, label, summary, formulas, supports, parameters with defaults, ranges and docs. */
     get solverMethods() {
       return (methods ??= JSON.parse(core.solverMethods()));
+    },
+    /** The joint types: { name, values, angular, periodic, defaultRange: [lo, hi], parameters } each. */
+    get jointTypes() {
+      return (jointTypes ??= core.jointTypes());
     },
     /** Every solver parameter with its default. */
     get solverDefaults() {

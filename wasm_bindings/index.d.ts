@@ -8,6 +8,21 @@ export type JointType = 'revolute' | 'prismatic' | 'helical' | 'fixed';
 export type LinkJointType = JointType | 'spherical' | 'universal';
 export type PoseLike = ArrayLike<number>;
 
+/** A joint type as the core's registry describes it. */
+export interface JointTypeDescription {
+  name: JointType;
+  /** Pose values the joint takes (0 for fixed). */
+  values: number;
+  /** Its values are angles (radians), else lengths. */
+  angular: boolean;
+  /** The value plus a whole turn is the same configuration (revolute): continuous joints wrap to (-π, π]. */
+  periodic: boolean;
+  /** The range used where a joint has no limits (restarts, samples, sliders, a limit switched on). */
+  defaultRange: [number, number];
+  /** Keys of the scene's joint section this type adds (helical: "pitch"). */
+  parameters: string[];
+}
+
 /** Scene JSON, format "ikplay-scene" version 1 (see README). */
 export interface SceneJson {
   format: 'ikplay-scene';
@@ -431,6 +446,8 @@ export interface Ikplay {
   /** The method table: every method with its label, summary, formulas, support and parameters. */
   readonly solverMethods: SolverMethodDescription[];
   readonly solverDefaults: Required<SolverOptions>;
+  /** The joint types of the scene format (revolute, prismatic, helical, fixed) as the core's registry has them. */
+  readonly jointTypes: JointTypeDescription[];
   runBenchmark(set: BenchmarkSet | string): {
     summary: BenchmarkSummary;
     solutions: { status: SolverStatus; pose: number[]; us: number }[];

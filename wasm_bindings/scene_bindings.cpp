@@ -250,6 +250,28 @@ val SceneModel::interpolate(const val& from, const val& to, double t) const {
   });
 }
 
+// The joint-type registry (cpp/ikplay/joints/), for interfaces: name, values, units, wrapping, default range.
+val jointTypes() {
+  val out = val::array();
+  for (auto it = jointTypesBegin(); it != jointTypesEnd(); ++it) {
+    const JointTypeInfo& info = **it;
+    val entry = val::object();
+    entry.set("name", std::string(info.name));
+    entry.set("values", info.values);
+    entry.set("angular", info.angular);
+    entry.set("periodic", info.periodic);
+    val range = val::array();
+    range.call<void>("push", -info.defaultRange);
+    range.call<void>("push", info.defaultRange);
+    entry.set("defaultRange", range);
+    val parameters = val::array();
+    if (info.parameter) parameters.call<void>("push", std::string(info.parameter));
+    entry.set("parameters", parameters);
+    out.call<void>("push", entry);
+  }
+  return out;
+}
+
 EMSCRIPTEN_BINDINGS(ikplay_scene) {
   emscripten::class_<SceneModel>("SceneModel")
       .constructor(&SceneModel::create, emscripten::allow_raw_pointers())
@@ -266,6 +288,7 @@ EMSCRIPTEN_BINDINGS(ikplay_scene) {
       .function("planeNormal", &SceneModel::planeNormal);
   emscripten::function(
       "liveObjects", +[] { return LiveObject::count; });
+  emscripten::function("jointTypes", &jointTypes);
 }
 
 }  // namespace ikplay::wasm

@@ -10,6 +10,7 @@ void columns(const Joint&, const Transform&, const glm::dvec3&, JointColumn*) {}
 
 }  // namespace
 
-extern const JointTypeInfo kFixedJoint{JointType::Fixed, "fixed", 0, false, false, 0.0, motion, moveFrame, columns};
+extern const JointTypeInfo kFixedJoint{JointType::Fixed, "fixed",   0,       false,  false, 0.0,
+                                       motion,           moveFrame, columns, nullptr};
 
 }  // namespace ikplay

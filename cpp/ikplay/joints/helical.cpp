@@ -22,7 +22,7 @@ void columns(const Joint& joint, const Transform& frame, const glm::dvec3& point
 
 }  // namespace
 
-extern const JointTypeInfo kHelicalJoint{JointType::Helical,     "helical", 1,         true,   false,
-                                         3.14159265358979323846, motion,    moveFrame, columns};
+extern const JointTypeInfo kHelicalJoint{JointType::Helical,     "helical", 1,         true,    false,
+                                         3.14159265358979323846, motion,    moveFrame, columns, "pitch"};
 
 }  // namespace ikplay

@@ -38,6 +38,8 @@ struct JointTypeInfo {
   // The columns of the geometric Jacobian for a point at `point` (world), one per value, given the link's world
   // frame after the motion (the motion leaves the joint axis fixed, so that frame carries the axis).
   void (*columns)(const Joint& joint, const Transform& frame, const glm::dvec3& point, JointColumn* out);
+  // The key this type adds to the scene's joint section (helical: "pitch"), or nullptr.
+  const char* parameter;
 };
 
 const JointTypeInfo& jointTypeInfo(JointType type);

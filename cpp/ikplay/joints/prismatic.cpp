@@ -18,6 +18,6 @@ void columns(const Joint& joint, const Transform& frame, const glm::dvec3&, Join
 
 // One scene unit each way: the playground's chains are about a unit long.
 extern const JointTypeInfo kPrismaticJoint{
-    JointType::Prismatic, "prismatic", 1, false, false, 1.0, motion, moveFrame, columns};
+    JointType::Prismatic, "prismatic", 1, false, false, 1.0, motion, moveFrame, columns, nullptr};
 
 }  // namespace ikplay

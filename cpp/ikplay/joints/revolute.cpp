@@ -31,7 +31,7 @@ void columns(const Joint& joint, const Transform& frame, const glm::dvec3& point
 
 }  // namespace
 
-extern const JointTypeInfo kRevoluteJoint{JointType::Revolute,    "revolute", 1,         true,   true,
-                                          3.14159265358979323846, motion,     moveFrame, columns};
+extern const JointTypeInfo kRevoluteJoint{JointType::Revolute,    "revolute", 1,         true,    true,
+                                          3.14159265358979323846, motion,     moveFrame, columns, nullptr};
 
 }  // namespace ikplay

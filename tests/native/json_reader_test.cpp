@@ -132,48 +132,6 @@ std::string armWith(const std::string& member) {
   return edited(kArm, R"("offset": [0.7, 0, 0] } ])", R"("offset": [0.7, 0, 0] } ], )" + member);
 }
 
-// Each reader refuses a key given twice, naming the key by its whole path.
-std::vector<SectionCase> duplicateKeys() {
-  return {
-      {"SceneTop", parseAndBuild, edited(kArm, R"("version": 1,)", R"("version": 1, "version": 1,)"),
-       "version: duplicate key"},
-      {"SceneRoot", parseAndBuild,
-       edited(kArm, R"("quaternion": [0, 0, 0, 1])", R"("quaternion": [0, 0, 0, 1], "position": [1, 0, 0])"),
-       "root.position: duplicate key"},
-      {"Link", parseAndBuild, edited(kArm, R"("name": "fore",)", R"("name": "fore", "name": "elbow",)"),
-       "links[1].name: duplicate key"},
-      {"LinkOrigin", parseAndBuild, edited(kArm, R"("xyz": [1, 0, 0],)", R"("xyz": [1, 0, 0], "xyz": [2, 0, 0],)"),
-       "links[1].origin.xyz: duplicate key"},
-      {"Joint", parseAndBuild,
-       edited(kArm, R"("type": "revolute", "axis": [0, 0, 1] })",
-              R"("type": "revolute", "axis": [0, 0, 1], "type": "prismatic" })"),
-       "links[1].joint.type: duplicate key"},
-      {"DhRow", parseAndBuild, edited(kDh, R"("alpha": 0})", R"("alpha": 0, "a": 1})"),
-       "dh.joints[0].a: duplicate key"},
-      {"DhTool", parseAndBuild, edited(kDh, R"("xyz": [0, 0, 0.1])", R"("xyz": [0, 0, 0.1], "xyz": [0, 0, 0])"),
-       "dh.tool.xyz: duplicate key"},
-      {"Effector", parseAndBuild, edited(kArm, R"("link": "fore",)", R"("link": "fore", "link": "upper",)"),
-       "effectors[0].link: duplicate key"},
-      {"SceneTargets", parseAndBuild, armWith(R"("targets": [{"position": [1, 0, 0], "position": [0, 1, 0]}])"),
-       "targets[0].position: duplicate key"},
-      {"SceneSolver", parseAndBuild, armWith(R"("solver": {"method": "dls", "damping": 0.1, "damping": 0.2})"),
-       "solver.damping: duplicate key"},
-      {"Targets", goals, R"([{"position": [1, 0, 0]}, {"weight": 1, "weight": 2, "position": [0, 1, 0]}])",
-       "targets[1].weight: duplicate key"},
-      {"Solver", solver, R"({"method": "dls", "method": "lm"})", "solver.method: duplicate key"},
-      {"SetTop", set, edited(twoLinkSet(), R"("budgetMs": 5)", R"("budgetMs": 5, "budgetMs": 6)"),
-       "budgetMs: duplicate key"},
-      {"SetTolerance", set, edited(twoLinkSet(), R"("orientation": 1e-5})", R"("orientation": 1e-5, "position": 1})"),
-       "tolerance.position: duplicate key"},
-      {"SetScene", set, edited(twoLinkSet(), R"("name": "upper",)", R"("name": "upper", "name": "arm",)"),
-       "scene.links[0].name: duplicate key"},
-      {"SetTargets", set,
-       edited(twoLinkSet(), R"({"position": [0.5, 1, 0]})",
-              R"({"position": [0.5, 1, 0], "effector": "hand", "effector": "hand"})"),
-       "targets[1].effector: duplicate key"},
-  };
-}
-
 // Every section nests under the same cap of 64 levels, counted over its whole document and refused at the bracket
 // that goes one level deeper; at exactly 64 levels the reader gets to the value and says what is wrong with it.
 std::vector<SectionCase> nestingCap() {
@@ -214,50 +172,77 @@ std::vector<SectionCase> nestingCap() {
   return cases;
 }
 
-// Each object of each section lists the keys it allows when it meets another.
-std::vector<SectionCase> unknownKeys() {
+// An object of a section: where a member can be put into it (before `before`, its first occurrence in `base`), its
+// path, a key it has with another value for that key, and the keys it allows.
+struct ObjectSpot {
+  std::string name;
+  std::function<void(const std::string&)> read;
+  std::string base;
+  std::string before;
+  std::string path;
+  std::string key, value;
+  std::string allowed;
+};
+
+std::vector<ObjectSpot> objectSpots() {
   const std::string solverKeys =
       "method, positionTolerance, orientationTolerance, maxIterations, timeBudgetMs, damping, adaptiveDamping, "
       "adaptiveThreshold, svdCutoff, maxJointStep, maxTargetDistance, stepSize, nullspaceGains, restPose, limits, "
       "maxRestarts, seed, stallIterations, stallTolerance, restartIterations, restartTolerance, trustRadius, "
       "settleTolerance, recordTrace";
+  const std::string targetKeys = "effector, position, quaternion, weight, enabled";
+  const std::string sceneKeys = "format, version, name, root, links, dh, effectors, targets, solver";
+  const std::string setKeys = "scene, seed, targets, positionOnly, tolerance, budgetMs";
+  const std::string withTargets = armWith(R"("targets": [{"position": [1, 0, 0]}])");
+  const std::string withSolver = armWith(R"("solver": {"method": "dls"})");
   return {
-      {"SceneTop", parseAndBuild, edited(kArm, R"("version": 1,)", R"("version": 1, "units": "m",)"),
-       "units: unknown key (allowed: format, version, name, root, links, dh, effectors, targets, solver)"},
-      {"SceneRoot", parseAndBuild, edited(kArm, R"("position": [0, 0, 0],)", R"("position": [0, 0, 0], "scale": 1,)"),
-       "root.scale: unknown key (allowed: position, quaternion)"},
-      {"Link", parseAndBuild, edited(kArm, R"("name": "fore",)", R"("name": "fore", "mass": 2,)"),
-       "links[1].mass: unknown key (allowed: name, parent, origin, joint)"},
-      {"LinkOrigin", parseAndBuild,
-       edited(kArm, R"("xyz": [1, 0, 0],)", R"("xyz": [1, 0, 0], "quaternion": [0, 0, 0, 1],)"),
-       "links[1].origin.quaternion: unknown key (allowed: xyz, rpy)"},
-      {"Joint", parseAndBuild, edited(kArm, R"("value": 0.3)", R"("value": 0.3, "velocity": 1)"),
-       "links[0].joint.velocity: unknown key (allowed: type, axis, axis2, pitch, limits, value)"},
-      {"Dh", parseAndBuild, edited(kDh, R"("convention": "standard",)", R"("convention": "standard", "units": "m",)"),
-       "dh.units: unknown key (allowed: convention, joints, tool)"},
-      {"DhRow", parseAndBuild, edited(kDh, R"("alpha": 0})", R"("alpha": 0, "offset": 0})"),
-       "dh.joints[0].offset: unknown key (allowed: type, a, alpha, d, theta, limits)"},
-      {"DhTool", parseAndBuild, edited(kDh, R"("xyz": [0, 0, 0.1])", R"("xyz": [0, 0, 0.1], "mass": 1)"),
-       "dh.tool.mass: unknown key (allowed: xyz, rpy)"},
-      {"Effector", parseAndBuild, edited(kArm, R"("link": "fore",)", R"("link": "fore", "colour": "red",)"),
-       "effectors[0].colour: unknown key (allowed: name, link, offset)"},
-      {"SceneTargets", parseAndBuild, armWith(R"("targets": [{"position": [1, 0, 0], "speed": 1}])"),
-       "targets[0].speed: unknown key (allowed: effector, position, quaternion, weight, enabled)"},
-      {"SceneSolver", parseAndBuild, armWith(R"("solver": {"method": "dls", "speed": 1})"),
-       "solver.speed: unknown key (allowed: " + solverKeys + ")"},
-      {"Targets", goals, R"([{"position": [1, 0, 0], "colour": 1}])",
-       "targets[0].colour: unknown key (allowed: effector, position, quaternion, weight, enabled)"},
-      {"Solver", solver, R"({"lambda": 0.1})", "solver.lambda: unknown key (allowed: " + solverKeys + ")"},
-      {"SetTop", set, edited(twoLinkSet(), R"("budgetMs": 5)", R"("budgetMs": 5, "solver": "dls")"),
-       "solver: unknown key (allowed: scene, seed, targets, positionOnly, tolerance, budgetMs)"},
-      {"SetTolerance", set, edited(twoLinkSet(), R"("orientation": 1e-5})", R"("orientation": 1e-5, "angle": 1})"),
-       "tolerance.angle: unknown key (allowed: position, orientation)"},
-      {"SetScene", set, edited(twoLinkSet(), R"("name": "hand",)", R"("name": "hand", "size": 1,)"),
-       "scene.effectors[0].size: unknown key (allowed: name, link, offset)"},
-      {"SetTarget", set,
-       edited(twoLinkSet(), R"({"position": [0.5, 1, 0]})", R"({"position": [0.5, 1, 0], "seed": [0, 0]})"),
-       "targets[1].seed: unknown key (allowed: effector, position, quaternion, weight, enabled)"},
+      {"SceneTop", parseAndBuild, kArm, R"("format")", "", "version", "1", sceneKeys},
+      {"SceneRoot", parseAndBuild, kArm, R"("position": [0, 0, 0], "quaternion")", "root", "quaternion", "[0, 0, 1, 0]",
+       "position, quaternion"},
+      {"Link", parseAndBuild, kArm, R"("name": "fore")", "links[1]", "name", R"("elbow")",
+       "name, parent, origin, joint"},
+      {"LinkOrigin", parseAndBuild, kArm, R"("xyz": [1, 0, 0])", "links[1].origin", "xyz", "[2, 0, 0]", "xyz, rpy"},
+      {"Joint", parseAndBuild, kArm, R"("type": "revolute", "axis": [0, 0, 1] })", "links[1].joint", "type",
+       R"("prismatic")", "type, axis, axis2, pitch, limits, value"},
+      {"Dh", parseAndBuild, kDh, R"("convention")", "dh", "convention", R"("modified")", "convention, joints, tool"},
+      {"DhRow", parseAndBuild, kDh, R"("a": 0.5)", "dh.joints[0]", "a", "1", "type, a, alpha, d, theta, limits"},
+      {"DhTool", parseAndBuild, kDh, R"("xyz": [0, 0, 0.1])", "dh.tool", "xyz", "[0, 0, 0]", "xyz, rpy"},
+      {"Effector", parseAndBuild, kArm, R"("name": "hand")", "effectors[0]", "link", R"("upper")",
+       "name, link, offset"},
+      {"SceneTargets", parseAndBuild, withTargets, R"("position": [1, 0, 0]}])", "targets[0]", "position", "[0, 1, 0]",
+       targetKeys},
+      {"SceneSolver", parseAndBuild, withSolver, R"("method": "dls")", "solver", "method", R"("lm")", solverKeys},
+      {"Targets", goals, R"([{"position": [1, 0, 0]}, {"position": [0, 1, 0]}])", R"("position": [0, 1, 0])",
+       "targets[1]", "position", "[0, 0, 1]", targetKeys},
+      {"Solver", solver, R"({"method": "dls"})", R"("method")", "solver", "method", R"("lm")", solverKeys},
+      {"SetTop", set, twoLinkSet(), R"("scene")", "", "budgetMs", "6", setKeys},
+      {"SetTolerance", set, twoLinkSet(), R"("position": 1e-5)", "tolerance", "orientation", "1",
+       "position, orientation"},
+      {"SetScene", set, twoLinkSet(), R"("name": "hand")", "scene.effectors[0]", "name", R"("grip")",
+       "name, link, offset"},
+      {"SetTarget", set, twoLinkSet(), R"("position": [0.5, 1, 0])", "targets[1]", "position", "[0, 0, 0]", targetKeys},
   };
+}
+
+// Each reader refuses a key given twice, naming the key by its whole path.
+std::vector<SectionCase> duplicateKeys() {
+  std::vector<SectionCase> cases;
+  for (const ObjectSpot& o : objectSpots()) {
+    // The key again, in front: the spot names the object's second use of it, its original.
+    cases.push_back({o.name, o.read, edited(o.base, o.before, "\"" + o.key + "\": " + o.value + ", " + o.before),
+                     json::member(o.path, o.key) + ": duplicate key"});
+  }
+  return cases;
+}
+
+// Each object of each section lists the keys it allows when it meets another.
+std::vector<SectionCase> unknownKeys() {
+  std::vector<SectionCase> cases;
+  for (const ObjectSpot& o : objectSpots()) {
+    cases.push_back({o.name, o.read, edited(o.base, o.before, R"("bogus": 1, )" + o.before),
+                     json::member(o.path, "bogus") + ": unknown key (allowed: " + o.allowed + ")"});
+  }
+  return cases;
 }
 
 class EverySection : public testing::TestWithParam<SectionCase> {};

@@ -1,9 +1,15 @@
-// Native benchmark: every ikplay solver and Orocos KDL's LMA and NR_JL solvers on the reference target sets
-// (UR5, PUMA 560, iiwa 14 full pose; a 40-joint chain and a 4-effector tree position-only), and the writer of those
-// sets in the `ikplay bench` format.
-//   ikplay_bench [--n N] [--sets ur5,puma560,...] [--solvers lm,dls,...] [--write-sets DIR] [--out FILE.md]
-//                [--json FILE.json]  (every row as {set, solver, n, success, median_us, ...}, for bench/run.mjs)
+// Native benchmark: every method of the core's table with its default options (and, labelled "tuned", the options of
+// bench/solver_options.json) and Orocos KDL's LMA and NR_JL solvers on the reference target sets, and the writer of
+// those sets in the `ikplay bench` format. Reachable sets: UR5, PUMA 560, iiwa 14 (full pose), a 40-joint chain, a
+// 4-effector tree and the lecture's three-link planar arm (position only). Unreachable sets ("-far"): position targets
+// at 1.2 to 3 times the chain's reach, for the arms and the three-link arm.
+//   ikplay_bench [--n N] [--sets ur5,puma560,...] [--solvers lm,dls,...] [--tuned] [--write-sets DIR]
+//                [--out FILE.md] [--json FILE.json]
+// --json writes every row as {set, solver, options, applies, reason, statuses, n, success, median_us, ...} for
+// bench/run.mjs; --write-sets writes each set and DIR/index.json (the sets' names and kinds, for bench/run.mjs).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,6 +18,7 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -22,22 +29,43 @@
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/goals_json.hpp"
 #include "ikplay/solvers/joint_bounds.hpp"
+#include "ikplay/solvers/reach_evidence.hpp"
+#include "ikplay/solvers/solver_method.hpp"
 
 namespace {
 
 using namespace ikplay;
+using Json = nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+enum class Seed { MidLimits, Zero };
+enum class Targets { Reachable, Beyond };
 
 struct SetSpec {
   std::string name;
   std::string file;
   bool positionOnly;
+  Seed seed;
+  Targets targets;
+  // Beyond targets in the chain's plane (the three-link arm), else in every direction.
+  bool inPlane = false;
 };
 
-const std::vector<SetSpec> kSets = {{"ur5", "ur5.json", false},
-                                    {"puma560", "puma560.json", false},
-                                    {"iiwa14", "iiwa14.json", false},
-                                    {"chain40", "chain40.json", true},
-                                    {"tree4", "tree4.json", true}};
+// The lecture's arm starts straight (all zeros, which is also the middle of its base's limits); the arms start at
+// the middle of their limits.
+const std::vector<SetSpec> kSets = {
+    {"ur5", "ur5.json", false, Seed::MidLimits, Targets::Reachable},
+    {"puma560", "puma560.json", false, Seed::MidLimits, Targets::Reachable},
+    {"iiwa14", "iiwa14.json", false, Seed::MidLimits, Targets::Reachable},
+    {"chain40", "chain40.json", true, Seed::MidLimits, Targets::Reachable},
+    {"tree4", "tree4.json", true, Seed::MidLimits, Targets::Reachable},
+    {"threelink", "threelink.json", true, Seed::Zero, Targets::Reachable},
+    {"ur5-far", "ur5.json", true, Seed::MidLimits, Targets::Beyond},
+    {"puma560-far", "puma560.json", true, Seed::MidLimits, Targets::Beyond},
+    {"iiwa14-far", "iiwa14.json", true, Seed::MidLimits, Targets::Beyond},
+    {"threelink-far", "threelink.json", true, Seed::Zero, Targets::Beyond, true},
+};
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -47,14 +75,8 @@ std::string readFile(const std::string& path) {
   return text.str();
 }
 
-// The options each method runs with, from bench/solver_options.json (the WebAssembly runner reads the same file):
-// the 5 ms budget, not the iteration count, is the limit, and the non-lm methods clamp their joint steps.
-SolverOptions benchOptions(const std::string& method) {
-  const nlohmann::json all = nlohmann::json::parse(readFile(std::string(IKPLAY_BENCH_DIR) + "/solver_options.json"));
-  nlohmann::json options = all.contains(method) ? all[method] : all["default"];
-  options["method"] = method;
-  return parseSolverOptions(options.dump());
-}
+// bench/solver_options.json: per method, the options of its "tuned" row (the WebAssembly runner reads the same file).
+Json tunedOptions() { return Json::parse(readFile(std::string(IKPLAY_BENCH_DIR) + "/solver_options.json")); }
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;
@@ -63,28 +85,55 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-// Targets from forward kinematics of poses uniform within the limits (fixed seed), solved from the mid-limit pose.
+// The first moving joint of an effector's chain: its frame origin lies on its axis, the point the chain turns about
+// (the core's reach bound is measured from there, reach_evidence.hpp).
+glm::dvec3 chainBase(const Model& model, int effector, const KinematicsData& data) {
+  glm::dvec3 base = data.effectors[effector].translation;
+  for (int link = model.effectors[effector].link; link >= 0; link = model.links[link].parent) {
+    if (model.links[link].poseCount > 0) base = data.links[link].translation;
+  }
+  return base;
+}
+
+// Reachable: forward kinematics of poses uniform within each joint's range (its limits; -pi..pi for a continuous
+// joint), fixed seed. Beyond: for each effector, a point at 1.2 to 3 times the chain's reach bound from its base, in
+// a uniformly random direction (in the plane for a planar chain), so that the core's reach rule applies to all.
 BenchmarkSet makeSet(const SetSpec& spec, int n) {
   BenchmarkSet set;
   set.scene = parseScene(readFile(std::string(IKPLAY_BENCH_DIR) + "/robots/" + spec.file));
   set.model = buildModel(set.scene);
-  set.seed = midLimitPose(set.model);
+  set.seed = spec.seed == Seed::Zero ? std::vector<double>(set.model.dof(), 0.0) : midLimitPose(set.model);
   set.positionOnly = spec.positionOnly;
   std::mt19937_64 rng(20240601);
-  const JointBounds bounds = jointBounds(set.model, true);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const JointBounds bounds = samplingBounds(set.model);
+  const double reach = ReachEvidence(set.model).largestReach();
   KinematicsData data;
+  forwardKinematics(set.model, set.seed, data);
+  const KinematicsData seedData = data;
   std::vector<double> pose(set.model.dof());
   for (int t = 0; t < n; ++t) {
-    for (int i = 0; i < set.model.dof(); ++i) {
-      pose[i] = std::uniform_real_distribution<double>(bounds.lower[i], bounds.upper[i])(rng);
+    if (spec.targets == Targets::Reachable) {
+      for (int i = 0; i < set.model.dof(); ++i) {
+        pose[i] = std::uniform_real_distribution<double>(bounds.lower[i], bounds.upper[i])(rng);
+      }
+      forwardKinematics(set.model, pose, data);
     }
-    forwardKinematics(set.model, pose, data);
     std::vector<Goal> goals;
     for (int e = 0; e < static_cast<int>(set.model.effectors.size()); ++e) {
       Goal goal;
       goal.effector = e;
-      goal.position = data.effectors[e].translation;
-      if (!spec.positionOnly) goal.orientation = quaternionFromRotation(data.effectors[e].rotation);
+      if (spec.targets == Targets::Reachable) {
+        goal.position = data.effectors[e].translation;
+        if (!spec.positionOnly) goal.orientation = quaternionFromRotation(data.effectors[e].rotation);
+      } else {
+        const double scale = 1.2 + 1.8 * unit(rng);
+        const double azimuth = 2.0 * kPi * unit(rng);
+        const double z = spec.inPlane ? 0.0 : 2.0 * unit(rng) - 1.0;
+        const double r = std::sqrt(1.0 - z * z);
+        const glm::dvec3 direction(r * std::cos(azimuth), r * std::sin(azimuth), z);
+        goal.position = chainBase(set.model, e, seedData) + scale * reach * direction;
+      }
       goals.push_back(goal);
     }
     set.targets.push_back(goals);
@@ -109,7 +158,7 @@ KDL::Frame kdlFrame(const Goal& goal) {
 
 // Runs a KDL position IK solver on every target and scores it with the same FK check as ours.
 template <typename Solve>
-BenchmarkSummary runKdl(const std::string& name, const BenchmarkSet& set, Solve solve) {
+std::vector<BenchmarkSolution> runKdl(const BenchmarkSet& set, Solve solve) {
   const int dof = set.model.dof();
   KDL::JntArray seed(dof);
   KDL::JntArray out(dof);
@@ -121,107 +170,194 @@ BenchmarkSummary runKdl(const std::string& name, const BenchmarkSet& set, Solve 
     const int code = solve(seed, frame, out);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
     BenchmarkSolution solution;
-    solution.status = code >= 0 ? SolveStatus::Converged : SolveStatus::Unreachable;
+    // KDL's codes say only whether it met its own tolerance.
+    solution.status = code >= 0 ? SolveStatus::Converged : SolveStatus::MaxIterations;
     solution.pose.assign(out.data.data(), out.data.data() + dof);
     solution.us = us;
     solution.success =
         poseReachesGoals(set.model, solution.pose, goals, set.positionTolerance, set.orientationTolerance);
     solutions.push_back(solution);
   }
-  return summarizeBenchmark(name, solutions);
+  return solutions;
 }
 
-// One row of --json: the set's name joined to the `ikplay bench` summary line.
-std::string jsonRow(const std::string& set, const BenchmarkSummary& s) {
-  return "{\"set\":\"" + set + "\"," + benchmarkSummaryJson(s).substr(1);
+struct Row {
+  std::string set;
+  std::string solver;
+  Json options = Json::object();  // the options that differ from the method's defaults (tuned rows)
+  std::string notApplicable;      // why the method does not take this set, or empty
+  BenchmarkSummary summary;
+  std::map<std::string, int> statuses;
+};
+
+Row makeRow(const std::string& set, const std::string& solver, const std::vector<BenchmarkSolution>& solutions) {
+  Row row{set, solver};
+  row.summary = summarizeBenchmark(solver, solutions);
+  for (const BenchmarkSolution& solution : solutions) ++row.statuses[statusName(solution.status)];
+  return row;
 }
 
-std::string row(const std::string& set, const BenchmarkSummary& s, bool iterations) {
+Json rowJson(const Row& row) {
+  Json json = Json::parse(benchmarkSummaryJson(row.summary));
+  json["set"] = row.set;
+  json["solver"] = row.solver;
+  json["options"] = row.options;
+  json["applies"] = row.notApplicable.empty();
+  json["reason"] = row.notApplicable;
+  json["statuses"] = row.statuses;
+  return json;
+}
+
+std::string statusText(const std::map<std::string, int>& statuses) {
+  std::string text;
+  for (const auto& [name, count] : statuses) text += (text.empty() ? "" : ", ") + name + " " + std::to_string(count);
+  return text;
+}
+
+std::string tableLine(const Row& row) {
+  const std::string label = row.options.empty() ? row.solver : row.solver + " tuned " + row.options.dump();
+  if (!row.notApplicable.empty()) return "| " + row.set + " | " + label + " | n/a: " + row.notApplicable + " |";
+  const BenchmarkSummary& s = row.summary;
   char line[256];
-  std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.1f | %.1f | %.1f | %s |", set.c_str(), s.solver.c_str(),
-                100.0 * s.success, s.medianUs, s.meanUs, s.p95Us,
-                iterations ? std::to_string(static_cast<int>(s.medianIterations)).c_str() : "-");
-  return line;
+  std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.1f | %.1f | %.1f | %g | ", row.set.c_str(), label.c_str(),
+                100.0 * s.success, s.medianUs, s.meanUs, s.p95Us, s.medianIterations);
+  return line + statusText(row.statuses) + " |";
+}
+
+// Why a method of the table does not take a set, from what the table says it supports (empty: it does).
+std::string unsupported(const SolverMethodInfo& method, const SetSpec& spec, const Model& model) {
+  if (!spec.positionOnly && !method.supports.orientation) return "position goals only";
+  if (model.effectors.size() > 1 && !method.supports.multipleEffectors) return "one effector only";
+  return "";
+}
+
+// One method on one set: the default options with `overrides` (the tuned row's) applied; a method that refuses the
+// problem (analytic2 off a two-link arm) gives a row saying why.
+Row runMethod(const SetSpec& spec, const BenchmarkSet& set, const std::string& name, const Json& overrides) {
+  const SolverMethodInfo& method = requireSolverMethod(name, "--solvers");
+  Row row{spec.name, name, overrides};
+  row.notApplicable = unsupported(method, spec, set.model);
+  if (!row.notApplicable.empty()) return row;
+  Json section = overrides;
+  section["method"] = name;
+  const SolverOptions options = parseSolverOptions(section.dump());
+  try {
+    Row ran = makeRow(spec.name, name, runBenchmarkSet(set, options));
+    ran.options = overrides;
+    return ran;
+  } catch (const InvalidInput& refusal) {
+    row.notApplicable = refusal.what();
+    return row;
+  }
+}
+
+std::vector<Row> runKdlPeers(const SetSpec& spec, const BenchmarkSet& set) {
+  const KDL::Chain chain = kdlChain(*set.scene.dh);
+  Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
+  KDL::ChainIkSolverPos_LMA lma(chain, weights, 1e-5, 500, 1e-15);
+  const JointBounds bounds = jointBounds(set.model, true);
+  KDL::JntArray qmin(set.model.dof());
+  KDL::JntArray qmax(set.model.dof());
+  for (int i = 0; i < set.model.dof(); ++i) {
+    qmin(i) = bounds.lower[i];
+    qmax(i) = bounds.upper[i];
+  }
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainIkSolverVel_pinv velocity(chain);
+  KDL::ChainIkSolverPos_NR_JL nrjl(chain, qmin, qmax, fk, velocity, 100, 1e-5);
+  return {
+      makeRow(spec.name, "KDL LMA", runKdl(set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); })),
+      makeRow(spec.name, "KDL NR_JL", runKdl(set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }))};
+}
+
+void writeSets(const std::string& dir, int n) {
+  Json index = Json::array();
+  for (const SetSpec& spec : kSets) {
+    std::ofstream(dir + "/" + spec.name + ".json") << writeBenchmarkSet(makeSet(spec, n));
+    index.push_back({{"name", spec.name},
+                     {"robot", spec.file},
+                     {"positionOnly", spec.positionOnly},
+                     {"seed", spec.seed == Seed::Zero ? "zero" : "mid-limits"},
+                     {"reachable", spec.targets == Targets::Reachable}});
+  }
+  std::ofstream(dir + "/index.json") << index.dump(2) << "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int n = 10000;
+  int n = 1000;
   std::vector<std::string> setNames;
-  std::vector<std::string> solverNames = {"lm", "dls", "sdls", "pinv", "pinv-svd", "transpose", "ccd", "fabrik"};
+  std::vector<std::string> solverNames;
+  for (const SolverMethodInfo* method : solverMethods()) solverNames.push_back(method->name);
+  bool tuned = false;
   std::string writeDir;
   std::string out;
   std::string json;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
+    if (flag == "--tuned") {
+      tuned = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << flag << ": needs a value\n";
+      return 2;
+    }
+    const std::string value = argv[++i];
     if (flag == "--n")
-      n = std::stoi(argv[i + 1]);
+      n = std::stoi(value);
     else if (flag == "--sets")
-      setNames = splitList(argv[i + 1]);
+      setNames = splitList(value);
     else if (flag == "--solvers")
-      solverNames = splitList(argv[i + 1]);
+      solverNames = splitList(value);
     else if (flag == "--write-sets")
-      writeDir = argv[i + 1];
+      writeDir = value;
     else if (flag == "--out")
-      out = argv[i + 1];
+      out = value;
     else if (flag == "--json")
-      json = argv[i + 1];
+      json = value;
     else {
       std::cerr << "unknown flag " << flag << "\n";
       return 2;
     }
   }
-  std::vector<std::string> lines = {"| set | solver | success % | median µs | mean µs | p95 µs | median iterations |",
-                                    "| --- | --- | ---: | ---: | ---: | ---: | ---: |"};
-  std::vector<std::string> jsonRows;
-  const auto record = [&](const std::string& set, const BenchmarkSummary& summary, bool iterations) {
-    lines.push_back(row(set, summary, iterations));
-    jsonRows.push_back(jsonRow(set, summary));
+  if (!writeDir.empty()) {
+    writeSets(writeDir, n);
+    return 0;
+  }
+  const Json tunedByMethod = tuned ? tunedOptions() : Json::object();
+  std::vector<std::string> lines = {
+      "| set | solver | success % | median µs | mean µs | p95 µs | median iterations | statuses |",
+      "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |"};
+  Json rows = Json::array();
+  const auto record = [&](const Row& row) {
+    lines.push_back(tableLine(row));
+    rows.push_back(rowJson(row));
     std::cerr << lines.back() << "\n";
   };
-  for (const SetSpec& spec : kSets) {
-    if (!setNames.empty() && std::find(setNames.begin(), setNames.end(), spec.name) == setNames.end()) continue;
-    const BenchmarkSet set = makeSet(spec, n);
-    if (!writeDir.empty()) {
-      std::ofstream(writeDir + "/" + spec.name + ".json") << writeBenchmarkSet(set);
-      continue;
-    }
-    for (const std::string& name : solverNames) {
-      const SolverOptions options = benchOptions(name);
-      if (options.method == "fabrik" && !spec.positionOnly) continue;
-      record(spec.name, summarizeBenchmark(name, runBenchmarkSet(set, options)), true);
-    }
-    if (set.scene.dh && !spec.positionOnly) {
-      const KDL::Chain chain = kdlChain(*set.scene.dh);
-      Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
-      KDL::ChainIkSolverPos_LMA lma(chain, weights, 1e-5, 500, 1e-15);
-      record(spec.name, runKdl("KDL LMA", set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); }),
-             false);
-      const JointBounds bounds = jointBounds(set.model, true);
-      KDL::JntArray qmin(set.model.dof());
-      KDL::JntArray qmax(set.model.dof());
-      for (int i = 0; i < set.model.dof(); ++i) {
-        qmin(i) = bounds.lower[i];
-        qmax(i) = bounds.upper[i];
+  try {
+    for (const SetSpec& spec : kSets) {
+      if (!setNames.empty() && std::find(setNames.begin(), setNames.end(), spec.name) == setNames.end()) continue;
+      const BenchmarkSet set = makeSet(spec, n);
+      for (const std::string& name : solverNames) {
+        record(runMethod(spec, set, name, Json::object()));
+        if (tunedByMethod.contains(name) && spec.targets == Targets::Reachable) {
+          record(runMethod(spec, set, name, tunedByMethod[name]));
+        }
       }
-      KDL::ChainFkSolverPos_recursive fk(chain);
-      KDL::ChainIkSolverVel_pinv velocity(chain);
-      KDL::ChainIkSolverPos_NR_JL nrjl(chain, qmin, qmax, fk, velocity, 100, 1e-5);
-      record(spec.name, runKdl("KDL NR_JL", set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }),
-             false);
+      if (set.scene.dh && !spec.positionOnly) {
+        for (const Row& row : runKdlPeers(spec, set)) record(row);
+      }
     }
+  } catch (const std::exception& error) {
+    std::cerr << error.what() << "\n";
+    return 2;
   }
-  if (!writeDir.empty()) return 0;
   std::ostringstream table;
   for (const std::string& line : lines) table << line << "\n";
   std::cout << table.str();
   if (!out.empty()) std::ofstream(out) << table.str();
-  if (!json.empty()) {
-    std::ofstream file(json);
-    file << "[\n";
-    for (size_t i = 0; i < jsonRows.size(); ++i) file << jsonRows[i] << (i + 1 < jsonRows.size() ? ",\n" : "\n");
-    file << "]\n";
-  }
+  if (!json.empty()) std::ofstream(json) << rows.dump() << "\n";
   return 0;
 }

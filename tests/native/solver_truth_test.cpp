@@ -206,6 +206,18 @@ TEST(SolverTruth, WithANullSpaceBiasConvergedWaitsForTheSelfMotionToSettle) {
   EXPECT_LE(biased.trace.back().stepNorm, options.settleTolerance);
 }
 
+TEST(SolverTruth, MethodsWithoutNullSpaceControlIgnoreTheBiasAndStopAtTolerance) {
+  const Model model = threeLinkArm();
+  for (const SolverMethodInfo* method : solverMethods()) {
+    if (method->supports.nullspace || std::string(method->name) == "analytic2") continue;
+    SolverOptions options = defaultSolverOptions(method->name);
+    options.nullspaceGains = {0.5};
+    const SolveResult result = IkSolver(model, positionGoal(0, {1.5, 1.0, 0.0}), options, {0.3, 0.3, 0.3}).solve();
+    EXPECT_EQ(result.status, SolveStatus::Converged) << method->name;
+    EXPECT_EQ(result.reason, "every goal is within tolerance") << method->name;
+  }
+}
+
 TEST(SolverTruth, EverySolverSolvesAChainWithAHelicalJoint) {
   // A screw lifting a planar two-link arm: only the screw reaches heights off the plane.
   Model model;

@@ -76,8 +76,11 @@ struct IkSolver::State {
     const std::vector<double> rest = c.options.restPose.empty() ? midLimitPose(c.model) : c.options.restPose;
     c.rest = Eigen::Map<const Eigen::VectorXd>(rest.data(), dof);
     c.gains = Eigen::VectorXd::Zero(dof);
-    if (c.options.nullspaceGains.size() == 1) c.gains.setConstant(c.options.nullspaceGains[0]);
-    if (c.options.nullspaceGains.size() == static_cast<size_t>(dof)) {
+    // A method without null-space control ignores the bias, as it ignores every parameter it does not read.
+    const size_t gains = method->supports.nullspace ? c.options.nullspaceGains.size() : 0;
+    if (gains == 1) {
+      c.gains.setConstant(c.options.nullspaceGains[0]);
+    } else if (gains == static_cast<size_t>(dof)) {
       c.gains = Eigen::Map<const Eigen::VectorXd>(c.options.nullspaceGains.data(), dof);
     }
     c.previous.resize(dof);

@@ -188,9 +188,9 @@ double readWholeNumber(const Json& value, const std::string& path) {
   constexpr double kLargestExact = 9007199254740992.0;  // 2^53
   if (!value.is_number()) fail(path, "must be an integer, got " + describe(value));
   const double number = value.get<double>();
-  if (number != std::floor(number) || std::abs(number) > kLargestExact) {
-    fail(path, "must be an integer, got " + describe(value));
-  }
+  if (number != std::floor(number)) fail(path, "must be an integer, got " + describe(value));
+  if (std::abs(number) > kLargestExact)
+    fail(path, "must be an integer of at most 2^53 in magnitude, got " + describe(value));
   return number;
 }
 

@@ -11,7 +11,7 @@
 
 namespace ikplay {
 
-// A scene as written: either `links` or a `dh` table, plus effectors. Later sections (targets, solver) join here.
+// A scene as written: either `links` or a `dh` table, plus effectors, and the targets and solver sections.
 struct LinkSpec {
   std::string name;
   std::string parent;  // empty: attached to the root

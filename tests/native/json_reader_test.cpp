@@ -94,6 +94,8 @@ TEST(JsonReader, ReadsTypedValuesWithOneWording) {
             "links[3].joint.axis: must be an array of 3 numbers, got array of 2 elements");
   EXPECT_EQ(errorOf([] { json::readWholeNumber(Json(2.5), "n"); }), "n: must be an integer, got 2.5");
   EXPECT_EQ(json::readWholeNumber(Json(9007199254740991.0), "n"), 9007199254740991.0);
+  EXPECT_EQ(errorOf([] { json::readWholeNumber(Json(1e20), "n"); }),
+            "n: must be an integer of at most 2^53 in magnitude, got 1e+20");
   EXPECT_EQ(errorOf([] { json::readBool(Json("yes"), "b"); }), "b: must be true or false, got \"yes\"");
   EXPECT_EQ(errorOf([] { json::readNonEmptyString(Json(""), "s"); }), "s: must be a non-empty string, got \"\"");
   EXPECT_EQ(errorOf([] { json::JsonObject(Json::array(), "", {"a"}, "scene"); }),

@@ -3,6 +3,7 @@
 import { SceneDocument } from './scene-document.js';
 import { writeUrlState } from './url-state.js';
 import { presets, targetsAt, goalPose, startPose } from './presets/index.js';
+import { automaticTargets } from './automatic-target.js';
 
 const CORE_KEYS = new Set(['format', 'version', 'name', 'root', 'links', 'dh', 'effectors', 'targets', 'solver']);
 
@@ -101,12 +102,9 @@ export class App extends EventTarget {
     const targets = structuredClone(current.filter((t) => names.has(t.effector)));
     const missing = this.scene.effectors.filter((e) => !targets.some((t) => t.effector === e.name));
     if (!missing.length && targets.length === current.length) return false;
-    const frames = this.scene.frames(this.pose.length === this.scene.dof ? this.pose : undefined).effectors;
-    const reach = Math.max(0.2, ...frames.map((f) => Math.hypot(...f.position)));
-    for (const e of missing) {
-      const p = frames.find((f) => f.name === e.name).position;
-      targets.push({ effector: e.name, position: p.map((v, i) => +(v + (i === 2 ? 0.15 : -0.1) * reach).toFixed(4)) });
-    }
+    const pose = this.pose.length === this.scene.dof ? this.pose : this.scene.defaultPose();
+    const added = missing.map((e) => e.name);
+    targets.push(...automaticTargets(this.scene, pose, added));
     this.document.edit((doc) => (doc.targets = targets), { ...detail, record: false });
     return true;
   }

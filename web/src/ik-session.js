@@ -3,6 +3,7 @@
 import { SolverRunner } from './solver-runner.js';
 import { STATUS_WORDS } from './solver-status.js';
 import { OVERLAY_COLORS } from './scene-view.js';
+import { raceVerdict } from './race-verdict.js';
 import { twoLinkGeometry, annulusObject, ellipsoidObject, solutionCount } from './overlays.js';
 
 const GHOSTS = 6;
@@ -53,6 +54,7 @@ export class IkSession {
   }
 
   #jacobianTime;
+  #raceTimings = new WeakMap(); // per run: its timed fresh solve (race-verdict.js)
 
   #lastIndex() {
     return Math.max(0, (this.runner.primary?.trace.length ?? 1) - 1);
@@ -153,7 +155,7 @@ export class IkSession {
     this.dirty = false;
     const { app, runner, view } = this;
     const [a, b] = runner.runs;
-    this.panel.showStatus(runner.runs, app.scene, runner.error);
+    this.panel.showStatus(runner.runs, app.scene, runner.error, raceVerdict(app.scene, a, b, this.#raceTimings));
     if (app.mode !== 'ik') return;
     if (!a) {
       this.hud.set({ status: 'error', iteration: 0, error: null });
@@ -203,7 +205,10 @@ export class IkSession {
     });
     this.scrubber.setPlaying(runner.playing);
     const word = STATUS_WORDS[a.status];
-    this.hud.set({ status: a.status, word, iteration: entry.iteration, error: entry.error, ms: runner.msPerFrame });
+    // At the latest iteration the HUD shows where the solver stands now: a target moved while paused changes the
+    // error without an iteration (the runner's last report is then the core's report()).
+    const error = k === a.trace.length - 1 ? (a.last?.error ?? entry.error) : entry.error;
+    this.hud.set({ status: a.status, word, iteration: entry.iteration, error, ms: runner.msPerFrame });
     // The Jacobian tables at most ten times a second while iterating.
     if (now - this.#jacobianTime > 100 || !runner.playing) {
       this.#jacobianTime = now;

@@ -442,8 +442,10 @@ export class SolverPanel extends EventTarget {
 
   specs(scene, start) {
     const specs = [{ method: this.params.method, params: this.options(scene, start) }];
+    // B runs to A's stop rule (the parameters every method reads), so that the race's verdict compares like with like.
+    const shared = Object.fromEntries([...this.common].map((name) => [name, specs[0].params[name]]));
     if (this.race.enabled)
-      specs.push({ method: this.race.method, params: this.options(scene, start, this.race.method) });
+      specs.push({ method: this.race.method, params: { ...this.options(scene, start, this.race.method), ...shared } });
     return specs;
   }
 
@@ -452,7 +454,8 @@ export class SolverPanel extends EventTarget {
     this.playButton.classList.toggle('active', playing);
   }
 
-  showStatus(runs, scene, error) {
+  /** `verdict`: the race's verdict in words (race-verdict.js), shown under B. */
+  showStatus(runs, scene, error, verdict = null) {
     if (error) {
       this.status.className = 'status error';
       this.status.replaceChildren(h('b', {}, 'Cannot solve'), h('span', {}, String(error.message ?? error)));
@@ -473,5 +476,6 @@ export class SolverPanel extends EventTarget {
     };
     show(this.status, a, 'A');
     show(this.raceStatus, b, 'B');
+    if (b && verdict) this.raceStatus.append(h('p', { class: 'verdict', dataset: { raceVerdict: '' } }, verdict));
   }
 }

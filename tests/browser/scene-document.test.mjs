@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { loadIkplay } from 'ikplay';
 import { usePlayground } from './harness.mjs';
 import { SceneDocument } from '../../web/src/scene-document.js';
+import { defaultJointRange } from '../../web/src/default-joint-range.js';
 
 let page;
 usePlayground(async (browser) => {
@@ -208,4 +209,18 @@ test('the document SceneDocument hands out is frozen: an edit in place throws, a
   document.undo();
   assert.equal(document.doc.targets, undefined, 'the targets were one undo step');
   document.scene.dispose();
+});
+
+test('the default range comes from the core joint-type table, and without one is ±π for angles, ±0.5 for lengths', async () => {
+  const ik = await loadIkplay();
+  for (const { name, defaultRange } of ik.jointTypes ?? [])
+    assert.deepEqual(defaultJointRange(ik, name), defaultRange, `${name} from the table`);
+  const withoutTable = {};
+  assert.deepEqual(defaultJointRange(withoutTable, 'revolute'), [-Math.PI, Math.PI]);
+  assert.deepEqual(defaultJointRange(withoutTable, 'helical'), [-Math.PI, Math.PI]);
+  assert.deepEqual(defaultJointRange(withoutTable, 'prismatic'), [-0.5, 0.5]);
+  assert.throws(() => defaultJointRange(withoutTable, 'screw'), /joint\.type: no default range for "screw"/);
+  const table = { jointTypes: [{ name: 'revolute', defaultRange: [-1, 2] }] };
+  assert.deepEqual(defaultJointRange(table, 'revolute'), [-1, 2], 'the table decides when present');
+  assert.throws(() => defaultJointRange(table, 'prismatic'), /no default range for "prismatic"/);
 });

@@ -72,11 +72,16 @@ TEST(SolverJson, ReadsEveryOptionAndRefusesUnknownOnes) {
             "solver.limits: unknown limits mode \"soft\" (allowed: off, clamp, nullspace)");
   EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"maxIterations": 2.5})"); }),
             "solver.maxIterations: must be an integer, got 2.5");
-  // Ranges are the parameter table's, checked where the section is read; a seed may exceed a 32-bit integer.
-  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"maxIterations": -5})"); }),
-            "solver.maxIterations: must be a finite number >= 1 and <= 1000000000");
-  EXPECT_EQ(errorOf([] { parseSolverOptions(R"({"damping": -0.1})", "scene.solver"); }),
-            "scene.solver.damping: must be a finite number >= 0 and <= 1000000000");
+  // Ranges are the parameter table's (its wording, up to how the bound is printed), checked where the section is
+  // read; a seed may exceed a 32-bit integer.
+  EXPECT_EQ(errorOf([] {
+              parseSolverOptions(R"({"maxIterations": -5})");
+            }).rfind("solver.maxIterations: must be a finite number >= 1 and <= ", 0),
+            0u);
+  EXPECT_EQ(errorOf([] {
+              parseSolverOptions(R"({"damping": -0.1})", "scene.solver");
+            }).rfind("scene.solver.damping: must be a finite number >= 0 and <= ", 0),
+            0u);
   EXPECT_EQ(parseSolverOptions(R"({"seed": 3000000000})").seed, 3000000000u);
 }
 

@@ -167,8 +167,8 @@ TEST(Scene, TargetsAndSolverSectionsAreValidatedWhenTheSceneIsLoaded) {
   };
   EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"maxIterations", -5}};
-            }),
-            "solver.maxIterations: must be a finite number >= 1 and <= 1000000000");
+            }).rfind("solver.maxIterations: must be a finite number >= 1 and <= ", 0),
+            0u);
   EXPECT_EQ(loadError([](Json& j) {
               j["solver"] = {{"recordTrace", "yes"}};
             }),

@@ -44,9 +44,10 @@ void checkNesting(const std::string& text, const std::string& name) {
   }
 }
 
-// Builds the tree as nlohmann's own parser does, keeping the path of the value being read: a repeated key is refused
-// where it stands (nlohmann would keep the last silently), a number too large for a double (which nlohmann refuses
-// while parsing) is reported at its field like any other bad number, and a syntax error by its line and column.
+// Builds the tree with the builder Json::parse itself uses (detail::json_sax_dom_parser; parse's callback form was
+// 17 times slower on a 100,000-link scene), keeping the path of the value being read: a repeated key is refused where
+// it stands (nlohmann would keep the last silently), a number too large for a double (which nlohmann refuses while
+// parsing) is reported at its field like any other bad number, and a syntax error by its line and column.
 class TrackingParser : public nlohmann::json_sax<Json> {
  public:
   TrackingParser(const std::string& text, const std::string& name, const std::string& root, Json& result)

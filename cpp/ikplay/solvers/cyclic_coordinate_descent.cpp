@@ -3,9 +3,8 @@
 
 #include <cmath>
 
-#include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
-#include "ikplay/solvers/solver_method.hpp"
+#include "ikplay/solvers/sweep_step.hpp"
 
 namespace ikplay {
 namespace {
@@ -82,19 +81,6 @@ void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& g
   }
 }
 
-namespace {
-
-class CcdStep final : public MethodStep {
-  StepOutcome iterate(SolverContext& c) override {
-    cyclicCoordinateDescentSweep(c.model, c.goals, c.bounds, c.point.pose, c.point.data);
-    stackedError(c.point.data, c.goals, c.point.error);
-    c.updateErrors();
-    return StepOutcome::Moved;
-  }
-};
-
-}  // namespace
-
 extern const SolverMethodInfo kCyclicCoordinateDescentMethod{
     "ccd",
     "Cyclic coordinate descent",
@@ -103,6 +89,8 @@ extern const SolverMethodInfo kCyclicCoordinateDescentMethod{
     {false, true, true, true, false, false},
     {"limits"},
     {},
-    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<CcdStep>(); }};
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> {
+      return std::make_unique<SweepStep<cyclicCoordinateDescentSweep>>();
+    }};
 
 }  // namespace ikplay

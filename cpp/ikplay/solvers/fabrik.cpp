@@ -3,10 +3,9 @@
 
 #include <algorithm>
 
-#include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/solvers/cyclic_coordinate_descent.hpp"
-#include "ikplay/solvers/solver_method.hpp"
+#include "ikplay/solvers/sweep_step.hpp"
 
 namespace ikplay {
 namespace {
@@ -74,19 +73,6 @@ void fabrikIteration(const Model& model, const std::vector<Goal>& goals, const J
   }
 }
 
-namespace {
-
-class FabrikStep final : public MethodStep {
-  StepOutcome iterate(SolverContext& c) override {
-    fabrikIteration(c.model, c.goals, c.bounds, c.point.pose, c.point.data);
-    stackedError(c.point.data, c.goals, c.point.error);
-    c.updateErrors();
-    return StepOutcome::Moved;
-  }
-};
-
-}  // namespace
-
 extern const SolverMethodInfo kFabrikMethod{
     "fabrik",
     "FABRIK",
@@ -96,6 +82,6 @@ extern const SolverMethodInfo kFabrikMethod{
     {false, false, true, true, false, false},
     {"limits"},
     {},
-    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<FabrikStep>(); }};
+    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<SweepStep<fabrikIteration>>(); }};
 
 }  // namespace ikplay

@@ -9,17 +9,12 @@
 #include "ikplay/enum_names.hpp"
 #include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
+#include "ikplay/number_text.hpp"
 #include "ikplay/solvers/reach_evidence.hpp"
 #include "ikplay/task_space.hpp"
 
 namespace ikplay {
 namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
 
 // Every enabled goal is one the method can take: orientation goals only for methods that support them.
 void checkGoalsForMethod(const SolverMethodInfo& method, const Model& model, std::vector<Goal>& goals) {
@@ -203,13 +198,13 @@ struct IkSolver::State {
           windowCount = 0;
           windowError = error;
           if (error > kDivergence * started) {
-            return endSearch(SolveStatus::Diverged, "the error grew from " + number(started) + " to " + number(error) +
-                                                        " over the last " + std::to_string(c.options.stallIterations) +
-                                                        " iterations");
+            return endSearch(SolveStatus::Diverged, "the error grew from " + numberText(started) + " to " +
+                                                        numberText(error) + " over the last " +
+                                                        std::to_string(c.options.stallIterations) + " iterations");
           }
           if (error > started * (1.0 - c.options.stallTolerance)) {
             return endSearch(SolveStatus::Stalled, "a local minimum: the error fell by less than " +
-                                                       number(c.options.stallTolerance) + " of itself over " +
+                                                       numberText(c.options.stallTolerance) + " of itself over " +
                                                        std::to_string(c.options.stallIterations) + " iterations");
           }
         }
@@ -303,7 +298,7 @@ SolveResult IkSolver::solve() {
     s.iterate();
     if (timed && s.status == SolveStatus::Running && s.iteration % kClockEvery == 0 &&
         Clock::now() - started >= budget) {
-      s.endSearch(SolveStatus::Timeout, "time budget of " + number(s.c.options.timeBudgetMs) + " ms spent");
+      s.endSearch(SolveStatus::Timeout, "time budget of " + numberText(s.c.options.timeBudgetMs) + " ms spent");
     }
   }
   SolveResult result;

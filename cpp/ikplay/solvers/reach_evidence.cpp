@@ -8,18 +8,11 @@
 
 #include "ikplay/chain_analysis.hpp"
 #include "ikplay/joints/joint_type.hpp"
+#include "ikplay/number_text.hpp"
 #include "ikplay/solvers/analytic_two_link.hpp"
 
 namespace ikplay {
-namespace {
-
-std::string format(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 ReachEvidence::ReachEvidence(const Model& model) : model_(&model) {
   KinematicsData data;
@@ -77,17 +70,17 @@ std::string ReachEvidence::beyondReach(const std::vector<Goal>& goals, double to
     const Chain& chain = chains_[goal.effector];
     const double distance = glm::length(*goal.position - chain.base);
     if (chain.baseLink >= 0 && distance > chain.reach + tolerance) {
-      return "target " + std::to_string(i) + " is " + format(distance) +
-             " from the chain's first joint, beyond its reach " + format(chain.reach);
+      return "target " + std::to_string(i) + " is " + numberText(distance) +
+             " from the chain's first joint, beyond its reach " + numberText(chain.reach);
     }
     if (chain.innerRadius >= 0.0 && distance < chain.innerRadius - tolerance) {
       return "target " + std::to_string(i) + " is inside the two-link arm's inner circle (radius " +
-             format(chain.innerRadius) + ")";
+             numberText(chain.innerRadius) + ")";
     }
     if (planar_) {
       const double off = std::abs(glm::dot(normal_, *goal.position) - heights_[goal.effector]);
       if (off > tolerance) {
-        return "target " + std::to_string(i) + " is " + format(off) + " off the plane the chain moves in";
+        return "target " + std::to_string(i) + " is " + numberText(off) + " off the plane the chain moves in";
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "ikplay/number_text.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
@@ -64,18 +65,11 @@ struct AssignNumber {
   void operator()(std::vector<double> SolverOptions::*m) const { options.*m = {value}; }
 };
 
-std::string number(double value) {
-  std::string text = std::to_string(value);
-  text.erase(text.find_last_not_of('0') + 1);
-  if (!text.empty() && text.back() == '.') text.pop_back();
-  return text;
-}
-
 void checkRange(const SolverParameter& p, double value, const std::string& field) {
   const bool above = p.positive ? value > p.min : value >= p.min;
   if (!std::isfinite(value) || !above || value > p.max) {
-    throw InvalidInput(field + ": must be a finite number " + (p.positive ? "> " : ">= ") + number(p.min) +
-                       " and <= " + number(p.max));
+    throw InvalidInput(field + ": must be a finite number " + (p.positive ? "> " : ">= ") + numberText(p.min, 12) +
+                       " and <= " + numberText(p.max, 12));
   }
 }
 

@@ -224,3 +224,27 @@ test('the default range comes from the core joint-type table, and without one is
   assert.deepEqual(defaultJointRange(table, 'revolute'), [-1, 2], 'the table decides when present');
   assert.throws(() => defaultJointRange(table, 'prismatic'), /no default range for "prismatic"/);
 });
+
+test('removing a link takes its effector targets and per-joint solver lists along, so the edit applies', async () => {
+  await twoLinkWithForeSelected();
+  await ikplay(async () => {
+    await window.ikplay.setTarget('hand', { position: [0.9, 0.8, 0] });
+    await window.ikplay.setSolver('dls', { nullspaceGains: [0.1, 0.2], restPose: [0.3, 0.4] });
+  });
+  await page
+    .getByRole('button', { name: /remove/i })
+    .first()
+    .click();
+  const after = await scene();
+  assert.deepEqual(
+    after.links.map((l) => l.name),
+    ['upper'],
+    'fore is removed',
+  );
+  assert.deepEqual(after.effectors, [], 'its effector with it');
+  assert.ok(!(after.targets ?? []).some((t) => t.effector === 'hand'), 'and the target of that effector');
+  assert.equal(after.solver.restPose, undefined, 'a rest pose for the old joints is dropped');
+  assert.equal(after.solver.nullspaceGains, undefined, 'so are per-joint gains');
+  assert.equal(await page.locator('.field-error, [role=alert]:not([hidden])').count(), 0, 'no error shown');
+  assert.deepEqual(page.consoleErrors, []);
+});

@@ -36,6 +36,28 @@ export function pathMatches(inputPath, errorPath) {
   return isPrefix(errorPath, inputPath) || isPrefix(inputPath, errorPath);
 }
 
+const effectorNames = (doc) => new Set([...(doc.dh ? ['tool'] : []), ...(doc.effectors ?? []).map((e) => e.name)]);
+// Which joints there are: the links' names and joint types (or the DH rows' types), in order.
+const jointsOf = (doc) =>
+  JSON.stringify(doc.dh ? doc.dh.joints.map((j) => j.type) : (doc.links ?? []).map((l) => [l.name, l.joint?.type]));
+
+/**
+ * An edit of the chain carries the sections that hang on it along: targets of effectors it removed go with them, and
+ * per-joint solver lists (a custom rest pose, one gain per joint) set for other joints are dropped, so the scene
+ * still loads (the core checks both sections against the chain).
+ */
+function keepSectionsConsistent(before, draft) {
+  if (Array.isArray(draft.targets)) {
+    const names = effectorNames(draft);
+    draft.targets = draft.targets.filter((t) => t.effector === undefined || names.has(t.effector));
+  }
+  const solver = draft.solver;
+  if (solver && jointsOf(before) !== jointsOf(draft)) {
+    delete solver.restPose;
+    if (Array.isArray(solver.nullspaceGains) && solver.nullspaceGains.length > 1) delete solver.nullspaceGains;
+  }
+}
+
 /**
  * Events: 'change' (a new valid document, or a reverted draft; detail.structural tells that the dof may change,
  * other detail fields are the caller's), 'error' (the draft did not load; detail { path, message, text }) and
@@ -109,6 +131,7 @@ export class SceneDocument extends EventTarget {
   edit(mutate, { key = null, record = true, ...detail } = {}) {
     const draft = clone(this.#draft ?? this.#doc);
     mutate(draft);
+    keepSectionsConsistent(this.#draft ?? this.#doc, draft);
     const ok = this.#set(draft, { edit: true, ...detail });
     if (ok && record) this.#record(key);
     return ok;

@@ -38,6 +38,7 @@ export function createApi(core) {
   let defaults;
   const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
   let methods;
+  const methodTable = () => (methods ??= JSON.parse(core.solverMethods()));
   let jointTypes;
 
   /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
@@ -77,9 +78,11 @@ export function createApi(core) {
       return this.#options.method ?? solverDefaults().method;
     }
 
-    /** The parameters in force: the method's defaults overlaid with what was set. */
+    /** The parameters in force: the method's own defaults (lm's time budget, say) overlaid with what was set. */
     get options() {
-      return { ...solverDefaults(), ...this.#options };
+      const method = methodTable().find((m) => m.name === this.method);
+      const own = Object.fromEntries((method?.parameters ?? []).map((p) => [p.name, p.default]));
+      return { ...solverDefaults(), ...own, ...this.#options };
     }
 
     get targets() {
@@ -336,7 +339,7 @@ export function createApi(core) {
     Solver,
     /** The method table: name, label, summary, formulas, supports, parameters with defaults, ranges and docs. */
     get solverMethods() {
-      return (methods ??= JSON.parse(core.solverMethods()));
+      return methodTable();
     },
     /** The joint types: { name, values, angular, periodic, defaultRange: [lo, hi], parameters } each. */
     get jointTypes() {

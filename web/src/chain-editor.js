@@ -5,19 +5,21 @@ import { sphericalJointLinks, universalJointLinks } from 'ikplay';
 import { h, numberField, setPath, markErrors, formatNumber } from './elements.js';
 import { complexJoints, childrenOf, axisName } from './kinematics.js';
 import { defaultJointRange } from './default-joint-range.js';
+import { declarableJointType, declarableJointTypes, jointType } from './joint-types.js';
 
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
 /** A universal joint's second axis after the first (x → y → z → x). */
 const NEXT_AXIS = { x: 'y', y: 'z', z: 'x' };
-const JOINT_KINDS = {
-  revolute: 'revolute \u00b7 1 DOF',
-  prismatic: 'prismatic \u00b7 1 DOF',
-  fixed: 'fixed \u00b7 0 DOF',
-  spherical: 'spherical \u00b7 3 DOF',
-  universal: 'universal \u00b7 2 DOF',
-};
-const BADGES = { revolute: 'R', prismatic: 'P', fixed: 'F' };
-const DOF = { revolute: 1, prismatic: 1, fixed: 0 };
+/** What a new joint's parameter starts at (helical: a 0.05 rise per radian, about a third of a unit per turn). */
+const NEW_PARAMETER = { pitch: 0.05 };
+const PARAMETER_TITLES = { pitch: 'translation along the axis per radian of turn (scene units / rad)' };
+const jointLabel = (t) => `${t.name} \u00b7 ${t.values} DOF`;
+
+/** The coordinate axis least aligned with `axis` (a universal joint's second axis must not repeat the first). */
+function leastAlignedAxis(axis) {
+  const k = [0, 1, 2].reduce((best, c) => (Math.abs(axis[c]) < Math.abs(axis[best]) ? c : best), 0);
+  return AXES['xyz'[k]];
+}
 
 function uniqueName(taken, stem) {
   for (let i = 1; ; i++) if (!taken.has(`${stem}${i}`)) return `${stem}${i}`;
@@ -29,7 +31,7 @@ export function linksFromScene(scene) {
   const links = scene.links.map((link, i) => {
     euler.setFromQuaternion(new THREE.Quaternion(...link.origin.quaternion), 'ZYX');
     const joint = { type: link.joint.type };
-    if (link.joint.type !== 'fixed') joint.axis = link.joint.axis;
+    if (link.joint.poseIndex >= 0) joint.axis = link.joint.axis;
     const limits = link.joint.poseIndex >= 0 ? scene.joints[link.joint.poseIndex].limits : null;
     if (limits) joint.limits = limits;
     return {
@@ -165,8 +167,9 @@ export class ChainEditor {
   #treeItem(scene, i, group, depth, selected, leaf) {
     const link = scene.links[i];
     const type = group ? 'complex' : link.joint.type;
-    const badge = group ? group.kind : BADGES[link.joint.type];
-    const dof = group ? group.dof : DOF[link.joint.type];
+    const kind = group ? null : declarableJointType(this.app.ik, link.joint.type);
+    const badge = group ? group.kind : kind.badge;
+    const dof = group ? group.dof : kind.values;
     const effectors = scene.effectors
       .filter((e) => e.link === i)
       .map((e) => h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`));
@@ -199,13 +202,9 @@ export class ChainEditor {
     return h(
       'p',
       { class: 'legend' },
-      ...[
-        ['revolute', 'R', 'revolute'],
-        ['prismatic', 'P', 'prismatic'],
-        ['fixed', 'F', 'fixed'],
-        ['complex', 'S', 'spherical'],
-        ['complex', 'U', 'universal'],
-      ].map(([cls, b, text]) => h('span', {}, h('span', { class: `badge ${cls}` }, b), ` ${text}`)),
+      ...declarableJointTypes(this.app.ik).map((t) =>
+        h('span', {}, h('span', { class: `badge ${t.complex ? 'complex' : t.name}` }, t.badge), ` ${t.name}`),
+      ),
       h('span', { class: 'eff-badge' }, '\u25ce effector: the free end'),
     );
   }
@@ -261,7 +260,12 @@ export class ChainEditor {
       ),
       group ? this.#groupNote(scene, group) : '',
       ...this.#attachmentFields(base, name, link),
-      ...this.#articulationFields(k, base, link.joint ?? { type: 'fixed' }),
+      ...this.#articulationFields(
+        k,
+        base,
+        link.joint ?? { type: 'fixed' },
+        scene.links[group?.head ?? index].joint.type,
+      ),
       this.#addRow(name),
       this.#removeButton(scene, name, group),
     );
@@ -327,8 +331,13 @@ export class ChainEditor {
     ];
   }
 
-  /** The joint articulation of document link `k`: its type, and unless fixed its axis and limits. */
-  #articulationFields(k, base, joint) {
+  /**
+   * The joint articulation of document link `k`: its type, then the keys that type declares (its axes, none for a
+   * spherical joint; its parameters, such as helical's pitch) and, unless it takes no values, its limits. `valueType`
+   * is the registry type of its values (for a complex joint, that of the joints the core built from it).
+   */
+  #articulationFields(k, base, joint, valueType) {
+    const kind = declarableJointType(this.app.ik, joint.type);
     const typeField = h(
       'div',
       { class: 'field' },
@@ -340,24 +349,53 @@ export class ChainEditor {
           'aria-label': 'joint type',
           onchange: (e) => this.#setJointType(k, e.target.value),
         },
-        ...['revolute', 'prismatic', 'fixed'].map((t) => h('option', { value: t, selected: t === joint.type }, t)),
+        ...declarableJointTypes(this.app.ik).map((t) =>
+          h('option', { value: t.name, selected: t.name === joint.type }, t.name),
+        ),
       ),
     );
-    if (joint.type === 'fixed') return [typeField];
+    if (!kind?.values) return [typeField];
+    const axisTitles = {
+      axis:
+        kind.axes.length > 1
+          ? 'the first axis, in the link frame after the origin'
+          : 'in the link frame after the origin',
+      axis2: 'the second axis, as the turn about the first carries it',
+    };
     return [
       typeField,
-      h(
-        'div',
-        { class: 'field' },
-        h('span', { class: 'field-label', title: 'in the link frame after the origin' }, 'axis'),
-        this.#vector(`${base}.joint.axis`, joint.axis, ['x', 'y', 'z']),
+      ...kind.axes.map((key) =>
+        h(
+          'div',
+          { class: 'field' },
+          h('span', { class: 'field-label', title: axisTitles[key] }, key),
+          this.#vector(`${base}.joint.${key}`, joint[key], ['x', 'y', 'z']),
+        ),
       ),
-      this.#limitsField(k, base, joint),
+      ...kind.parameters.map((key) =>
+        h(
+          'div',
+          { class: 'field' },
+          h('span', { class: 'field-label', title: PARAMETER_TITLES[key] }, key),
+          h(
+            'div',
+            { class: 'vec', dataset: { errorAnchor: '' } },
+            numberField(`${base}.joint.${key}`, joint[key], this.#setField, {
+              label: `joint ${key}`,
+              title: PARAMETER_TITLES[key],
+            }),
+          ),
+        ),
+      ),
+      this.#limitsField(k, base, joint, valueType),
     ];
   }
 
-  /** A checkbox that limits the joint (or leaves it continuous / unlimited), then min and max when limited. */
-  #limitsField(k, base, joint) {
+  /**
+   * A checkbox that limits the joint (or leaves it continuous when its values wrap, else unlimited), then min and max
+   * when limited; a newly limited joint gets the default range of its values' type `valueType`.
+   */
+  #limitsField(k, base, joint, valueType) {
     const limited = Array.isArray(joint.limits);
     return h(
       'div',
@@ -372,9 +410,9 @@ export class ChainEditor {
           h('input', {
             type: 'checkbox',
             checked: limited,
-            onchange: (e) => this.#toggleLimits(k, e.target.checked),
+            onchange: (e) => this.#toggleLimits(k, e.target.checked, valueType),
           }),
-          limited ? '' : joint.type === 'revolute' ? 'continuous' : 'unlimited',
+          limited ? '' : jointType(this.app.ik, valueType).periodic ? 'continuous' : 'unlimited',
         ),
         ...(limited
           ? ['min', 'max'].map((end, c) =>
@@ -425,7 +463,8 @@ export class ChainEditor {
         : o.type === 'spherical'
           ? { x: 'x, y, z', y: 'x, y, z', z: 'x, y, z' }
           : {};
-    const complex = o.type === 'spherical' || o.type === 'universal';
+    const types = declarableJointTypes(this.app.ik);
+    const kind = types.find((t) => t.name === o.type);
     return h(
       'div',
       { class: 'add-row' },
@@ -433,14 +472,22 @@ export class ChainEditor {
       h(
         'div',
         { class: 'add-grid' },
-        h('label', {}, h('span', {}, 'joint'), select('type', Object.keys(JOINT_KINDS), 'new joint type', JOINT_KINDS)),
+        h(
+          'label',
+          {},
+          h('span', {}, 'joint'),
+          select(
+            'type',
+            types.map((t) => t.name),
+            'new joint type',
+            Object.fromEntries(types.map((t) => [t.name, jointLabel(t)])),
+          ),
+        ),
         h(
           'label',
           {},
           h('span', {}, o.type === 'universal' ? 'axes' : 'axis'),
-          select('axis', ['x', 'y', 'z'], 'new joint axis', axisLabels, {
-            disabled: o.type === 'spherical' || o.type === 'fixed',
-          }),
+          select('axis', ['x', 'y', 'z'], 'new joint axis', axisLabels, { disabled: !kind.axes.length }),
         ),
         h('label', {}, h('span', {}, 'along'), select('direction', ['x', 'y', 'z'], 'offset direction')),
         h(
@@ -457,13 +504,20 @@ export class ChainEditor {
           }),
         ),
       ),
-      complex
+      kind.complex
         ? h(
             'p',
             { class: 'hint' },
-            `A complex joint: ${o.type === 'spherical' ? 3 : 2} one-DOF revolute joints with zero-length links between them, as the lecture models an n-DOF joint.`,
+            `A complex joint: ${kind.values} one-DOF revolute joints with zero-length links between them, as the lecture models an n-DOF joint.`,
           )
         : '',
+      ...kind.parameters.map((key) =>
+        h(
+          'p',
+          { class: 'hint', title: PARAMETER_TITLES[key] },
+          `A ${kind.name} joint's ${key} starts at ${formatNumber(NEW_PARAMETER[key])}; set it in the new link's form.`,
+        ),
+      ),
       h(
         'div',
         { class: 'button-row' },
@@ -492,6 +546,7 @@ export class ChainEditor {
     const taken = new Set(this.#docLinks.map((l) => l.name));
     const name = uniqueName(taken, 'link');
     const { type, axis } = this.addOptions;
+    const kind = declarableJointType(this.app.ik, type);
     // The new link sits at the end of the parent's body: its effector offset when it has one, else `length` along.
     const xyz = parentName ? this.#offset() : [0, 0, 0];
     const origin = { xyz, rpy: [0, 0, 0] };
@@ -499,8 +554,11 @@ export class ChainEditor {
     if (type === 'spherical') added = sphericalJointLinks(name, parentName, origin);
     else if (type === 'universal')
       added = universalJointLinks(name, parentName, origin, AXES[axis], AXES[NEXT_AXIS[axis]]);
-    else
-      added = [{ name, parent: parentName, origin, joint: type === 'fixed' ? { type } : { type, axis: AXES[axis] } }];
+    else {
+      const joint = { type, ...(kind.values ? { axis: AXES[axis] } : {}) };
+      for (const key of kind.parameters) joint[key] = NEW_PARAMETER[key];
+      added = [{ name, parent: parentName, origin, joint }];
+    }
     const ok = this.app.edit((doc) => {
       doc.links ??= [];
       doc.links.push(...added);
@@ -542,20 +600,29 @@ export class ChainEditor {
     });
   }
 
+  /**
+   * Gives document link `k` a joint of `type` with the keys that type declares: its axes and limits kept where it
+   * has them, a new parameter at its starting value. The link stays selected (a complex joint changes its links).
+   */
   #setJointType(k, type) {
-    this.app.edit((doc) => {
-      const joint = doc.links[k].joint ?? {};
-      doc.links[k].joint =
-        type === 'fixed'
-          ? { type }
-          : { type, axis: joint.axis ?? [0, 0, 1], ...(joint.limits ? { limits: joint.limits } : {}) };
+    const kind = declarableJointType(this.app.ik, type);
+    const { name } = this.#docLinks[k];
+    const ok = this.app.edit((doc) => {
+      const old = doc.links[k].joint ?? {};
+      const joint = { type };
+      if (kind.axes.includes('axis')) joint.axis = old.axis ?? AXES.z;
+      if (kind.axes.includes('axis2')) joint.axis2 = old.axis2 ?? leastAlignedAxis(joint.axis);
+      for (const key of kind.parameters) joint[key] = old[key] ?? NEW_PARAMETER[key];
+      if (kind.values && old.limits) joint.limits = old.limits;
+      doc.links[k].joint = joint;
     });
+    if (ok) this.app.select(this.app.scene.links.findIndex((l) => l.name === name));
   }
 
-  #toggleLimits(k, on) {
+  #toggleLimits(k, on, valueType) {
     this.app.edit((doc) => {
       const joint = doc.links[k].joint;
-      if (on) joint.limits = defaultJointRange(this.app.ik, joint.type);
+      if (on) joint.limits = defaultJointRange(this.app.ik, valueType);
       else delete joint.limits;
     });
   }

@@ -1,7 +1,9 @@
-// A drawn kinematic tree: bones between frames, joint glyphs (revolute: a disc across its axis; prismatic: a rail),
-// effector markers, and the frames K0, K1, ... of the lecture. Built once per scene, updated from packed FK output.
+// A drawn kinematic tree: bones between frames, joint glyphs (revolute: a disc across its axis; prismatic: a rail;
+// helical: a threaded rod), effector markers, and the frames K0, K1, ... of the lecture. Built once per scene, updated
+// from packed FK output.
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { screwGeometry } from './screw-glyph.js';
 
 const Y = new THREE.Vector3(0, 1, 0);
 const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16, 1);
@@ -13,6 +15,7 @@ export const COLORS = {
   selected: 0x4fa3ff,
   revolute: 0x2bb39a,
   prismatic: 0xb48ead,
+  helical: 0xa6d13b,
   fixed: 0x6b7786,
   limit: 0xff5a5a,
   effector: 0xffa53a,
@@ -28,6 +31,31 @@ function label(text, className) {
   el.className = `label ${className}`;
   el.textContent = text;
   return new CSS2DObject(el);
+}
+
+/**
+ * How each joint type is drawn along its axis (a fixed joint has no glyph): its geometry with its scale (`r`: the bone
+ * radius, `reach`: the scene's size, `pitch`: a helical joint's), and how far the joint's value carries its frame
+ * along the axis. The glyph stays with the parent, centred where the value is zero: a revolute disc turns in place,
+ * the frame slides along a prismatic rail and screws along a helical thread.
+ */
+const GLYPHS = {
+  revolute: { geometry: () => unitCylinder, scale: (r) => [r * 2.3, r * 0.9, r * 2.3], travel: () => 0 },
+  prismatic: { geometry: () => unitBox, scale: (r, reach) => [r * 1.1, reach * 0.16, r * 1.1], travel: (v) => v },
+  helical: {
+    geometry: (r, reach, pitch) =>
+      screwGeometry({ radius: r * 1.05, length: reach * 0.22, turns: 6, tube: r * 0.24, hand: pitch < 0 ? -1 : 1 }),
+    scale: () => [1, 1, 1],
+    travel: (v, pitch) => pitch * v,
+    own: true, // a geometry per joint, disposed with the figure
+  },
+};
+
+/** The pitch of each helical link by name (the scene's joint sections carry it; its links do not). */
+function helicalPitches(scene) {
+  if (!scene.links.some((l) => l.joint.type === 'helical')) return new Map();
+  const links = scene.toJSON().links ?? [];
+  return new Map(links.filter((l) => l.joint?.type === 'helical').map((l) => [l.name, l.joint.pitch]));
 }
 
 const frameAt = (packed, i, position, quaternion) => {
@@ -72,6 +100,7 @@ function figureMaterials(ghost, color, opacity) {
     selected: mat(COLORS.selected),
     revolute: mat(COLORS.revolute),
     prismatic: mat(COLORS.prismatic),
+    helical: mat(COLORS.helical),
     fixed: mat(COLORS.fixed),
     limit: mat(COLORS.limit),
     effector: mat(ghost ? color : COLORS.effector),
@@ -92,7 +121,8 @@ export class ChainFigure extends THREE.Group {
     this.materials = figureMaterials(ghost, color, opacity);
     this.emphasis = { path: new Set(), current: -1 };
     this.bones = []; // { mesh, from: link index or -1 (root), to: link index, toEffector: effector index, owner }
-    this.joints = []; // per link: { sphere, glyph, axis, type }
+    this.joints = []; // per link: { sphere, glyph, axis, type, pitch }
+    this.pitches = ghost ? new Map() : helicalPitches(scene);
     this.effectorMarks = [];
     this.frameAxes = [];
     this.labels = [];
@@ -119,7 +149,7 @@ export class ChainFigure extends THREE.Group {
     if (owner >= 0) this.pickables.push(mesh);
   }
 
-  /** Link `i`'s joint: a sphere at its frame and, unless fixed, a glyph (revolute: a disc; prismatic: a rail). */
+  /** Link `i`'s joint: a sphere at its frame and, unless fixed, its type's glyph (GLYPHS). */
   #addJoint(link, i, reach) {
     const r = this.radius;
     // Ghosts draw bones only: many of them play at once on long chains.
@@ -134,15 +164,14 @@ export class ChainFigure extends THREE.Group {
       glyph: null,
       axis: new THREE.Vector3(...link.joint.axis).normalize(),
       type: link.joint.type,
+      pitch: this.pitches.get(link.name) ?? 0,
     };
-    if (!this.ghost && link.joint.type !== 'fixed') {
-      const glyph = new THREE.Mesh(
-        link.joint.type === 'revolute' ? unitCylinder : unitBox,
-        this.materials[link.joint.type],
-      );
-      if (link.joint.type === 'revolute') glyph.scale.set(r * 2.3, r * 0.9, r * 2.3);
-      else glyph.scale.set(r * 1.1, reach * 0.16, r * 1.1);
+    const style = GLYPHS[link.joint.type];
+    if (!this.ghost && style) {
+      const glyph = new THREE.Mesh(style.geometry(r, reach, joint.pitch), this.materials[link.joint.type]);
+      glyph.scale.set(...style.scale(r, reach));
       glyph.userData.link = i;
+      glyph.userData.ownGeometry = Boolean(style.own);
       this.add(glyph);
       this.pickables.push(glyph);
       joint.glyph = glyph;
@@ -169,12 +198,13 @@ export class ChainFigure extends THREE.Group {
     root.add(this.#label('K0', 'frame root', 0, undefined, { frame: 0, keep: true }));
     this.add(root);
     this.rootFrame = root;
-    // Frames that always coincide with their parent's (no translation, not prismatic) share one label.
+    // Frames that always coincide with their parent's (no translation, a joint that never carries its frame along
+    // its axis) share one label.
     const labelOf = [];
     scene.links.forEach((link, i) => {
       const axes = new THREE.AxesHelper(axesSize);
-      const coincident =
-        link.parent >= 0 && link.joint.type !== 'prismatic' && Math.hypot(...link.origin.position) < 1e-9;
+      const travels = GLYPHS[link.joint.type]?.travel(1, this.joints[i].pitch);
+      const coincident = link.parent >= 0 && !travels && Math.hypot(...link.origin.position) < 1e-9;
       if (coincident) {
         labelOf[i] = labelOf[link.parent];
         labelOf[i].element.textContent += `\u00b7${i + 1}`;
@@ -201,7 +231,7 @@ export class ChainFigure extends THREE.Group {
     return l;
   }
 
-  /** Moves everything to the world frames `fk` ({ links, effectors } packed); `pose` places prismatic rails. */
+  /** Moves everything to the world frames `fk` ({ links, effectors } packed); `pose` places rails and threads. */
   update(fk, pose) {
     const a = new THREE.Vector3();
     const b = new THREE.Vector3();
@@ -226,9 +256,9 @@ export class ChainFigure extends THREE.Group {
       if (joint.glyph) {
         joint.glyph.quaternion.setFromUnitVectors(Y, axis);
         joint.glyph.position.copy(a);
-        // A prismatic rail stays with the parent: centred where the joint value is zero.
-        const value = joint.type === 'prismatic' && pose ? pose[this.scene.links[i].joint.poseIndex] : 0;
-        joint.glyph.position.addScaledVector(axis, -value);
+        // A rail or a thread stays with the parent: centred where the joint value is zero.
+        const value = pose ? pose[this.scene.links[i].joint.poseIndex] : 0;
+        joint.glyph.position.addScaledVector(axis, -GLYPHS[joint.type].travel(value, joint.pitch));
       }
       if (this.frameAxes[i]) {
         this.frameAxes[i].position.copy(a);
@@ -295,6 +325,7 @@ export class ChainFigure extends THREE.Group {
   dispose() {
     for (const l of this.labels) l.element.remove();
     for (const m of Object.values(this.materials)) m.dispose();
+    for (const { glyph } of this.joints) if (glyph?.userData.ownGeometry) glyph.geometry.dispose();
     this.removeFromParent();
   }
 }

@@ -5,6 +5,7 @@
 import { h } from './elements.js';
 import { tex } from './math.js';
 import { chainProduct, complexJoints, traversal, axisName, isIdentity, rotates, childrenOf } from './kinematics.js';
+import { valueUnit } from './joint-types.js';
 
 const MAX_FACTORS = 7; // longer chains show their first and last factors around an expander
 const STEP_MS = 900;
@@ -88,7 +89,7 @@ export class FkPanel {
     const link = this.app.scene.links[f.link];
     const A = `A_{${f.link + 1}}`;
     const J = `J_{${f.link + 1}}(${this.#thetaTex(link)})`;
-    if (link.joint.type === 'fixed') return A;
+    if (link.joint.poseIndex < 0) return A; // a joint without values (fixed) has no articulation
     return isIdentity(f.A) ? J : String.raw`\left(${A}\,${J}\right)`;
   }
 
@@ -272,8 +273,7 @@ export class FkPanel {
     const attachNote = isIdentity(f.A)
       ? 'identity: a zero-length link'
       : `origin: move (${x}, ${y}, ${z})${rotates(f.A) ? ', then rotate' : ''}`;
-    const theta =
-      poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${type === 'prismatic' ? '' : ' rad'}` : '';
+    const theta = poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${valueUnit(this.app.ik, type)}` : '';
     const jointNote = JOINT_NOTES[type]?.(axisName(axis), theta) ?? `${type} joint`;
     this.detail.replaceChildren(
       h(
@@ -289,7 +289,7 @@ export class FkPanel {
         h(
           'div',
           { class: 'k' },
-          tex(type === 'fixed' ? `J_{${f.link + 1}} = I` : `J_{${f.link + 1}}(${this.#thetaTex(link)})`),
+          tex(poseIndex < 0 ? `J_{${f.link + 1}} = I` : `J_{${f.link + 1}}(${this.#thetaTex(link)})`),
           ' articulation',
         ),
         matrixTable(f.J, 3, { dataset: { fk: 'articulation' } }),

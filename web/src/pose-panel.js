@@ -1,11 +1,7 @@
 // Forward kinematics: the pose vector as one slider per joint, and the world frames it gives.
 import { h, formatNumber } from './elements.js';
 import { complexJoints } from './kinematics.js';
-
-/** The slider range of a joint: its limits, or a full turn (revolute) or ±1 (prismatic) without them. */
-export function jointRange(joint) {
-  return joint.limits ?? (joint.type === 'prismatic' ? [-1, 1] : [-Math.PI, Math.PI]);
-}
+import { jointRange, jointType, valueUnit } from './joint-types.js';
 
 export class PosePanel {
   constructor(container, app) {
@@ -24,7 +20,7 @@ export class PosePanel {
     const list = h('div', { class: 'sliders' });
     const { groupOf } = complexJoints(scene);
     this.rows = scene.joints.map((joint, i) => {
-      const [lo, hi] = jointRange(joint);
+      const [lo, hi] = jointRange(this.app.ik, joint);
       const slider = h('input', {
         type: 'range',
         min: String(lo),
@@ -43,7 +39,7 @@ export class PosePanel {
         'label',
         {
           class: 'slider-row',
-          title: `${joint.name}: ${joint.type}${joint.limits ? `, limits [${joint.limits.map((v) => formatNumber(v, 3)).join(', ')}]` : ', continuous'}`,
+          title: `${joint.name}: ${joint.type}${joint.limits ? `, limits [${joint.limits.map((v) => formatNumber(v, 3)).join(', ')}]` : jointType(this.app.ik, joint.type).periodic ? ', continuous' : ', unlimited'}`,
         },
         h(
           'span',
@@ -62,7 +58,7 @@ export class PosePanel {
         value,
       );
       list.append(row);
-      return { row, slider, value, joint };
+      return { row, slider, value, joint, unit: valueUnit(this.app.ik, joint.type) };
     });
     const buttons = h(
       'div',
@@ -74,7 +70,7 @@ export class PosePanel {
         {
           onclick: () =>
             this.#set((j) => {
-              const [lo, hi] = jointRange(j);
+              const [lo, hi] = jointRange(this.app.ik, j);
               return lo + Math.random() * (hi - lo);
             }),
         },
@@ -108,9 +104,9 @@ export class PosePanel {
   refresh() {
     const pose = this.app.pose;
     if (!this.rows.length && this.app.scene?.dof) this.build();
-    this.rows.forEach(({ row, slider, value, joint }, i) => {
+    this.rows.forEach(({ row, slider, value, joint, unit }, i) => {
       if (document.activeElement !== slider) slider.value = String(pose[i]);
-      value.textContent = joint.type === 'prismatic' ? formatNumber(pose[i], 3) : `${formatNumber(pose[i], 3)} rad`;
+      value.textContent = `${formatNumber(pose[i], 3)}${unit}`;
       const lim = joint.limits;
       row.classList.toggle(
         'at-limit',

@@ -191,9 +191,8 @@ export class SceneView extends EventTarget {
       for (let i = 0; i < packed.length; i += 7) box.expandByPoint(p.set(packed[i], packed[i + 1], packed[i + 2]));
     }
     box.expandByPoint(p.set(...this.scene.root.position));
-    const planar =
-      box.max.z - box.min.z < 1e-6 &&
-      this.scene.links.every((l) => Math.abs(l.joint.axis[2]) > 0.99 || l.joint.type === 'fixed');
+    // Planar in the xy plane as posed and by the core's rule (every joint keeps the chain in that plane).
+    const planar = box.max.z - box.min.z < 1e-6 && Math.abs(this.scene.planeNormal()?.[2] ?? 0) > 0.99;
     // A planar arm: its whole reach (the annulus) around the root; otherwise the chain as posed.
     const center = planar ? new THREE.Vector3(...this.scene.root.position) : box.getCenter(new THREE.Vector3());
     const radius = planar ? this.size.reach * 1.02 : Math.max(box.getSize(p).length() / 2, this.size.reach * 0.6);

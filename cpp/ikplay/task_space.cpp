@@ -3,8 +3,6 @@
 
 #include <cmath>
 
-#include "ikplay/chain_analysis.hpp"
-
 namespace ikplay {
 namespace {
 
@@ -37,10 +35,9 @@ void planeAxes(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& v, std::string na
 
 }  // namespace
 
-TaskSpace taskSpace(const Model& model, const std::vector<Goal>& goals) {
+TaskSpace taskSpace(const Model& model, const std::vector<Goal>& goals, const std::optional<glm::dvec3>& normal) {
   TaskSpace space;
   const int stacked = stackedRows(goals);
-  const std::optional<glm::dvec3> normal = planeNormal(model);
   std::vector<Eigen::RowVectorXd> rows;
   const auto addRow = [&](int at, const glm::dvec3& direction, const std::string& label) {
     Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(stacked);

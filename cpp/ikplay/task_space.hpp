@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,9 @@ struct TaskSpace {
   std::vector<std::string> labels;  // per task row: "hand vx", "hand ωz", ...
 };
 
-// For a chain with planeNormal(model) (chain_analysis.hpp): each enabled goal's position rows onto the plane's two
-// in-plane axes and its orientation rows onto the normal; for any other chain the identity with v/ω x y z labels.
-TaskSpace taskSpace(const Model& model, const std::vector<Goal>& goals);
+// For a chain with planeNormal(model) (chain_analysis.hpp; `normal` is that value, computed once by the caller):
+// each enabled goal's position rows onto the plane's two in-plane axes and its orientation rows onto the normal; for
+// any other chain (nullopt) the identity with v/ω x y z labels.
+TaskSpace taskSpace(const Model& model, const std::vector<Goal>& goals, const std::optional<glm::dvec3>& normal);
 
 }  // namespace ikplay

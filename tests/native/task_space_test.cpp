@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "ikplay/chain_analysis.hpp"
 #include "ikplay/solvers/ik_solver.hpp"
 #include "kinematic_fixtures.hpp"
 
@@ -53,7 +54,7 @@ TEST(TaskSpace, APlanarThreeLinkArmHasAFiniteConditionNumberAtOrdinaryPosesAndKe
 
 TEST(TaskSpace, ASpatialArmKeepsAllSixRows) {
   const Model model = fixtures::loadRobot("ur5.json");
-  const TaskSpace space = taskSpace(model, handGoal(true));
+  const TaskSpace space = taskSpace(model, handGoal(true), planeNormal(model));
   EXPECT_FALSE(space.planar);
   EXPECT_EQ(space.projection.rows(), 6);
   EXPECT_TRUE(space.projection.isApprox(Eigen::MatrixXd::Identity(6, 6)));

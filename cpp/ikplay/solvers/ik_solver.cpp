@@ -97,7 +97,7 @@ struct IkSolver::State {
       throw;
     }
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
-    task = ikplay::taskSpace(c.model, c.goals);
+    task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
   }
 
   // Singular values of the Jacobian over the task directions (a planar arm's zero rows left out).

@@ -18,7 +18,7 @@ ReachEvidence::ReachEvidence(const Model& model) : model_(&model) {
   KinematicsData data;
   const std::vector<double> zero(model.dof(), 0.0);
   forwardKinematics(model, zero, data);
-  const std::optional<glm::dvec3> normal = planeNormal(model);
+  const std::optional<glm::dvec3> normal = ikplay::planeNormal(model);
   planar_ = normal.has_value();
   if (planar_) normal_ = *normal;
   for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {

@@ -12,6 +12,7 @@
 //     the stop is `stalled`: the words may under-claim, never over-claim.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ class ReachEvidence {
   explicit ReachEvidence(const Model& model);
   // The largest finite reach of an effector's chain (the chain's size; 1 when none is finite).
   double largestReach() const;
+  // The normal of the plane the chain moves in (chain_analysis.hpp), or nullopt.
+  std::optional<glm::dvec3> planeNormal() const { return planar_ ? std::optional<glm::dvec3>(normal_) : std::nullopt; }
   // Rules 1 and 2 for the goals as they are: the reason in words, or empty.
   std::string beyondReach(const std::vector<Goal>& goals, double tolerance) const;
   // Rule 3 at `point` (its kinematics, Jacobian and error current): the reason in words, or empty.

@@ -6,6 +6,7 @@
 //   node bench/run.mjs [--n N] [--sets ur5,threelink-far,...] [--out FILE.md]
 import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { loadIkplay } from '../wasm_bindings/node.mjs';
 
@@ -129,6 +130,7 @@ function distanceRatios(rows, jacobianMethods) {
       const within = ratios.filter((q) => q <= DISTANCE_SLACK).length / ratios.length;
       const jacobian = jacobianMethods.has(r.solver);
       const worst = Math.max(...ratios);
+      r.worst = worst;
       lines.push(
         `| ${set} | ${r.solver} | ${jacobian ? 'yes' : 'no'} | ${fixed(median(ratios), 4)} | ${fixed(worst, 4)} | ` +
           `${fixed(100 * within, 1)} % | ${fixed(median(r.distances), 4)} | ${statusText(r.statuses)} |`,
@@ -142,6 +144,32 @@ function distanceRatios(rows, jacobianMethods) {
     }
   }
   return { table: lines.join('\n'), findings };
+}
+
+/**
+ * One line per method (and KDL): its success % with default options on each reachable set (WebAssembly; KDL native),
+ * and its largest final-distance ratio on each unreachable set. For the README.
+ */
+function summary(reachableRows, ratioRows) {
+  const reachableSets = [...new Set(reachableRows.map((r) => r.set))];
+  const beyondSets = [...new Set(ratioRows.map((r) => r.set))];
+  const solvers = [...new Set(reachableRows.concat(ratioRows).map((r) => r.solver))];
+  const lines = [
+    `| method | ${[...reachableSets.map((s) => `${s} success %`), ...beyondSets.map((s) => `${s} max ratio`)].join(' | ')} |`,
+    `| --- | ${[...reachableSets, ...beyondSets].map(() => '---:').join(' | ')} |`,
+  ];
+  const cell = (rows, set, solver, value) => {
+    const r = rows.find((x) => x.set === set && x.solver === solver && !Object.keys(x.options ?? {}).length);
+    return !r ? '' : r.applies === false ? 'n/a' : value(r);
+  };
+  for (const solver of solvers) {
+    const cells = [
+      ...reachableSets.map((set) => cell(reachableRows, set, solver, (r) => fixed(100 * r.success, 1))),
+      ...beyondSets.map((set) => cell(ratioRows, set, solver, (r) => fixed(r.worst, 3))),
+    ];
+    lines.push(`| ${solver} | ${cells.join(' | ')} |`);
+  }
+  return lines.join('\n');
 }
 
 const goal = (ok, text) => `- ${ok ? 'met' : 'NOT met'}: ${text}`;
@@ -179,6 +207,8 @@ function machine() {
 }
 
 const started = Date.now();
+// The machine may be shared: the load when the run began goes into the report beside the times.
+const loadAtStart = loadavg().map((v) => v.toFixed(2));
 const options = parseArgs(process.argv.slice(2));
 const ik = await loadIkplay();
 const methods = ik.solverMethods.map((m) => m.name);
@@ -224,7 +254,7 @@ const minutes = (Date.now() - started) / 60000;
 const date = new Date().toISOString().slice(0, 10);
 const report = `# Benchmark, ${date}
 
-Machine: ${machine()}.
+Machine: ${machine()}; load average at the start ${loadAtStart.join(', ')} (1, 5, 15 min).
 Produced by \`npm run bench\` (bench/run.mjs, ${options.n} targets per set, ${fixed(minutes)} minutes). Every method
 of the core's table (\`ik.solverMethods\`) with its default options (\`defaultSolverOptions\`, what a scene without a
 \`solver\` section gets); the set fixes only the tolerances (1e-5 m and 1e-5 rad) and the time budget (5 ms per target).
@@ -242,6 +272,17 @@ targets, from the mid-limit pose. threelink: the lecture's three-link planar arm
 continuous), position targets by forward kinematics of random poses, from the straight pose. The "-far" sets:
 position targets at 1.2 to 3 times the chain's reach bound from its first moving joint (in the plane for threelink),
 which no pose reaches.
+
+## Summary
+
+Default options; success on the reachable sets (WebAssembly; KDL native), and on the unreachable sets the largest
+ratio of a method's final distance to the best any method reached on the same target (1 is the best; n/a: the method
+does not take the set).
+
+${summary(
+  reachable,
+  beyond.filter((r) => r.distances || r.applies === false),
+)}
 
 ## Reachable targets
 

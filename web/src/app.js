@@ -104,7 +104,7 @@ export class App extends EventTarget {
     if (!missing.length && targets.length === current.length) return false;
     const pose = this.pose.length === this.scene.dof ? this.pose : this.scene.defaultPose();
     const added = missing.map((e) => e.name);
-    targets.push(...automaticTargets(this.scene, pose, added));
+    targets.push(...automaticTargets(this.ik, this.scene, pose, added));
     this.document.edit((doc) => (doc.targets = targets), { ...detail, record: false });
     return true;
   }

@@ -23,14 +23,20 @@ val toFloat64(const Vector& v) {
   return toFloat64Array(v.data(), static_cast<size_t>(v.size()));
 }
 
+// Where a run stands, as step reports and solve results both say it.
+val outcomeToJs(SolveStatus status, const std::string& reason, double error, double closestError) {
+  val out = val::object();
+  out.set("status", std::string(statusName(status)));
+  out.set("reason", reason);
+  out.set("error", error);
+  out.set("closestError", closestError);
+  return out;
+}
+
 // The fields a step report and the iteration-0 report share.
 val stepReportToJs(const IkSolver& solver, const StepReport& r) {
-  val out = val::object();
+  val out = outcomeToJs(r.status, r.reason, r.error, r.closestError);
   out.set("iteration", r.iteration);
-  out.set("status", std::string(statusName(r.status)));
-  out.set("reason", r.reason);
-  out.set("error", r.error);
-  out.set("closestError", r.closestError);
   out.set("delta", toFloat64Array(r.delta));
   out.set("stepNorm", r.stepNorm);
   out.set("damping", r.damping);
@@ -87,17 +93,14 @@ class SolverHandle {
   val solve() {
     return guarded([&] {
       const SolveResult r = solver_.solve();
-      val out = val::object();
-      out.set("status", std::string(statusName(r.status)));
-      out.set("reason", r.reason);
+      val out = outcomeToJs(r.status, r.reason, r.error, r.closestError);
       out.set("iterations", r.iterations);
       out.set("restarts", r.restarts);
-      out.set("pose", toFloat64Array(r.pose));
-      out.set("error", r.error);
       out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
-      out.set("closestPose", toFloat64Array(r.closestPose));
-      out.set("closestError", r.closestError);
-      out.set("lastPose", toFloat64Array(r.lastPose));
+      for (const auto& [key, pose] :
+           {std::pair{"pose", &r.pose}, {"closestPose", &r.closestPose}, {"lastPose", &r.lastPose}}) {
+        out.set(key, toFloat64Array(*pose));
+      }
       val solutions = val::array();
       for (const auto& s : r.solutions) solutions.call<void>("push", toFloat64Array(s));
       out.set("solutions", solutions);

@@ -47,6 +47,11 @@ const iiwa14 = {
   ].map(([d, alpha, range]) => ({ type: 'revolute', a: 0, alpha, d, theta: 0, limits: [-deg(range), deg(range)] })),
 };
 
+/** An industrial arm from its DH table: a full-pose goal solved by lm from the middle of its joint ranges. */
+function industrialArm(label, about, doc, goal) {
+  return { label, about, doc, goal, orientation: true, start: 'mid-limits', solver: { method: 'lm' } };
+}
+
 function snake(count) {
   const links = [];
   for (let i = 1; i <= count; i++) {
@@ -146,42 +151,30 @@ export const presets = {
     // null-space gain shows the control expression pulling the arm toward its rest pose.
     solver: { method: 'pinv-svd', nullspaceGains: 0.1 },
   },
-  puma560: {
-    label: 'PUMA 560 (standard DH)',
-    about: 'Corke\u2019s PUMA 560 table; full pose goal (position and orientation).',
-    doc: () => dhScene(puma560.name, puma560),
-    goal: [0.4, 0.6, -0.9, 0.3, 0.7, 0.2],
-    orientation: true,
-    start: 'mid-limits',
-    solver: { method: 'lm' },
-  },
-  ur5: {
-    label: 'UR5 (standard DH)',
-    about: 'Universal Robots UR5, joint ranges \u00b1360\u00b0; full pose goal.',
-    doc: () => dhScene('UR5', ur5),
-    goal: [0.5, -1.2, 1.4, -1.5, -1.2, 0.4],
-    orientation: true,
-    start: 'mid-limits',
-    solver: { method: 'lm' },
-  },
-  iiwa14: {
-    label: 'KUKA LBR iiwa 14 (standard DH)',
-    about: 'A 7-joint redundant arm with its datasheet limits; full pose goal.',
-    doc: () => dhScene('KUKA LBR iiwa 14', iiwa14),
-    goal: [0.4, 0.7, -0.3, -1.2, 0.5, 0.8, 0.2],
-    orientation: true,
-    start: 'mid-limits',
-    solver: { method: 'lm' },
-  },
-  panda: {
-    label: 'Franka Panda (modified DH)',
-    about: 'Craig\u2019s proximal convention, flange and tool transform; full pose goal.',
-    doc: () => dhScene(panda.name, panda),
-    goal: [0.3, -0.4, 0.2, -2.2, 0.1, 1.9, 0.6],
-    orientation: true,
-    start: 'mid-limits',
-    solver: { method: 'lm' },
-  },
+  puma560: industrialArm(
+    'PUMA 560 (standard DH)',
+    'Corke\u2019s PUMA 560 table; full pose goal (position and orientation).',
+    () => dhScene(puma560.name, puma560),
+    [0.4, 0.6, -0.9, 0.3, 0.7, 0.2],
+  ),
+  ur5: industrialArm(
+    'UR5 (standard DH)',
+    'Universal Robots UR5, joint ranges \u00b1360\u00b0; full pose goal.',
+    () => dhScene('UR5', ur5),
+    [0.5, -1.2, 1.4, -1.5, -1.2, 0.4],
+  ),
+  iiwa14: industrialArm(
+    'KUKA LBR iiwa 14 (standard DH)',
+    'A 7-joint redundant arm with its datasheet limits; full pose goal.',
+    () => dhScene('KUKA LBR iiwa 14', iiwa14),
+    [0.4, 0.7, -0.3, -1.2, 0.5, 0.8, 0.2],
+  ),
+  panda: industrialArm(
+    'Franka Panda (modified DH)',
+    'Craig\u2019s proximal convention, flange and tool transform; full pose goal.',
+    () => dhScene(panda.name, panda),
+    [0.3, -0.4, 0.2, -2.2, 0.1, 1.9, 0.6],
+  ),
   snake: {
     label: '40-link snake',
     about: 'Forty revolute joints with alternating axes; a position goal for the head.',

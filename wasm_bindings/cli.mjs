@@ -213,6 +213,7 @@ async function main(argv) {
   // Batch work: compile the module with V8's optimising compiler up front instead of tiering up while solving,
   // which otherwise puts compile pauses into the first solves' times.
   setFlagsFromString('--no-liftoff');
+  setFlagsFromString('--no-wasm-lazy-compilation');
   const [command, ...rest] = argv;
   if (command === undefined) {
     process.stdout.write(`${USAGE}\n`);

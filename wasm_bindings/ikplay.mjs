@@ -334,7 +334,7 @@ export function createApi(core) {
     }
   }
 
-  return {
+  const api = {
     Scene,
     Solver,
     /** The method table: name, label, summary, formulas, supports, parameters with defaults, ranges and docs. */
@@ -359,6 +359,42 @@ export function createApi(core) {
     /** Number of core objects not yet disposed (for leak checks). */
     liveObjects: () => core.liveObjects(),
   };
+  warmUp(api);
+  return api;
+}
+
+// The engine compiles a WebAssembly function when it is first called; a first solve would pay for that inside its
+// time budget (lm's default 5 ms, which a cold UR5 solve then spent on 4 iterations). One small untimed solve per
+// method at load compiles the solvers' code first, a few milliseconds once.
+const WARM_UP_SCENE = {
+  format: 'ikplay-scene',
+  version: 1,
+  name: 'warm-up',
+  links: [
+    { name: 'a', parent: null, joint: { type: 'revolute', axis: [0, 0, 1], limits: [-3, 3] } },
+    { name: 'b', parent: 'a', origin: { xyz: [1, 0, 0] }, joint: { type: 'revolute', axis: [0, 1, 0] } },
+    { name: 'c', parent: 'b', origin: { xyz: [1, 0, 0] }, joint: { type: 'revolute', axis: [0, 0, 1] } },
+  ],
+  effectors: [{ name: 'tip', link: 'c', offset: [0.5, 0, 0] }],
+};
+
+function warmUp(api) {
+  const scene = api.loadScene(WARM_UP_SCENE);
+  try {
+    for (const { name, supports } of api.solverMethods) {
+      if (name === 'analytic2') continue;
+      const target = {
+        effector: 'tip',
+        position: [0.8, 0.9, 0.6],
+        ...(supports.orientation ? { quaternion: [0, 0, 0, 1] } : {}),
+      };
+      const solver = scene.createSolver({ method: name, targets: [target], maxIterations: 20, timeBudgetMs: 0 });
+      solver.solve();
+      solver.dispose();
+    }
+  } finally {
+    scene.dispose();
+  }
 }
 
 /**

@@ -31,6 +31,17 @@ std::vector<Goal> positionGoal(int effector, const glm::dvec3& position) {
   return {goal};
 }
 
+// A position goal for every effector at forward kinematics of a random pose: reachable by construction.
+std::vector<Goal> reachableGoals(const Model& model, std::mt19937& rng) {
+  KinematicsData data;
+  forwardKinematics(model, fixtures::randomPose(model, rng), data);
+  std::vector<Goal> goals;
+  for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
+    goals.push_back(positionGoal(e, data.effectors[e].translation)[0]);
+  }
+  return goals;
+}
+
 double distanceOf(const Model& model, const std::vector<double>& pose, const Goal& goal) {
   KinematicsData data;
   forwardKinematics(model, pose, data);
@@ -95,13 +106,7 @@ TEST(SolverTruth, NoMethodCallsAReachableTargetUnreachable) {
   const Model arms[] = {threeLinkArm(), fixtures::loadRobot("ur5.json"), fixtures::loadRobot("tree4.json")};
   for (const Model& model : arms) {
     for (int trial = 0; trial < 25; ++trial) {
-      const std::vector<double> target = fixtures::randomPose(model, rng);
-      KinematicsData data;
-      forwardKinematics(model, target, data);
-      std::vector<Goal> goals;
-      for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
-        goals.push_back(positionGoal(e, data.effectors[e].translation)[0]);
-      }
+      const std::vector<Goal> goals = reachableGoals(model, rng);
       for (const std::string& method : methodsBut({"analytic2"})) {
         if (method == "ccd" && goals.size() > 1) continue;
         SolverOptions options = defaultSolverOptions(method);
@@ -144,13 +149,7 @@ TEST(SolverTruth, ALocalMinimumOfAReachableTreeIsStalledNotUnreachable) {
   std::mt19937 rng(3);
   int stalled = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    const std::vector<double> target = fixtures::randomPose(model, rng);
-    KinematicsData data;
-    forwardKinematics(model, target, data);
-    std::vector<Goal> goals;
-    for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
-      goals.push_back(positionGoal(e, data.effectors[e].translation)[0]);
-    }
+    const std::vector<Goal> goals = reachableGoals(model, rng);
     const SolveResult result =
         IkSolver(model, goals, defaultSolverOptions("fabrik"), std::vector<double>(model.dof(), 0.0)).solve();
     EXPECT_NE(result.status, SolveStatus::Unreachable) << result.reason;

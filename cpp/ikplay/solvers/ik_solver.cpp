@@ -341,12 +341,10 @@ void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose
 }
 
 const std::vector<double>& IkSolver::pose() const { return state_->c.point.pose; }
-const std::vector<double>& IkSolver::start() const { return state_->start; }
 SolveStatus IkSolver::status() const { return state_->status; }
 const std::string& IkSolver::reason() const { return state_->reason; }
 int IkSolver::iteration() const { return state_->iteration; }
 std::vector<GoalError> IkSolver::errors() const { return state_->c.errors; }
-double IkSolver::closestError() const { return state_->closestError; }
 const std::vector<TraceEntry>& IkSolver::trace() const { return state_->trace; }
 const Model& IkSolver::model() const { return state_->c.model; }
 const std::vector<Goal>& IkSolver::goals() const { return state_->c.goals; }

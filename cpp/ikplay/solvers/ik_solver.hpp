@@ -51,12 +51,10 @@ class IkSolver {
   void setGoals(std::vector<Goal> goals, const std::vector<double>& pose);
 
   const std::vector<double>& pose() const;
-  const std::vector<double>& start() const;
   SolveStatus status() const;
   const std::string& reason() const;
   int iteration() const;
   std::vector<GoalError> errors() const;  // at the current pose
-  double closestError() const;
   const std::vector<TraceEntry>& trace() const;
   const Model& model() const;
   const std::vector<Goal>& goals() const;

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "ikplay/jacobian.hpp"
-#include "ikplay/jacobian_inverse.hpp"
 #include "ikplay/solvers/pseudoinverse.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 

@@ -263,6 +263,8 @@ export interface MethodSupport {
   nullspace: boolean;
   /** Its step is a joint velocity integrated by an Euler step (stepSize, maxJointStep). */
   velocityStep: boolean;
+  /** Restarts from random poses by its own rule (lm); the others restart after a stall only with a time budget. */
+  restarts: boolean;
 }
 
 interface SolverParameterCommon {

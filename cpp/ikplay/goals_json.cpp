@@ -190,7 +190,8 @@ std::string solverMethodsJson() {
                          {"multipleEffectors", s.multipleEffectors},
                          {"limits", s.limits},
                          {"nullspace", s.nullspace},
-                         {"velocityStep", s.velocityStep}}},
+                         {"velocityStep", s.velocityStep},
+                         {"restarts", s.restarts}}},
                        {"parameters", parameters}});
   }
   return methods.dump();

@@ -217,6 +217,50 @@ TEST(SolverTruth, MethodsWithoutNullSpaceControlIgnoreTheBiasAndStopAtTolerance)
   }
 }
 
+// The restarts end by maxRestarts here, not by the clock (the budget is far away), so the test does not depend on
+// the machine's speed.
+TEST(SolverTruth, WithABudgetEveryMethodRestartsAfterAStallAndGetsCloseToTheBestApproach) {
+  const Model model = fixtures::loadRobot("puma560.json");
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 6; ++trial) {
+    const glm::dvec3 direction =
+        glm::normalize(glm::dvec3(std::normal_distribution<double>()(rng), std::normal_distribution<double>()(rng),
+                                  std::normal_distribution<double>()(rng)));
+    const std::vector<Goal> goals = positionGoal(0, 2.0 * direction);  // twice PUMA's reach
+    std::vector<std::pair<std::string, double>> reached;
+    double best = 1e300;
+    for (const std::string& method : methodsBut({"analytic2"})) {
+      SolverOptions options = defaultSolverOptions(method);
+      options.timeBudgetMs = 1e6;
+      options.maxRestarts = 100;
+      options.recordTrace = true;
+      IkSolver solver(model, goals, options, midLimitPose(model));
+      const SolveResult result = solver.solve();
+      EXPECT_EQ(result.status, SolveStatus::Unreachable) << method;
+      EXPECT_GT(result.restarts, 0) << method;
+      // Restarts are in the trace: replaying it reaches the solver's last pose.
+      const std::vector<double> replayed = replayTrace(midLimitPose(model), result.trace);
+      for (size_t i = 0; i < replayed.size(); ++i) EXPECT_NEAR(replayed[i], solver.pose()[i], 1e-9) << method;
+      reached.emplace_back(method, result.error);
+      best = std::min(best, result.error);
+    }
+    for (const auto& [method, error] : reached) {
+      // The closest approach to a target beyond reach is a stretched, singular pose, where the LU route's J J^T has no
+      // inverse: pinv stops short of it by construction (its status says singular on reachable targets there).
+      if (method != "pinv") EXPECT_LE(error, 1.05 * best) << method << " trial " << trial;
+    }
+  }
+}
+
+TEST(SolverTruth, WithoutABudgetOnlyLmRestarts) {
+  const Model model = fixtures::loadRobot("puma560.json");
+  for (const std::string& method : methodsBut({"analytic2", "lm"})) {
+    const SolveResult result =
+        IkSolver(model, positionGoal(0, {1.5, 0.5, 0.3}), defaultSolverOptions(method), midLimitPose(model)).solve();
+    EXPECT_EQ(result.restarts, 0) << method;
+  }
+}
+
 TEST(SolverTruth, EverySolverSolvesAChainWithAHelicalJoint) {
   // A screw lifting a planar two-link arm: only the screw reaches heights off the plane.
   Model model;

@@ -43,7 +43,6 @@ struct IkSolver::State {
   std::unique_ptr<MethodStep> step;
   std::optional<ReachEvidence> evidence;
   std::string beyondReach;  // rules 1 and 2 of the evidence for the current goals (empty: none)
-  TaskSpace task;           // the directions the goals can move in, for the Jacobian's figures
   std::vector<double> start;
 
   int iteration = 0;
@@ -52,6 +51,7 @@ struct IkSolver::State {
   std::string reason;
   double windowError = 0.0;  // the error where the current progress window began
   int windowCount = 0;       // moves into the window
+  int searchStart = 0;       // the iteration the current search began at (0, or the driver's last restart)
   std::vector<double> closestPose;
   std::vector<GoalError> closestErrors;
   double closestError = 0.0;
@@ -97,13 +97,13 @@ struct IkSolver::State {
       throw;
     }
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
-    task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
+    c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
   }
 
   // Singular values of the Jacobian over the task directions (a planar arm's zero rows left out).
   std::vector<double> taskSingularValues() const {
     if (!c.usesJacobian) return {};
-    const Eigen::VectorXd sigma = singularValues(task.projection * c.point.jacobian);
+    const Eigen::VectorXd sigma = singularValues(c.task.projection * c.point.jacobian);
     return std::vector<double>(sigma.data(), sigma.data() + sigma.size());
   }
 
@@ -111,6 +111,7 @@ struct IkSolver::State {
     c.point.pose = pose;
     c.random = Random(c.options.seed);
     iteration = 0;
+    searchStart = 0;
     restarts = 0;
     status = SolveStatus::Running;
     reason.clear();
@@ -143,6 +144,26 @@ struct IkSolver::State {
         evidence->stationaryPointingAt(c.goals, closest, closestErrors, c.options.positionTolerance);
     if (!pointing.empty()) return stop(SolveStatus::Unreachable, "unreachable: " + pointing);
     stop(otherwise, std::move(words));
+  }
+
+  // A search that cannot go on from here (stalled, diverged, singular, or at its iteration limit). With a time budget
+  // a method that does not restart by itself starts again from a random pose within the sampling ranges, as lm does,
+  // while the budget and maxRestarts last, each search with its own maxIterations (the closest approach is kept
+  // across restarts); without a budget, or out of restarts, the search ends.
+  void giveUp(SolveStatus otherwise, std::string words) {
+    if (c.options.timeBudgetMs <= 0.0 || method->supports.restarts || restarts >= c.options.maxRestarts) {
+      return endSearch(otherwise, std::move(words));
+    }
+    ++restarts;
+    restarted = true;
+    for (int i = 0; i < c.model.dof(); ++i)
+      c.point.pose[i] = c.random.uniform(c.sampling.lower[i], c.sampling.upper[i]);
+    c.refresh();
+    step->reset(c);
+    windowCount = 0;
+    windowError = c.point.error.norm();
+    // This iteration ends at the new start: its trace entry records the jump, so replaying the trace still works.
+    if (options.recordTrace) trace.back() = traceEntry();
   }
 
   double stepNorm() const {
@@ -183,11 +204,11 @@ struct IkSolver::State {
       case StepOutcome::Unreachable:
         return stop(SolveStatus::Unreachable, "unreachable: the target lies outside the arm's annulus or plane");
       case StepOutcome::Singular:
-        return endSearch(SolveStatus::Singular, "no step can be solved here: the Jacobian is singular");
+        return giveUp(SolveStatus::Singular, "no step can be solved here: the Jacobian is singular");
       case StepOutcome::Stalled:
-        return endSearch(SolveStatus::Stalled, restarts > 0 ? "the method can make no further progress after " +
-                                                                  std::to_string(restarts) + " restarts"
-                                                            : "the method can make no further progress from here");
+        return giveUp(SolveStatus::Stalled, restarts > 0 ? "the method can make no further progress after " +
+                                                               std::to_string(restarts) + " restarts"
+                                                         : "the method can make no further progress from here");
       case StepOutcome::Restarted:
         windowCount = 0;
         windowError = error;
@@ -198,22 +219,22 @@ struct IkSolver::State {
           windowCount = 0;
           windowError = error;
           if (error > kDivergence * started) {
-            return endSearch(SolveStatus::Diverged, "the error grew from " + numberText(started) + " to " +
-                                                        numberText(error) + " over the last " +
-                                                        std::to_string(c.options.stallIterations) + " iterations");
+            return giveUp(SolveStatus::Diverged, "the error grew from " + numberText(started) + " to " +
+                                                     numberText(error) + " over the last " +
+                                                     std::to_string(c.options.stallIterations) + " iterations");
           }
           if (error > started * (1.0 - c.options.stallTolerance)) {
-            return endSearch(SolveStatus::Stalled, "a local minimum: the error fell by less than " +
-                                                       numberText(c.options.stallTolerance) + " of itself over " +
-                                                       std::to_string(c.options.stallIterations) + " iterations");
+            return giveUp(SolveStatus::Stalled, "a local minimum: the error fell by less than " +
+                                                    numberText(c.options.stallTolerance) + " of itself over " +
+                                                    std::to_string(c.options.stallIterations) + " iterations");
           }
         }
         break;
       case StepOutcome::Rejected:
         break;
     }
-    if (iteration >= c.options.maxIterations) {
-      endSearch(SolveStatus::MaxIterations, "iteration limit " + std::to_string(c.options.maxIterations) + " reached");
+    if (iteration - searchStart >= c.options.maxIterations) {
+      giveUp(SolveStatus::MaxIterations, "iteration limit " + std::to_string(c.options.maxIterations) + " reached");
     }
   }
 
@@ -351,7 +372,7 @@ const std::vector<Goal>& IkSolver::goals() const { return state_->c.goals; }
 const SolverOptions& IkSolver::options() const { return state_->options; }
 const SolverMethodInfo& IkSolver::method() const { return *state_->method; }
 
-const TaskSpace& IkSolver::taskSpace() const { return state_->task; }
+const TaskSpace& IkSolver::taskSpace() const { return state_->c.task; }
 
 AppliedInverse IkSolver::appliedInverse(const Eigen::MatrixXd& jacobian) const {
   return state_->step->inverse(state_->c, jacobian);

@@ -25,6 +25,9 @@ namespace ikplay {
 //  - diverged: a window ended with an error more than 10 % larger than it began with;
 //  - singular: no step can be solved at this pose (pinv's LU on a singular J, a vanishing step);
 //  - max-iterations, timeout: the limits, while still improving.
+// With a time budget, every method that does not restart by itself (all but lm) starts again from a random pose
+// when a search ends stalled, diverged, singular or at its iteration limit, while maxRestarts lasts; the solve then
+// ends at the budget (unreachable with the evidence, else timeout) or out of restarts.
 class IkSolver {
  public:
   // Throws InvalidInput for bad goals ("targets[i]..."), options ("solver.<name>"), start pose ("pose: ..."), and

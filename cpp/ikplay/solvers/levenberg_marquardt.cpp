@@ -238,7 +238,7 @@ extern const SolverMethodInfo kLevenbergMarquardtMethod{
     "Damped Gauss\u2013Newton trials with Nielsen's damping update, projected onto the limits; random restarts "
     "within the time budget when it stalls.",
     {R"(\Delta\theta = (J^{\mathsf T}J + \mu I)^{-1} J^{\mathsf T} e)"},
-    {true, true, true, true, true, false},
+    {true, true, true, true, true, false, true},
     {"damping", "maxRestarts", "seed", "restartIterations", "restartTolerance", "nullspaceGains", "restPose",
      "settleTolerance", "limits", "stepSize", "svdCutoff"},
     {{"timeBudgetMs", 5.0}, {"maxIterations", 100000}, {"maxRestarts", 100000}},

@@ -54,6 +54,7 @@ namespace {
 
 // No single matrix describes the step: each singular direction is clamped by an amount that depends on the error.
 class SelectivelyDampedStep final : public VelocityStep {
+  bool overTaskRows() const override { return false; }
   bool velocity(const SolverContext& c, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
                 Eigen::VectorXd& velocity) override {
     selectivelyDampedStep(jacobian, error, c.options.svdCutoff, velocity);

@@ -11,6 +11,7 @@
 #include "ikplay/model.hpp"
 #include "ikplay/solvers/joint_bounds.hpp"
 #include "ikplay/solvers/solver_types.hpp"
+#include "ikplay/task_space.hpp"
 
 namespace ikplay {
 
@@ -58,6 +59,7 @@ struct SolverContext {
   std::vector<bool> continuous;  // periodic joints without limits: kept in (-pi, pi]
   Eigen::VectorXd rest;          // the null-space bias' rest pose
   Eigen::VectorXd gains;         // and its gains (all 0: no bias)
+  TaskSpace task;                // the directions the goals can move in (a planar chain's plane)
   SolverPoint point;
   std::vector<GoalError> errors;  // per goal at point.pose
   std::vector<double> previous;   // the pose before this iteration

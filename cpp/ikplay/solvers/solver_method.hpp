@@ -42,6 +42,7 @@ struct MethodSupport {
   bool limits = false;             // keeps joint limits (`limits` mode)
   bool nullspace = false;          // null-space bias toward a rest pose (nullspaceGains, restPose)
   bool velocityStep = false;       // its step is a joint velocity integrated by an Euler step (stepSize, clamps)
+  bool restarts = false;           // restarts from random poses by its own rule (lm); others restart by the driver's
 };
 
 // One iteration of a method over the solver's context (solver_context.hpp). Objects hold the method's own

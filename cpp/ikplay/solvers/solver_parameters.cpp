@@ -52,7 +52,9 @@ const std::vector<SolverParameter> kParameters = {
      "off: ignored; clamp: every step clamped into the limits; nullspace: overshooting joints pushed back through "
      "the null space, then clamped.",
      &O::limits, 0, 2, false, 0, 2, 1},
-    {"maxRestarts", "random restarts", "lm: restarts from a random pose within the limits after a stall.",
+    {"maxRestarts", "random restarts",
+     "Restarts from a random pose within the limits after a stall: lm always, every other iterative method when a "
+     "time budget is set.",
      &O::maxRestarts, 0, 1e9, false, 0, 200, 1},
     {"seed", "random seed", "The restarts' random generator (deterministic).", &O::seed, 0, 9007199254740991.0, false,
      0, 1000, 1},

@@ -40,8 +40,13 @@ StepOutcome VelocityStep::iterate(SolverContext& c) {
 // chattered around a pose that was no closer.
 bool VelocityStep::solveWithinLimits(SolverContext& c) {
   const int dof = c.model.dof();
-  const Eigen::VectorXd error = c.clampedError();
-  if (!velocity(c, c.point.jacobian, error, step_)) return false;
+  // A planar chain solves over its plane's rows (task_space.hpp): the rows it can never move are zero, and would make
+  // the lecture's LU route J^T (J J^T)^-1 singular at every pose; the other routes give the same step either way.
+  const bool planar = c.task.planar && overTaskRows();
+  if (planar) jacobian_.noalias() = c.task.projection * c.point.jacobian;
+  const Eigen::MatrixXd& jacobian = planar ? jacobian_ : c.point.jacobian;
+  const Eigen::VectorXd error = planar ? Eigen::VectorXd(c.task.projection * c.clampedError()) : c.clampedError();
+  if (!velocity(c, jacobian, error, step_)) return false;
   if (c.options.limits != LimitsMode::Clamp || c.hasBias()) return true;
   held_.assign(dof, false);
   for (int round = 0; round < dof; ++round) {
@@ -55,7 +60,7 @@ bool VelocityStep::solveWithinLimits(SolverContext& c) {
       }
     }
     if (!holding) return true;
-    masked_ = c.point.jacobian;
+    masked_ = jacobian;
     remaining_ = error;
     heldStep_.setZero(dof);
     for (int i = 0; i < dof; ++i) {

@@ -16,6 +16,10 @@ class VelocityStep : public MethodStep {
   StepOutcome iterate(SolverContext& context) final;
 
  protected:
+  // Whether the velocity may be solved over a planar chain's task rows (sdls may not: it reads the rows in blocks of
+  // three, one per goal part).
+  virtual bool overTaskRows() const { return true; }
+
   // The joint velocity for error `error` at Jacobian `jacobian` into `velocity` (sized to the dof); false when none
   // can be solved (singular J for the LU route, J J^T e = 0 for the transpose).
   virtual bool velocity(const SolverContext& context, const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& error,
@@ -25,6 +29,7 @@ class VelocityStep : public MethodStep {
   bool solveWithinLimits(SolverContext& context);
 
   Eigen::VectorXd step_;
+  Eigen::MatrixXd jacobian_;   // a planar chain's J over its plane
   std::vector<bool> held_;     // joints held at a limit in this step
   Eigen::MatrixXd masked_;     // J without the held joints' columns
   Eigen::VectorXd remaining_;  // the error less the held joints' motion

@@ -147,8 +147,8 @@ export const presets = {
         effectors: [{ name: 'hand', link: 'link3', offset: [0.6, 0, 0] }],
       }),
     goal: [0.9, 0.9, -1.2],
-    // J is 3×3 with a zero v_z row on a planar arm: the LU route finds it singular, the SVD route does not. A small
-    // null-space gain shows the control expression pulling the arm toward its rest pose.
+    // Two task rows (the plane) for three joints: one dimension of null space, where a small gain shows the control
+    // expression pulling the arm toward its rest pose.
     solver: { method: 'pinv-svd', nullspaceGains: 0.1 },
   },
   puma560: industrialArm(

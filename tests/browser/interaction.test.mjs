@@ -38,6 +38,8 @@ test('a target dragged with the mouse through the gizmo moves, and a step then r
   assert.equal(await page.locator('#undo').isEnabled(), true, 'the drag is an undo step');
   await page.click('[data-action=reset]');
   await page.click('[data-action=step]');
+  // The plot redraws on the next animation frame, as it does for every step.
+  await frames(page);
   const [, errors] = await ikplay(() => window.ikplay.plotData());
   assert.equal(errors.length, 2);
   assert.ok(errors[1] < errors[0], `one step: ${errors[0]} -> ${errors[1]}`);

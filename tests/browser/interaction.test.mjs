@@ -74,6 +74,7 @@ test('a race: two solvers step together and both are plotted', async () => {
   assert.ok((await page.locator('.label.tag', { hasText: 'B · transpose' }).count()) === 1, 'B is drawn');
   await page.screenshot({ path: `${artifacts}race-1280x800.png` });
   await page.locator('.lil-controller:has-text("race") input[type=checkbox]').uncheck();
+  await frames(page);
   assert.equal((await ikplay(() => window.ikplay.plotData())).length, 2, 'one solver again');
 });
 

@@ -252,6 +252,31 @@ TEST(SolverTruth, WithABudgetEveryMethodRestartsAfterAStallAndGetsCloseToTheBest
   }
 }
 
+// Each search after a restart has its own maxIterations: the limit counts from the restart, so a search that ends at
+// its limit does not leave every later search a single iteration.
+TEST(SolverTruth, EachRestartedSearchGetsItsOwnIterationLimit) {
+  const Model model = fixtures::loadRobot("puma560.json");
+  const std::vector<Goal> goals = positionGoal(0, {1.2, 1.2, 0.6});  // beyond reach: every search ends at a stall
+  for (const std::string method : {"transpose", "dls", "pinv-svd"}) {
+    SolverOptions options = defaultSolverOptions(method);
+    options.timeBudgetMs = 1e6;
+    options.maxIterations = 12;
+    options.maxRestarts = 6;
+    IkSolver solver(model, goals, options, midLimitPose(model));
+    std::vector<int> restartsAt;
+    while (solver.status() == SolveStatus::Running) {
+      const StepReport report = solver.step();
+      if (report.restarted) restartsAt.push_back(report.iteration);
+    }
+    ASSERT_EQ(restartsAt.size(), 6u) << method;
+    EXPECT_EQ(solver.status(), SolveStatus::Unreachable) << method;
+    for (size_t k = 1; k < restartsAt.size(); ++k) {
+      EXPECT_GE(restartsAt[k] - restartsAt[k - 1], 2) << method << " restart " << k;
+      EXPECT_LE(restartsAt[k] - restartsAt[k - 1], options.maxIterations) << method << " restart " << k;
+    }
+  }
+}
+
 TEST(SolverTruth, WithoutABudgetOnlyLmRestarts) {
   const Model model = fixtures::loadRobot("puma560.json");
   for (const std::string& method : methodsBut({"analytic2", "lm"})) {

@@ -10,23 +10,13 @@
 #include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/number_text.hpp"
+#include "ikplay/limits.hpp"
 #include "ikplay/solvers/reach_evidence.hpp"
+#include "ikplay/solvers/solver_problem.hpp"
 #include "ikplay/task_space.hpp"
 
 namespace ikplay {
 namespace {
-
-// Every enabled goal is one the method can take: orientation goals only for methods that support them.
-void checkGoalsForMethod(const SolverMethodInfo& method, const Model& model, std::vector<Goal>& goals) {
-  checkGoals(model, goals);
-  if (method.supports.orientation) return;
-  for (size_t i = 0; i < goals.size(); ++i) {
-    if (goals[i].enabled && goals[i].orientation) {
-      throw InvalidInput("targets[" + std::to_string(i) + "].quaternion: " + method.name +
-                         " solves position goals only");
-    }
-  }
-}
 
 // A window that ends above this multiple of the error it began with has diverged; below it, a window that did not
 // fall is a stall (small rises are the oscillation of a search that cannot improve, not a run-away).
@@ -83,19 +73,12 @@ struct IkSolver::State {
     if (c.options.maxTargetDistance < 0.0) c.options.maxTargetDistance = 0.25 * evidence->largestReach();
   }
 
-  // Takes `goals` (checked before anything changes) and makes the method's step for them.
+  // Takes `goals`, which checkGoalsForMethod passed, and makes the method's step for them.
   void takeGoals(std::vector<Goal> goals) {
-    checkGoalsForMethod(*method, c.model, goals);
-    std::vector<Goal> previous = std::move(c.goals);
     c.goals = std::move(goals);
     c.point.pose.assign(c.model.dof(), 0.0);
     c.refresh();  // sizes the Jacobian and error for the method's workspace
-    try {
-      step = method->create(c);
-    } catch (...) {
-      c.goals = std::move(previous);
-      throw;
-    }
+    step = method->create(c);
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
     c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
   }
@@ -156,6 +139,7 @@ struct IkSolver::State {
     }
     ++restarts;
     restarted = true;
+    searchStart = iteration;  // each search has its own maxIterations
     for (int i = 0; i < c.model.dof(); ++i)
       c.point.pose[i] = c.random.uniform(c.sampling.lower[i], c.sampling.upper[i]);
     c.refresh();
@@ -185,13 +169,25 @@ struct IkSolver::State {
     restarted = outcome == StepOutcome::Restarted;
     if (restarted) ++restarts;
     c.wrapContinuousJoints();
+    if (!withinRange(c.point.pose)) {
+      // A step too large for its problem (a huge stepSize, a target 1e9 away) must not leave a pose no call accepts.
+      c.point.pose = c.previous;
+      c.refresh();
+      return stop(SolveStatus::Diverged, "a step left the range of joint values (magnitude at most 1e9)");
+    }
     const double error = c.point.error.norm();
     if (error < closestError) {
       closestError = error;
       closestPose = c.point.pose;
       closestErrors = c.errors;
     }
-    if (options.recordTrace) trace.push_back(traceEntry());
+    if (options.recordTrace) {
+      trace.push_back(traceEntry());
+      if (trace.size() * traceEntryValues() >= kMaxTraceValues && !c.reached()) {
+        return stop(SolveStatus::MaxIterations,
+                    "the trace is full: it holds at most " + std::to_string(trace.size()) + " iterations of this problem");
+      }
+    }
     if (c.reached()) {
       windowCount = 0;
       windowError = error;
@@ -238,6 +234,16 @@ struct IkSolver::State {
     }
   }
 
+  static bool withinRange(const std::vector<double>& pose) {
+    for (double q : pose) {
+      if (!(std::abs(q) <= kMaxMagnitude)) return false;
+    }
+    return true;
+  }
+
+  // Numbers one trace entry holds: its pose and delta, two errors per goal, and three scalars.
+  size_t traceEntryValues() const { return 2 * c.point.pose.size() + 2 * c.goals.size() + 3; }
+
   std::vector<double> delta() const {
     std::vector<double> d(c.model.dof());
     for (int i = 0; i < c.model.dof(); ++i) d[i] = c.point.pose[i] - c.previous[i];
@@ -273,11 +279,13 @@ struct IkSolver::State {
 };
 
 IkSolver::IkSolver(Model model, std::vector<Goal> goals, SolverOptions options, std::vector<double> start)
-    : state_(std::make_unique<State>()) {
+{
+  // Checked before anything is allocated: in WebAssembly this file is compiled without exception support, so a throw
+  // passing through here must find nothing to free.
+  const SolverMethodInfo& method = checkSolverProblem(model, goals, options, start);
+  state_ = std::make_unique<State>();
   State& s = *state_;
-  checkSolverOptions(options, model);
-  model.checkPose(start);
-  s.method = &requireSolverMethod(options.method);
+  s.method = &method;
   s.c.model = std::move(model);
   s.options = options;
   s.c.options = std::move(options);
@@ -309,17 +317,19 @@ SolveResult IkSolver::solve() {
   State& s = *state_;
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
-  const bool timed = s.c.options.timeBudgetMs > 0.0;
-  const auto budget =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(s.c.options.timeBudgetMs));
+  const bool budgeted = s.c.options.timeBudgetMs > 0.0 && s.c.options.timeBudgetMs < kMaxSolveMs;
+  const double limitMs = budgeted ? s.c.options.timeBudgetMs : kMaxSolveMs;
+  const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(limitMs));
   // The clock is read every few iterations: in WebAssembly each reading is a call out to JS, which cost about a
   // tenth of a short solve when it was read every iteration.
-  constexpr int kClockEvery = 4;
+  // Without a budget the clock only enforces kMaxSolveMs, which a coarser reading serves as well.
+  const int clockEvery = budgeted ? 4 : 64;
   while (s.status == SolveStatus::Running) {
     s.iterate();
-    if (timed && s.status == SolveStatus::Running && s.iteration % kClockEvery == 0 &&
-        Clock::now() - started >= budget) {
-      s.endSearch(SolveStatus::Timeout, "time budget of " + numberText(s.c.options.timeBudgetMs) + " ms spent");
+    if (s.status == SolveStatus::Running && s.iteration % clockEvery == 0 && Clock::now() - started >= budget) {
+      s.endSearch(SolveStatus::Timeout, budgeted ? "time budget of " + numberText(limitMs) + " ms spent"
+                                                 : "the limit of " + numberText(kMaxSolveMs / 1000.0) +
+                                                       " s on one solve reached");
     }
   }
   SolveResult result;
@@ -344,18 +354,20 @@ StepReport IkSolver::report() const { return state_->report(); }
 void IkSolver::reset() { state_->restart(state_->start); }
 
 void IkSolver::reset(const std::vector<double>& start) {
-  state_->c.model.checkPose(start);
+  checkStartPose(state_->c.model, state_->c.options, start);
   state_->start = start;
   state_->restart(start);
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals) {
+  checkGoalsForMethod(*state_->method, state_->c.model, goals);
   state_->takeGoals(std::move(goals));
   state_->restart(state_->start);
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose) {
-  state_->c.model.checkPose(pose);
+  checkStartPose(state_->c.model, state_->c.options, pose);
+  checkGoalsForMethod(*state_->method, state_->c.model, goals);
   const std::vector<double> current = pose;
   state_->takeGoals(std::move(goals));
   state_->restart(current);

@@ -20,6 +20,7 @@
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -59,6 +60,7 @@ const std::vector<SetSpec> kSets = {
     {"puma560", "puma560.json", false, Seed::MidLimits, Targets::Reachable},
     {"iiwa14", "iiwa14.json", false, Seed::MidLimits, Targets::Reachable},
     {"chain40", "chain40.json", true, Seed::MidLimits, Targets::Reachable},
+    {"snake40", "snake40.json", true, Seed::MidLimits, Targets::Reachable},
     {"tree4", "tree4.json", true, Seed::MidLimits, Targets::Reachable},
     {"threelink", "threelink.json", true, Seed::Zero, Targets::Reachable},
     {"ur5-far", "ur5.json", true, Seed::MidLimits, Targets::Beyond},
@@ -150,7 +152,33 @@ KDL::Chain kdlChain(const DhChain& dh) {
   return chain;
 }
 
+// A serial chain of revolute links as KDL segments: each link's origin (fixed), then its joint about its axis, then the
+// effector's offset. Empty when the model is not one revolute chain to a single effector.
+std::optional<KDL::Chain> kdlChain(const Model& model) {
+  if (model.effectors.size() != 1) return std::nullopt;
+  std::vector<int> path;
+  for (int link = model.effectors[0].link; link >= 0; link = model.links[link].parent) path.insert(path.begin(), link);
+  if (static_cast<int>(path.size()) != static_cast<int>(model.links.size())) return std::nullopt;
+  KDL::Chain chain;
+  for (const int index : path) {
+    const Link& link = model.links[index];
+    if (link.joint.type != JointType::Revolute || link.mimic) return std::nullopt;
+    const glm::dmat3& r = link.origin.rotation;  // column-major: r[column][row]
+    const glm::dvec3& t = link.origin.translation;
+    chain.addSegment(KDL::Segment(
+        KDL::Joint(KDL::Joint::None),
+        KDL::Frame(KDL::Rotation(r[0][0], r[1][0], r[2][0], r[0][1], r[1][1], r[2][1], r[0][2], r[1][2], r[2][2]),
+                   KDL::Vector(t.x, t.y, t.z))));
+    const glm::dvec3& a = link.joint.axis;
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Vector(0, 0, 0), KDL::Vector(a.x, a.y, a.z), KDL::Joint::RotAxis)));
+  }
+  const glm::dvec3& offset = model.effectors[0].offset;
+  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Vector(offset.x, offset.y, offset.z))));
+  return chain;
+}
+
 KDL::Frame kdlFrame(const Goal& goal) {
+  if (!goal.orientation) return KDL::Frame(KDL::Vector(goal.position->x, goal.position->y, goal.position->z));
   const glm::dquat& q = *goal.orientation;
   return KDL::Frame(KDL::Rotation::Quaternion(q.x, q.y, q.z, q.w),
                     KDL::Vector(goal.position->x, goal.position->y, goal.position->z));
@@ -270,6 +298,15 @@ std::vector<Row> runKdlPeers(const SetSpec& spec, const BenchmarkSet& set) {
       makeRow(spec.name, "KDL NR_JL", runKdl(set, [&](auto& s, auto& f, auto& o) { return nrjl.CartToJnt(s, f, o); }))};
 }
 
+// KDL's LMA on a position-only serial chain: the orientation rows weighted 0 (its NR_JL has no such weights).
+std::vector<Row> runKdlPositionPeer(const SetSpec& spec, const BenchmarkSet& set, const KDL::Chain& chain) {
+  Eigen::Matrix<double, 6, 1> weights;
+  weights << 1, 1, 1, 0, 0, 0;
+  KDL::ChainIkSolverPos_LMA lma(chain, weights, 1e-5, 500, 1e-15);
+  return {
+      makeRow(spec.name, "KDL LMA", runKdl(set, [&](auto& s, auto& f, auto& o) { return lma.CartToJnt(s, f, o); }))};
+}
+
 void writeSets(const std::string& dir, int n) {
   Json index = Json::array();
   for (const SetSpec& spec : kSets) {
@@ -348,6 +385,9 @@ int main(int argc, char** argv) {
       }
       if (set.scene.dh && !spec.positionOnly) {
         for (const Row& row : runKdlPeers(spec, set)) record(row);
+      } else if (const auto chain = kdlChain(set.model);
+                 chain && spec.positionOnly && spec.targets == Targets::Reachable && !set.scene.dh) {
+        for (const Row& row : runKdlPositionPeer(spec, set, *chain)) record(row);
       }
     }
   } catch (const std::exception& error) {

@@ -11,7 +11,9 @@ void arcTransforms(const Model& model, const std::vector<double>& pose, ArcData&
     const Link& link = model.links[i];
     ArcTransform& arc = data.arcs[i];
     arc.attachment = link.origin;
-    arc.articulation = link.poseCount > 0 ? jointMotion(link.joint, &pose[link.poseIndex]) : Transform{};
+    double coupled;
+    arc.articulation =
+        link.moves() ? jointMotion(link.joint, model.jointValues(link, pose.data(), coupled)) : Transform{};
     arc.arc = arc.attachment * arc.articulation;
   }
   forwardKinematics(model, pose, data.frames);

@@ -15,7 +15,7 @@ std::optional<glm::dvec3> planeNormal(const Model& model) {
   int first = -1;
   for (size_t i = 0; i < model.links.size(); ++i) {
     const JointType type = model.links[i].joint.type;
-    if (model.links[i].poseCount == 0) continue;
+    if (!model.links[i].moves()) continue;
     if (type != JointType::Revolute && type != JointType::Prismatic) return std::nullopt;
     if (type == JointType::Revolute && first < 0) first = static_cast<int>(i);
   }
@@ -25,7 +25,7 @@ std::optional<glm::dvec3> planeNormal(const Model& model) {
   const glm::dvec3 normal = glm::normalize(worldAxis(first));
   for (size_t i = 0; i < model.links.size(); ++i) {
     const Link& link = model.links[i];
-    if (link.poseCount == 0) continue;
+    if (!link.moves()) continue;
     const glm::dvec3 axis = glm::normalize(worldAxis(i));
     const bool fits = link.joint.type == JointType::Revolute ? glm::length(glm::cross(axis, normal)) <= kPlanarTolerance
                                                              : std::abs(glm::dot(axis, normal)) <= kPlanarTolerance;

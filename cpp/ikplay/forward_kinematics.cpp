@@ -10,7 +10,9 @@ namespace {
 // The arc of link `i`: attachment transform followed by the joint's motion at its pose values.
 Transform arc(const Model& model, int i, const std::vector<double>& pose) {
   const Link& link = model.links[i];
-  return link.poseCount > 0 ? link.origin * jointMotion(link.joint, &pose[link.poseIndex]) : link.origin;
+  double coupled;
+  return link.moves() ? link.origin * jointMotion(link.joint, model.jointValues(link, pose.data(), coupled))
+                      : link.origin;
 }
 
 void placeEffectors(const Model& model, KinematicsData& data) {
@@ -31,7 +33,10 @@ void forwardKinematics(const Model& model, const std::vector<double>& pose, Kine
     const Link& link = model.links[i];
     Transform& frame = data.links[i];
     frame = (link.parent < 0 ? model.root : data.links[link.parent]) * link.origin;
-    if (link.poseCount > 0) jointTypeInfo(link.joint.type).moveFrame(frame, link.joint, &pose[link.poseIndex]);
+    if (link.moves()) {
+      double coupled;
+      jointTypeInfo(link.joint.type).moveFrame(frame, link.joint, model.jointValues(link, pose.data(), coupled));
+    }
   }
   placeEffectors(model, data);
 }

@@ -1,6 +1,7 @@
 // Geometric Jacobian by one walk up each effector's ancestors, and its singular-value measures.
 #include "ikplay/jacobian.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,20 +10,23 @@
 namespace ikplay {
 namespace {
 
-// Writes the linear (rows `linear`) and angular (rows `angular`) columns of every ancestor joint of `effector`;
-// a negative row start skips that block. Other columns are left untouched.
+// Adds the linear (rows `linear`) and angular (rows `angular`) columns of every ancestor joint of `effector` to
+// rows that start at zero; a negative row start skips that block. A coupled joint's column goes to its source's,
+// times the multiplier (the chain rule through value = multiplier * source + offset).
 void writeEffectorColumns(const Model& model, const KinematicsData& data, int effector, double scale, int linear,
                           int angular, Eigen::MatrixXd& jacobian) {
   const glm::dvec3 point = data.effectors[effector].translation;
   JointColumn columns[kMaxJointValues];
   for (int link = model.effectors[effector].link; link >= 0; link = model.links[link].parent) {
     const Link& arc = model.links[link];
-    if (arc.poseCount == 0) continue;
+    if (!arc.moves()) continue;
     jointTypeInfo(arc.joint.type).columns(arc.joint, data.links[link], point, columns);
-    for (int v = 0; v < arc.poseCount; ++v) {
+    const int first = arc.mimic ? model.links[arc.mimic->source].poseIndex : arc.poseIndex;
+    const double factor = arc.mimic ? scale * arc.mimic->multiplier : scale;
+    for (int v = 0; v < std::max(arc.poseCount, 1); ++v) {
       for (int k = 0; k < 3; ++k) {
-        if (linear >= 0) jacobian(linear + k, arc.poseIndex + v) = scale * columns[v].linear[k];
-        if (angular >= 0) jacobian(angular + k, arc.poseIndex + v) = scale * columns[v].angular[k];
+        if (linear >= 0) jacobian(linear + k, first + v) += factor * columns[v].linear[k];
+        if (angular >= 0) jacobian(angular + k, first + v) += factor * columns[v].angular[k];
       }
     }
   }

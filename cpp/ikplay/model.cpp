@@ -43,7 +43,7 @@ int Model::addLink(const std::string& name, int parent, const Transform& origin,
   }
   checkOrigin(origin, field + ".origin");
   const JointTypeInfo& type = jointTypeInfo(joint.type);
-  Link link{name, parent, origin, joint, -1, 0};
+  Link link{name, parent, origin, joint, -1, 0, std::nullopt};
   if (!inRange(joint.axis)) fail(field + ".joint.axis", kRangeProblem);
   const double axisLength = glm::length(joint.axis);
   if (axisLength > 0.0) {
@@ -108,6 +108,34 @@ int Model::addEffector(const std::string& name, int link, const glm::dvec3& offs
   effectors.push_back({name, link, offset});
   effectorNames_.emplace(name, index);
   return index;
+}
+
+void Model::coupleJoint(int link, int source, double multiplier, double offset, const std::string& field) {
+  const int n = static_cast<int>(links.size());
+  if (link < 0 || link >= n) fail(field, "link index " + std::to_string(link) + " out of range");
+  if (source < 0 || source >= n) fail(field + ".link", "must be the index of a link, got " + std::to_string(source));
+  if (source == link) fail(field + ".link", "a joint cannot follow itself");
+  if (links[link].poseCount != 1) fail(field, "only a joint with one value (revolute, prismatic, helical) can follow");
+  const Link& from = links[source];
+  if (from.mimic) fail(field + ".link", "\"" + from.name + "\" follows another joint itself; name that one instead");
+  if (from.poseCount != 1) {
+    fail(field + ".link", "\"" + from.name + "\" must have a joint with one value (revolute, prismatic, helical)");
+  }
+  for (const Link& other : links) {
+    if (other.mimic && other.mimic->source == link) {
+      fail(field, "\"" + other.name + "\" follows this joint, so it cannot follow another");
+    }
+  }
+  if (links[link].joint.limits)
+    fail(field, "a joint that follows another has no limits of its own (its source's apply)");
+  if (!inRange(multiplier)) fail(field + ".multiplier", kRangeProblem);
+  if (!inRange(offset)) fail(field + ".offset", kRangeProblem);
+  poseLinks_.erase(poseLinks_.begin() + links[link].poseIndex);
+  links[link].poseIndex = -1;
+  links[link].poseCount = 0;
+  links[link].mimic = Mimic{source, multiplier, offset};
+  ++mimics_;
+  for (int i = dof() - 1; i >= 0; --i) links[poseLinks_[i]].poseIndex = i;
 }
 
 int Model::findLink(const std::string& name) const {

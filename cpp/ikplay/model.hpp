@@ -37,6 +37,14 @@ struct Joint {
   double pitch = 0.0;                 // helical: translation along the axis per radian turned
 };
 
+// A joint coupled to another (URDF's mimic): it takes no pose value of its own; its value is
+// multiplier * (the source joint's value) + offset. Its Jacobian column is the source's, times the multiplier.
+struct Mimic {
+  int source = -1;  // index of the link whose (1-value, uncoupled) joint it follows
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
 struct Link {
   std::string name;
   int parent = -1;   // index into Model::links, -1 for a link attached to the root
@@ -44,6 +52,9 @@ struct Link {
   Joint joint;
   int poseIndex = -1;  // index of this joint's first value in the pose vector, -1 for a fixed joint
   int poseCount = 0;   // how many pose values the joint takes (its type's `values`): poseIndex .. poseIndex + count - 1
+  std::optional<Mimic> mimic;  // a coupled joint: poseIndex -1, poseCount 0, yet it moves
+
+  bool moves() const { return poseCount > 0 || mimic.has_value(); }
 };
 
 // A complex (multi-DOF) joint built as the lecture builds it, a sequence of 1-DOF revolute joints on zero-length
@@ -87,12 +98,24 @@ class Model {
                         const glm::dvec3& axis2, std::optional<JointLimits> limits = std::nullopt,
                         const std::string& field = "link");
   int addEffector(const std::string& name, int link, const glm::dvec3& offset, const std::string& field = "effector");
+  // Makes the joint of `link` follow the joint of `source` (value = multiplier * source + offset), removing its value
+  // from the pose (the others keep their order). Both must be 1-value moving joints; a coupled joint is nobody's
+  // source. Errors name "<field>.link", "<field>.multiplier", "<field>.offset" or `field`.
+  void coupleJoint(int link, int source, double multiplier, double offset, const std::string& field = "mimic");
 
   int dof() const { return static_cast<int>(poseLinks_.size()); }
   int findLink(const std::string& name) const;      // -1 when absent
   int findEffector(const std::string& name) const;  // -1 when absent
   // Link index of the joint that owns each pose value.
   const std::vector<int>& poseLinks() const { return poseLinks_; }
+  // The values the joint of `link` takes at `pose`: its own pose values, or for a coupled joint its value computed
+  // into `coupled`. Only for a link that moves().
+  const double* jointValues(const Link& link, const double* pose, double& coupled) const {
+    if (!link.mimic) return pose + link.poseIndex;
+    coupled = link.mimic->multiplier * pose[links[link.mimic->source].poseIndex] + link.mimic->offset;
+    return &coupled;
+  }
+  bool hasMimics() const { return mimics_ > 0; }
   // The joints' `value`s as a pose.
   std::vector<double> defaultPose() const;
   // Renumbers the pose so joints come in the order of `links` (link indices, e.g. the scene's order when it listed
@@ -104,6 +127,7 @@ class Model {
 
  private:
   std::vector<int> poseLinks_;
+  int mimics_ = 0;
   // Name lookups, so building a 100,000-link chain stays linear.
   std::unordered_map<std::string, int> linkNames_;
   std::unordered_map<std::string, int> effectorNames_;

@@ -56,7 +56,8 @@ LinkSpec readLink(const Json& value, const std::string& path) {
   if (const Json* origin = object.find("origin")) readXyzRpy(*origin, object.path("origin"), link.xyz, link.rpy);
   // A link without a joint section is rigidly attached.
   if (const Json* jointValue = object.find("joint")) {
-    const JsonObject joint(*jointValue, object.path("joint"), {"type", "axis", "axis2", "pitch", "limits", "value"});
+    const JsonObject joint(*jointValue, object.path("joint"),
+                           {"type", "axis", "axis2", "pitch", "limits", "value", "mimic"});
     link.type = readJointType(joint.require("type", "one of " + jointTypeNames() + ", spherical, universal"),
                               joint.path("type"), false, &link.complex);
     const auto nonZeroAxis = [&](const char* key, glm::dvec3& axis) {
@@ -79,6 +80,20 @@ LinkSpec readLink(const Json& value, const std::string& path) {
       link.pitch = readNumber(joint.require("pitch", "a number"), joint.path("pitch"));
     if (const Json* limits = joint.find("limits")) link.limits = readLimits(*limits, joint.path("limits"));
     if (const Json* v = joint.find("value")) link.value = readNumber(*v, joint.path("value"));
+    if (const Json* mimicValue = joint.find("mimic")) {
+      if (!link.complex.empty() || jointTypeInfo(link.type).values != 1) {
+        fail(joint.path("mimic"), "only joints with one value (revolute, prismatic, helical) can follow another");
+      }
+      // Its value is its source's, mapped: a value or limits of its own would contradict that.
+      if (joint.find("limits")) fail(joint.path("limits"), "a mimic joint has none: its source's limits apply");
+      if (joint.find("value")) fail(joint.path("value"), "a mimic joint has none: it follows its source");
+      const JsonObject mimic(*mimicValue, joint.path("mimic"), {"link", "multiplier", "offset"});
+      MimicSpec spec;
+      spec.link = readNonEmptyString(mimic.require("link", "the name of a link"), mimic.path("link"));
+      if (const Json* v = mimic.find("multiplier")) spec.multiplier = readNumber(*v, mimic.path("multiplier"));
+      if (const Json* v = mimic.find("offset")) spec.offset = readNumber(*v, mimic.path("offset"));
+      link.mimic = spec;
+    }
   }
   return link;
 }
@@ -190,6 +205,19 @@ void addLinks(const std::vector<LinkSpec>& specs, const std::string& path, Model
   std::vector<int> order;
   for (const std::vector<int>& links : linksOf) order.insert(order.end(), links.begin(), links.end());
   model.orderPose(order);
+  // Coupled joints leave the pose once every link (and so every source) is placed.
+  for (size_t i = 0; i < n; ++i) {
+    if (!specs[i].mimic) continue;
+    const std::string field = element(links, i) + ".joint.mimic";
+    const auto source = byName.find(specs[i].mimic->link);
+    if (source == byName.end()) fail(field + ".link", "unknown link " + describe(specs[i].mimic->link));
+    if (!specs[source->second].complex.empty()) {
+      fail(field + ".link", describe(specs[i].mimic->link) + " has a " + specs[source->second].complex +
+                                " joint; a mimic joint follows a joint with one value");
+    }
+    model.coupleJoint(modelIndex[i], modelIndex[source->second], specs[i].mimic->multiplier, specs[i].mimic->offset,
+                      field);
+  }
 }
 
 Json vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
@@ -302,6 +330,10 @@ std::string writeScene(const Scene& scene) {
       if (spec.type == JointType::Helical) joint["pitch"] = spec.pitch;
       if (spec.limits) joint["limits"] = limits(*spec.limits);
       if (spec.value) joint["value"] = *spec.value;
+      if (spec.mimic) {
+        joint["mimic"] = {
+            {"link", spec.mimic->link}, {"multiplier", spec.mimic->multiplier}, {"offset", spec.mimic->offset}};
+      }
       links.push_back({{"name", spec.name},
                        {"parent", spec.parent.empty() ? Json(nullptr) : Json(spec.parent)},
                        {"origin", xyzRpy(spec.xyz, spec.rpy)},

@@ -12,6 +12,13 @@
 namespace ikplay {
 
 // A scene as written: either `links` or a `dh` table, plus effectors, and the targets and solver sections.
+// "mimic": {"link": <name>, "multiplier": m, "offset": o}: the joint follows the joint of link <name>.
+struct MimicSpec {
+  std::string link;
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
 struct LinkSpec {
   std::string name;
   std::string parent;  // empty: attached to the root
@@ -26,6 +33,7 @@ struct LinkSpec {
   // 1-DOF revolute joints on zero-length links and recorded in Model::complexJoints; empty for a 1-DOF joint.
   std::string complex;
   glm::dvec3 axis2{0.0, 1.0, 0.0};
+  std::optional<MimicSpec> mimic;
 };
 
 struct EffectorSpec {

@@ -60,6 +60,34 @@ TEST(Jacobian, MatchesFiniteDifferencesOnTheReferenceArms) {
   }
 }
 
+TEST(Jacobian, MatchesFiniteDifferencesWithMimicJoints) {
+  // Random trees, then a third of the 1-value joints coupled to an earlier uncoupled one with a random multiplier.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> gain(-2.0, 2.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Model model = fixtures::randomTree(rng, 12, false, true);
+    std::vector<int> sources;
+    for (int link = 0; link < static_cast<int>(model.links.size()); ++link) {
+      Link& arc = model.links[link];
+      if (arc.poseCount != 1) continue;
+      if (!sources.empty() && link % 3 == 0) {
+        arc.joint.limits.reset();
+        model.coupleJoint(link, sources[rng() % sources.size()], gain(rng), gain(rng), "mimic");
+      } else {
+        sources.push_back(link);
+      }
+    }
+    ASSERT_TRUE(model.hasMimics());
+    const std::vector<double> pose = fixtures::randomPose(model, rng);
+    KinematicsData data;
+    forwardKinematics(model, pose, data);
+    for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
+      const Eigen::MatrixXd difference = effectorJacobian(model, data, e) - finiteDifferenceJacobian(model, pose, e);
+      EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-7) << "trial " << trial << " effector " << e;
+    }
+  }
+}
+
 TEST(Jacobian, StacksEnabledGoalsInOrderWithRowsScaledBySqrtWeight) {
   std::mt19937 rng(11);
   const Model model = fixtures::randomTree(rng, 10, false);

@@ -205,7 +205,7 @@ std::vector<ObjectSpot> objectSpots() {
        "name, parent, origin, joint"},
       {"LinkOrigin", parseAndBuild, kArm, R"("xyz": [1, 0, 0])", "links[1].origin", "xyz", "[2, 0, 0]", "xyz, rpy"},
       {"Joint", parseAndBuild, kArm, R"("type": "revolute", "axis": [0, 0, 1] })", "links[1].joint", "type",
-       R"("prismatic")", "type, axis, axis2, pitch, limits, value"},
+       R"("prismatic")", "type, axis, axis2, pitch, limits, value, mimic"},
       {"Dh", parseAndBuild, kDh, R"("convention")", "dh", "convention", R"("modified")", "convention, joints, tool"},
       {"DhRow", parseAndBuild, kDh, R"("a": 0.5)", "dh.joints[0]", "a", "1", "type, a, alpha, d, theta, limits"},
       {"DhTool", parseAndBuild, kDh, R"("xyz": [0, 0, 0.1])", "dh.tool", "xyz", "[0, 0, 0]", "xyz, rpy"},

@@ -245,7 +245,7 @@ std::vector<BadInput> badInputs() {
                [](Json& j) {
                  j["links"][1]["joint"]["axes"] = {0, 0, 1};
                }),
-       "links[1].joint.axes: unknown key (allowed: type, axis, axis2, pitch, limits, value)"},
+       "links[1].joint.axes: unknown key (allowed: type, axis, axis2, pitch, limits, value, mimic)"},
       {"UnknownDhRowKey", changed(dh, [](Json& j) { j["dh"]["joints"][1]["offset"] = 0; }),
        "dh.joints[1].offset: unknown key (allowed: type, a, alpha, d, theta, limits)"},
       {"ZeroAxis",

@@ -27,7 +27,9 @@ double wrapAngle(double angle) { return std::remainder(angle, 2.0 * kPi); }
 }  // namespace
 
 std::optional<TwoLinkArm> detectTwoLinkArm(const Model& model, int effector) {
-  if (model.dof() != 2 || effector < 0 || effector >= static_cast<int>(model.effectors.size())) return std::nullopt;
+  // A coupled joint moves the arm too: the closed form does not know it.
+  if (model.dof() != 2 || model.hasMimics()) return std::nullopt;
+  if (effector < 0 || effector >= static_cast<int>(model.effectors.size())) return std::nullopt;
   int first = model.poseLinks()[0];
   int second = model.poseLinks()[1];
   if (isAncestorOrSelf(model, second, first)) std::swap(first, second);

@@ -29,7 +29,7 @@ ReachEvidence::ReachEvidence(const Model& model) : model_(&model) {
     glm::dvec3 below = data.effectors[e].translation;
     for (int link = effector.link; link >= 0; link = model.links[link].parent) {
       const Link& arc = model.links[link];
-      if (arc.poseCount == 0) continue;
+      if (!arc.moves()) continue;
       const glm::dvec3 origin = data.links[link].translation;
       chain.reach += glm::length(below - origin);
       if (!jointTypeInfo(arc.joint.type).angular || arc.joint.pitch != 0.0) {
@@ -110,7 +110,7 @@ std::string ReachEvidence::stationaryPointingAt(const std::vector<Goal>& goals, 
     if (glm::length(tip - base - line * reach) > slack) return {};
     double along = reach;
     for (int link = model_->effectors[goal.effector].link; link >= 0; link = model_->links[link].parent) {
-      if (model_->links[link].poseCount == 0) continue;
+      if (!model_->links[link].moves()) continue;
       const glm::dvec3 p = point.data.links[link].translation - base;
       const double t = glm::dot(p, line);
       if (glm::length(p - line * t) > slack || t > along + slack || t < -slack) return {};

@@ -45,10 +45,15 @@ bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
 }  // namespace
 
 void LevenbergMarquardt::resize(int rows, int dof) {
-  normal_.resize(dof, dof);
-  system_.resize(dof, dof);
+  // Only the space the step is solved in is allocated: a 10,000-joint chain with one position goal needs a 3 x 3
+  // system, not two 10,000 x 10,000 matrices.
+  taskSpace_ = rows < dof;
+  const int size = taskSpace_ ? rows : dof;
+  normal_.resize(taskSpace_ ? 0 : dof, taskSpace_ ? 0 : dof);
+  masked_.resize(taskSpace_ ? rows : 0, taskSpace_ ? dof : 0);
+  system_.resize(size, size);
   gradient_.resize(dof);
-  rhs_.resize(dof);
+  rhs_.resize(size);
   step_.resize(dof);
   image_.resize(rows);
   held_.resize(dof);
@@ -58,49 +63,82 @@ void LevenbergMarquardt::resize(int rows, int dof) {
   reset();
 }
 
+bool LevenbergMarquardt::solveJointSpace() {
+  const int dof = static_cast<int>(gradient_.size());
+  system_ = normal_;
+  system_.diagonal().array() += mu_;
+  rhs_ = gradient_;
+  for (int i = 0; i < dof; ++i) {
+    if (held_[i]) rhs_.noalias() -= system_.col(i) * step_[i];
+  }
+  for (int i = 0; i < dof; ++i) {
+    if (!held_[i]) continue;
+    system_.row(i).setZero();
+    system_.col(i).setZero();
+    system_(i, i) = 1.0;
+    rhs_[i] = step_[i];
+  }
+  if (!choleskySolve(system_, rhs_)) return false;
+  step_ = rhs_;
+  return true;
+}
+
+// With J_F the Jacobian of the free joints (held columns zeroed) and J_H h_H the held joints' motion, the free joints'
+// rows of (J^T J + mu I) h = J^T e read (J_F^T J_F + mu I) h_F = J_F^T (e - J_H h_H), whose solution is
+// h_F = J_F^T (J_F J_F^T + mu I)^-1 (e - J_H h_H) (push-through identity).
+bool LevenbergMarquardt::solveTaskSpace(const SolverPoint& point) {
+  const int dof = static_cast<int>(gradient_.size());
+  const int rows = static_cast<int>(rhs_.size());
+  masked_ = point.jacobian;
+  rhs_ = point.error;
+  for (int i = 0; i < dof; ++i) {
+    if (!held_[i]) continue;
+    rhs_.noalias() -= masked_.col(i) * step_[i];
+    masked_.col(i).setZero();
+  }
+  for (int j = 0; j < rows; ++j) {
+    for (int i = j; i < rows; ++i) system_(i, j) = masked_.row(i).dot(masked_.row(j));
+    system_(j, j) += mu_;
+  }
+  if (!choleskySolve(system_, rhs_)) return false;
+  for (int i = 0; i < dof; ++i) {
+    if (!held_[i]) step_[i] = masked_.col(i).dot(rhs_);
+  }
+  return true;
+}
+
 LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, const std::vector<Goal>& goals,
                                                         const JointBounds& bounds, double initialDamping,
                                                         SolverPoint& point) {
   const int dof = model.dof();
   if (dof == 0 || point.error.size() == 0) return Outcome::Stalled;
-  // A rejected trial leaves the point where it was, so its normal equations still hold.
-  if (!normalCurrent_) {
+  // A rejected trial leaves the point where it was, so its gradient (and normal equations) still hold.
+  if (!gradientCurrent_) {
     // Column dot products: a dynamic-size product of 7 or more columns went through Eigen's blocked GEMM.
+    largestDiagonal_ = 0.0;
     for (int j = 0; j < dof; ++j) {
-      for (int i = j; i < dof; ++i) normal_(i, j) = normal_(j, i) = point.jacobian.col(i).dot(point.jacobian.col(j));
       gradient_[j] = point.jacobian.col(j).dot(point.error);
+      largestDiagonal_ = std::max(largestDiagonal_, point.jacobian.col(j).squaredNorm());
+      if (taskSpace_) continue;
+      for (int i = j; i < dof; ++i) normal_(i, j) = normal_(j, i) = point.jacobian.col(i).dot(point.jacobian.col(j));
     }
-    normalCurrent_ = true;
+    gradientCurrent_ = true;
   }
   if (mu_ < 0.0) {
-    mu_ = initialDamping * std::max(normal_.diagonal().maxCoeff(), 1e-12);
+    mu_ = initialDamping * std::max(largestDiagonal_, 1e-12);
     nu_ = 2.0;
   }
-  // (J^T J + mu I) h = J^T e with an active set: a joint whose step would leave its limits is held at the limit and
-  // the others are solved again without it. Clamping the step alone would leave them moving as if the held joint
-  // still moved, and the search crawled along the limit with ever larger damping.
+  // An active set: a joint whose step would leave its limits is held at the limit and the others are solved again
+  // without it. Clamping the step alone would leave them moving as if the held joint still moved, and the search
+  // crawled along the limit with ever larger damping.
   std::fill(held_.begin(), held_.end(), false);
   for (bool holding = true; holding;) {
-    system_ = normal_;
-    system_.diagonal().array() += mu_;
-    rhs_ = gradient_;
-    for (int i = 0; i < dof; ++i) {
-      if (held_[i]) rhs_.noalias() -= system_.col(i) * step_[i];
-    }
-    for (int i = 0; i < dof; ++i) {
-      if (!held_[i]) continue;
-      system_.row(i).setZero();
-      system_.col(i).setZero();
-      system_(i, i) = 1.0;
-      rhs_[i] = step_[i];
-    }
-    if (!choleskySolve(system_, rhs_)) {
+    if (!(taskSpace_ ? solveTaskSpace(point) : solveJointSpace())) {
       // Only a damping lost in rounding against J^T J does this: raise it as for a failed trial.
       mu_ *= nu_;
       nu_ *= 2.0;
       return mu_ < 1e20 ? Outcome::Rejected : Outcome::Stalled;
     }
-    step_ = rhs_;
     holding = false;
     for (int i = 0; i < dof; ++i) {
       if (held_[i]) continue;
@@ -136,7 +174,7 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
     nu_ = 2.0;
     stackedJacobian(model, trial_.data, goals, trial_.jacobian);
     std::swap(point, trial_);
-    normalCurrent_ = false;
+    gradientCurrent_ = false;
     return Outcome::Accepted;
   }
   mu_ *= nu_;
@@ -242,6 +280,9 @@ extern const SolverMethodInfo kLevenbergMarquardtMethod{
     {"damping", "maxRestarts", "seed", "restartIterations", "restartTolerance", "nullspaceGains", "restPose",
      "settleTolerance", "limits", "stepSize", "svdCutoff"},
     {{"timeBudgetMs", 5.0}, {"maxIterations", 100000}, {"maxRestarts", 100000}},
-    [](const SolverContext& c) -> std::unique_ptr<MethodStep> { return std::make_unique<LmStep>(c); }};
+    [](const SolverContext& c) -> std::unique_ptr<MethodStep> { return std::make_unique<LmStep>(c); },
+    nullptr,
+    2000,
+    "its normal equations hold 2 dof\u00b2 numbers: 64 MB at 2,000"};
 
 }  // namespace ikplay

@@ -26,7 +26,7 @@ class LevenbergMarquardt {
   // Also call it whenever `point` was moved from outside.
   void reset() {
     mu_ = -1.0;
-    normalCurrent_ = false;
+    gradientCurrent_ = false;
   }
   // One trial step from `point`; on acceptance `point` moves (pose, kinematics, Jacobian and error).
   Outcome iterate(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds, double initialDamping,
@@ -34,11 +34,19 @@ class LevenbergMarquardt {
   double damping() const { return mu_ < 0.0 ? 0.0 : mu_; }
 
  private:
-  Eigen::MatrixXd normal_;    // J^T J at the point
-  Eigen::VectorXd gradient_;  // J^T e at the point
-  bool normalCurrent_ = false;
-  Eigen::MatrixXd system_;  // the damped normal equations with the held joints taken out; then their factor
-  Eigen::VectorXd rhs_;     // their right-hand side; then the step
+  // The step for the joints not held, the held ones' steps given: in joint space, (J^T J + mu I) h = J^T e (n x n);
+  // in task space, h = J^T (J J^T + mu I)^-1 e (m x m, the same h), used when there are fewer goal rows than joints.
+  bool solveJointSpace();
+  bool solveTaskSpace(const SolverPoint& point);
+
+  bool taskSpace_ = false;
+  Eigen::MatrixXd normal_;        // J^T J at the point (joint space only)
+  Eigen::VectorXd gradient_;      // J^T e at the point
+  double largestDiagonal_ = 0.0;  // max diag(J^T J): the scale of the initial damping
+  bool gradientCurrent_ = false;
+  Eigen::MatrixXd system_;  // the damped system with the held joints taken out; then its factor
+  Eigen::VectorXd rhs_;     // its right-hand side; then its solution
+  Eigen::MatrixXd masked_;  // task space: J with the held joints' columns zeroed
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
   std::vector<bool> held_;  // joints held at a limit in this trial

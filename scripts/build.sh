@@ -32,3 +32,5 @@ configure build/wasm emcmake cmake -DCMAKE_CROSSCOMPILING_EMULATOR=/usr/bin/node
 build build/wasm
 
 npx vite build --config web/vite.config.js --logLevel error
+# ikplay/element: <ik-figure> as one ES module beside the .wasm (wasm_bindings/dist/ikplay-element.js).
+npx vite build --config web/element/vite.config.js --logLevel error

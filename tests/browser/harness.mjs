@@ -25,11 +25,11 @@ const TYPES = {
   '.ttf': 'font/ttf',
 };
 
-function serve() {
+function serve(dir) {
   const server = createServer(async (req, res) => {
     const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
     try {
-      const body = await readFile(join(root, path.endsWith('/') ? `${path}index.html` : path));
+      const body = await readFile(join(dir, path.endsWith('/') ? `${path}index.html` : path));
       res.writeHead(200, {
         'content-type': TYPES[extname(path)] ?? (path.endsWith('/') ? TYPES['.html'] : 'application/octet-stream'),
       });
@@ -42,9 +42,12 @@ function serve() {
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
 }
 
-/** Starts the server and the browser; returns { url, open(path, viewport), close() }. */
-export async function startBrowser() {
-  const server = await serve();
+/**
+ * Starts the server (over `root`, by default the built playground) and the browser; returns { url, open(path,
+ * viewport), close() }.
+ */
+export async function startBrowser({ root: dir = root } = {}) {
+  const server = await serve(dir);
   const url = `http://127.0.0.1:${server.address().port}/`;
   const profile = await mkdtemp(join(tmpdir(), 'ikplay-chromium-'));
   await mkdir(artifacts, { recursive: true });

@@ -1,6 +1,7 @@
 // window.ikplay: the page's interface for automation and lesson pages. After loadScene the page is paused: iterations
 // run only through step(), solve() or play().
-const plain = (report) =>
+/** A step or solve report with plain arrays instead of typed ones (what the interface and the events hand out). */
+export const plainReport = (report) =>
   report && {
     ...report,
     pose: report.pose && Array.from(report.pose),
@@ -11,7 +12,8 @@ const plain = (report) =>
     nearestReachable: report.nearestReachable && Array.from(report.nearestReachable),
   };
 
-export function installAutomation({ app, session, panel, plot, presets }) {
+/** The interface of one playground (or one `<ik-figure>`): see installAutomation. */
+export function automationApi({ app, session, panel, plot, presets }) {
   const toIk = () => app.setMode('ik');
   const api = {
     /** Replaces the scene (JSON text or object); rejects with the core's message (field path first). */
@@ -47,14 +49,14 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       toIk();
       const report = session.step();
       session.display();
-      return plain(report ?? session.runner.primary?.last);
+      return plainReport(report ?? session.runner.primary?.last);
     },
     async solve() {
       toIk();
       await session.solve();
       session.display();
       const run = session.runner.primary;
-      return plain({
+      return plainReport({
         ...run.last,
         status: run.status,
         iterations: run.solver.iteration,
@@ -97,6 +99,10 @@ export function installAutomation({ app, session, panel, plot, presets }) {
       return session.view.screenOf(target ? target.position : point);
     },
   };
-  window.ikplay = api;
   return api;
+}
+
+export function installAutomation(parts) {
+  window.ikplay = automationApi(parts);
+  return window.ikplay;
 }

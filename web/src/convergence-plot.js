@@ -4,9 +4,14 @@ import 'uplot/dist/uPlot.min.css';
 
 const FLOOR = 1e-14; // log scale: an exact zero is drawn at the floor
 
+/** The axes' colours on the playground's dark panel; a figure on a light page passes its own. */
+const PLOT_COLORS = { axis: '#9aa6b5', grid: '#2a313b' };
+
 export class ConvergencePlot {
-  constructor(container) {
+  constructor(container, { colors = {}, height = 170 } = {}) {
     this.container = container;
+    this.colors = { ...PLOT_COLORS, ...colors };
+    this.height = height;
     this.data = [[]];
     this.labels = [];
     this.plot = null;
@@ -14,7 +19,7 @@ export class ConvergencePlot {
   }
 
   #size() {
-    return { width: Math.max(200, this.container.clientWidth), height: 170 };
+    return { width: Math.max(200, this.container.clientWidth), height: this.height };
   }
 
   #resize() {
@@ -36,9 +41,9 @@ export class ConvergencePlot {
 
   #options(series) {
     const axis = {
-      stroke: '#9aa6b5',
-      grid: { stroke: '#2a313b', width: 1 },
-      ticks: { stroke: '#2a313b' },
+      stroke: this.colors.axis,
+      grid: { stroke: this.colors.grid, width: 1 },
+      ticks: { stroke: this.colors.grid },
       font: '11px system-ui',
     };
     return {

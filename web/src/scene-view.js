@@ -26,13 +26,21 @@ function niceCeil(x) {
   return [1, 2, 5, 10].map((m) => m * p).find((v) => v >= x);
 }
 
+/** The view's background and grid (the playground's dark theme); a figure on a lesson page passes its own. */
+export const VIEW_COLORS = { background: 0x12161c, gridCenter: 0x3a4656, grid: 0x252c36 };
+
 export class SceneView extends EventTarget {
-  constructor(container) {
+  /**
+   * `renderer`: anything with WebGLRenderer's domElement, setPixelRatio, setSize, setClearColor and render (a page
+   * of many figures shares one WebGL context this way); by default the view's own WebGLRenderer.
+   */
+  constructor(container, { renderer = null, colors = {} } = {}) {
     super();
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.colors = { ...VIEW_COLORS, ...colors };
+    this.renderer = renderer ?? new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-    this.renderer.setClearColor(0x12161c);
+    this.renderer.setClearColor(this.colors.background);
     container.appendChild(this.renderer.domElement);
     this.labels = new CSS2DRenderer();
     this.labels.domElement.className = 'labels-layer';
@@ -175,10 +183,19 @@ export class SceneView extends EventTarget {
     this.requestRender();
   }
 
+  /** New background and grid colours (a figure's theme). */
+  setColors(colors) {
+    Object.assign(this.colors, colors);
+    this.renderer.setClearColor(this.colors.background);
+    if (this.scene) this.#grid();
+    this.requestRender();
+  }
+
   #grid() {
     this.grid?.removeFromParent();
+    this.grid?.dispose();
     const span = niceCeil(this.size.reach * 2.6);
-    this.grid = new THREE.GridHelper(span, 20, 0x3a4656, 0x252c36);
+    this.grid = new THREE.GridHelper(span, 20, this.colors.gridCenter, this.colors.grid);
     this.grid.rotateX(Math.PI / 2);
     this.grid.position.set(this.scene.root.position[0], this.scene.root.position[1], 0);
     this.world.add(this.grid);

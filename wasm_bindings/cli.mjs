@@ -1,23 +1,28 @@
 #!/usr/bin/env node
 // The `ikplay` command line: batch forward kinematics and IK over scene files, on the WebAssembly build.
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
 import { setFlagsFromString } from 'node:v8';
-import { loadIkplay } from './node.mjs';
+import { loadIkplay, sceneFromURDF } from './node.mjs';
 
 // Each command's synopsis and what it does; --help adds the method table for the commands that take --solver.
 const SYNOPSES = {
   fk: {
-    usage: 'ikplay fk SCENE.json [--pose v1,v2,...]',
+    usage: 'ikplay fk SCENE.json|ROBOT.urdf [--pose v1,v2,...]',
     does: "prints the world frames of every link and effector at the pose (default: the joints' values)",
   },
   solve: {
-    usage: 'ikplay solve SCENE.json [--solver NAME] [--trace]',
-    does: "solves the scene's targets from its default pose; prints status, reason, iterations, pose, effectors, trace",
+    usage: 'ikplay solve SCENE.json|ROBOT.urdf [--target EFFECTOR:x,y,z[,qx,qy,qz,qw]]... [--solver NAME] [--trace]',
+    does:
+      "solves the scene's targets (or the --target ones) from its default pose; prints status, reason, iterations, " +
+      'pose, effectors, trace. A scene may be a .urdf, or {"urdf": "ROBOT.urdf", "effectors", "targets", "solver"}',
     solvers: true,
   },
   bench: {
     usage: 'ikplay bench SET.json [--solver NAME] [--out SOLUTIONS.json]',
-    does: 'solves every target of the set from its seed (default solver lm); prints one summary line',
+    does:
+      "solves every target of the set from its seed (default solver lm); prints one summary line. The set's scene " +
+      'may name a URDF: "ROBOT.urdf" or {"urdf": "ROBOT.urdf", "effectors": [...]}',
     solvers: true,
   },
 };
@@ -102,26 +107,39 @@ function parseArgs(argv, spec) {
     else {
       const value = inline ?? argv[++i];
       if (value === undefined) throw new UsageError(`--${key}: needs a value`);
-      flags[key] = value;
+      flags[key] = spec[key] === 'list' ? [...(flags[key] ?? []), value] : value;
     }
   }
   return { positional, flags };
 }
 
+// The most one input file may hold: the core's limit on one document (cpp/ikplay/limits.hpp, kMaxDocumentBytes).
+const MAX_FILE_BYTES = 32 * 1024 * 1024;
+
+/** A regular file's text, refusing what could block or never end (a FIFO, /dev/zero) and files past the limit. */
 function readText(path, field) {
   try {
+    const stat = statSync(path);
+    if (!stat.isFile()) throw new UsageError(`${field}: ${path} is not a regular file`);
+    if (stat.size > MAX_FILE_BYTES) {
+      throw new UsageError(`${field}: ${path} is ${stat.size} bytes, more than the ${MAX_FILE_BYTES >> 20} MiB limit`);
+    }
     return readFileSync(path, 'utf8');
   } catch (e) {
+    if (e instanceof UsageError) throw e;
     throw new UsageError(`${field}: cannot read ${path}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`);
   }
 }
+
+const DECIMAL = /^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*$/;
 
 function parseNumberList(text, field) {
   if (text.trim() === '') return [];
   return text.split(',').map((part, i) => {
     const v = Number(part);
-    if (part.trim() === '' || !Number.isFinite(v))
-      throw new UsageError(`${field}[${i}]: "${part}" is not a finite number`);
+    // Decimal numbers only: Number() would also read "0x10" and "0b11" as 16 and 3.
+    if (!DECIMAL.test(part) || !Number.isFinite(v))
+      throw new UsageError(`${field}[${i}]: ${JSON.stringify(part.slice(0, 40))} is not a finite decimal number`);
     return v;
   });
 }
@@ -138,6 +156,60 @@ function isObject(v) {
   return v !== null && typeof v === 'object' && !Array.isArray(v);
 }
 
+/** `EFFECTOR:x,y,z[,qx,qy,qz,qw]` as a target (the effector's name may hold colons: the last one separates). */
+function parseTarget(text, i) {
+  const field = `--target[${i}]`;
+  const colon = text.lastIndexOf(':');
+  if (colon <= 0) throw new UsageError(`${field}: must be EFFECTOR:x,y,z[,qx,qy,qz,qw], got "${text}"`);
+  const v = parseNumberList(text.slice(colon + 1), field);
+  if (v.length !== 3 && v.length !== 7) {
+    throw new UsageError(`${field}: needs 3 numbers (x,y,z) or 7 (x,y,z,qx,qy,qz,qw), got ${v.length}`);
+  }
+  return { effector: text.slice(0, colon), position: v.slice(0, 3), ...(v.length === 7 && { quaternion: v.slice(3) }) };
+}
+
+const URDF_WRAPPER = ['urdf', 'effectors', 'targets', 'solver'];
+
+/** A scene from a URDF: `source` is a .urdf path or a wrapper { urdf, effectors, targets, solver }, paths from `dir`. */
+function urdfScene(source, dir, field) {
+  const wrapper = typeof source === 'string' ? { urdf: source } : source;
+  const unknown = Object.keys(wrapper).find((key) => !URDF_WRAPPER.includes(key));
+  if (unknown) throw new UsageError(`${field}.${unknown}: unknown key (allowed: ${URDF_WRAPPER.join(', ')})`);
+  if (typeof wrapper.urdf !== 'string') throw new UsageError(`${field}.urdf: must be the path of a .urdf file`);
+  const path = resolve(dir, wrapper.urdf);
+  const { scene } = sceneFromURDF(readText(path, `${field}.urdf`), { effectors: wrapper.effectors });
+  if (wrapper.targets !== undefined) scene.targets = wrapper.targets;
+  if (wrapper.solver !== undefined) scene.solver = wrapper.solver;
+  return scene;
+}
+
+/** What `ik.loadScene` takes for a scene argument: the file's text, or the scene of the URDF it is or names. */
+function readScene(path) {
+  const text = readText(path, 'scene');
+  if (/\.urdf$/i.test(path)) return sceneFromURDF(text).scene;
+  let json;
+  try {
+    json = JSON.parse(text);
+  } catch {
+    return text; // the core names the JSON error with its line and column
+  }
+  return isObject(json) && 'urdf' in json ? urdfScene(json, dirname(path), 'scene') : text;
+}
+
+/**
+ * `solve`'s line: `out`'s fields, then the trace, then analytic2's solutions, as one JSON object. The trace goes out
+ * in slices, so its text is never one string (the core bounds its length: cpp/ikplay/limits.hpp, kMaxTraceValues).
+ */
+function writeSolveOutput(out, trace, solutions) {
+  const SLICE = 1000;
+  process.stdout.write(`${JSON.stringify(out).slice(0, -1)},"trace":[`);
+  for (let i = 0; i < trace.length; i += SLICE) {
+    const slice = trace.slice(i, i + SLICE).map((t) => ({ iteration: t.iteration, error: t.error, stepNorm: t.stepNorm }));
+    process.stdout.write((i > 0 ? ',' : '') + JSON.stringify(slice).slice(1, -1));
+  }
+  process.stdout.write(`]${solutions ? `,"solutions":${JSON.stringify(solutions)}` : ''}}\n`);
+}
+
 function oneScene(positional, command) {
   if (positional.length !== 1) throw new UsageError(`${command}: expected one SCENE.json, got ${positional.length}`);
   return positional[0];
@@ -148,7 +220,7 @@ const commands = {
     const { positional, flags } = parseArgs(argv, { pose: 'string' });
     const path = oneScene(positional, 'fk');
     const ik = await loadIkplay();
-    const scene = ik.loadScene(readText(path, 'scene'));
+    const scene = ik.loadScene(readScene(path));
     try {
       const pose = flags.pose === undefined ? scene.defaultPose() : parseNumberList(flags.pose, '--pose');
       return scene.frames(pose);
@@ -158,14 +230,16 @@ const commands = {
   },
 
   async solve(argv) {
-    const { positional, flags } = parseArgs(argv, { solver: 'string', trace: 'boolean' });
+    const { positional, flags } = parseArgs(argv, { solver: 'string', trace: 'boolean', target: 'list' });
     const path = oneScene(positional, 'solve');
+    const targets = flags.target?.map(parseTarget);
     const ik = await loadIkplay();
-    const scene = ik.loadScene(readText(path, 'scene'));
+    const scene = ik.loadScene(readScene(path));
     let solver;
     try {
       const options = { recordTrace: Boolean(flags.trace) };
       if (flags.solver !== undefined) options.method = flags.solver;
+      if (targets) options.targets = targets;
       solver = scene.createSolver(options);
       const result = solver.solve();
       const errors = new Map(result.errors.map((e) => [e.effector, e]));
@@ -178,10 +252,10 @@ const commands = {
           const e = errors.get(frame.name);
           return { ...frame, error: { position: e?.position ?? 0, orientation: e?.orientation ?? 0 } };
         }),
-        trace: solver.trace().map((t) => ({ iteration: t.iteration, error: t.error, stepNorm: t.stepNorm })),
       };
-      if (solver.method === 'analytic2') out.solutions = result.solutions.map((p) => Array.from(p));
-      return out;
+      const solutions = solver.method === 'analytic2' ? result.solutions.map((p) => Array.from(p)) : undefined;
+      writeSolveOutput(out, solver.trace(), solutions);
+      return undefined;
     } finally {
       solver?.dispose();
       scene.dispose();
@@ -193,6 +267,10 @@ const commands = {
     if (positional.length !== 1) throw new UsageError(`bench: expected one SET.json, got ${positional.length}`);
     const set = parseJson(readText(positional[0], 'set'), 'set');
     if (!isObject(set)) throw new UsageError('set: must be a JSON object');
+    // A set's scene may be a URDF: its path, or a wrapper naming it (paths from the set's folder).
+    if (typeof set.scene === 'string' || (isObject(set.scene) && 'urdf' in set.scene)) {
+      set.scene = urdfScene(set.scene, dirname(positional[0]), 'scene');
+    }
     if (!isObject(set.scene)) throw new UsageError('scene: must be an object');
     const section = isObject(set.scene.solver) ? set.scene.solver : {};
     const method = flags.solver ?? section.method ?? 'lm';
@@ -234,7 +312,7 @@ async function main(argv) {
     return 0;
   }
   const result = await commands[command](rest);
-  process.stdout.write(`${JSON.stringify(result)}\n`);
+  if (result !== undefined) process.stdout.write(`${JSON.stringify(result)}\n`);
   return 0;
 }
 

@@ -4,6 +4,7 @@ import createIkplayCore from './dist/ikplay_core.mjs';
 import { createApi } from './ikplay.mjs';
 
 export { unpackFrames, sphericalJointLinks, universalJointLinks } from './ikplay.mjs';
+export { sceneFromURDF, sceneFromURDFRobot, applyToURDFRobot, URDFScene } from './urdf-node.mjs';
 
 let loaded;
 

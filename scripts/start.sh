@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Serves the built playground; prints its URL. PORT (default 8080) and HOST (default 127.0.0.1) choose where.
+# Serves the built playground with its security headers (scripts/serve.mjs); prints its URL. PORT (default 8080) and
+# HOST (default 127.0.0.1) choose where, FRAME_ANCESTORS (default *) who may embed it in a frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exec npx vite preview --config web/vite.config.js --port "${PORT:-8080}" --strictPort --host "${HOST:-127.0.0.1}"
+exec node scripts/serve.mjs --port "${PORT:-8080}" --host "${HOST:-127.0.0.1}"

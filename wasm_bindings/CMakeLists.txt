@@ -19,4 +19,7 @@ target_link_options(ikplay_wasm PRIVATE
   -sENVIRONMENT=web,worker
   -sALLOW_MEMORY_GROWTH=1
   -sNODEJS_CATCH_EXIT=0 -sNODEJS_CATCH_REJECTION=0
-  -sFILESYSTEM=0)
+  -sFILESYSTEM=0
+  # No eval or new Function in the glue (embind's generated invokers), so the page runs under a CSP without
+  # 'unsafe-eval' (README, "Security headers").
+  -sDYNAMIC_EXECUTION=0)

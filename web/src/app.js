@@ -1,7 +1,7 @@
 // The playground's state: the scene document (with undo history and the URL), the pose shown, the mode, the
 // selected link and target. Panels listen to its events: 'scene', 'pose', 'mode', 'select', 'error'.
 import { SceneDocument } from './scene-document.js';
-import { writeUrlState } from './url-state.js';
+import { writeUrlState, MODES } from './url-state.js';
 import { presets, targetsAt, goalPose, startPose } from './presets/index.js';
 import { automaticTargets } from './automatic-target.js';
 
@@ -119,6 +119,7 @@ export class App extends EventTarget {
   }
 
   setMode(mode) {
+    if (!MODES.includes(mode)) throw new Error(`mode: unknown ${JSON.stringify(mode)}; one of ${MODES.join(', ')}`);
     if (mode === this.mode) return;
     this.mode = mode;
     this.#emit('mode', { mode });

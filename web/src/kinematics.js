@@ -20,8 +20,8 @@ export const rotates = (m) => [0, 1, 2, 4, 5, 6, 8, 9, 10].some((i) => m[i] !== 
 /** Link indices from the root's first arc down to `index` (inclusive). */
 export function chainTo(scene, index) {
   const chain = [];
-  for (let i = index; i >= 0; i = scene.links[i].parent) chain.unshift(i);
-  return chain;
+  for (let i = index; i >= 0; i = scene.links[i].parent) chain.push(i);
+  return chain.reverse();
 }
 
 /**
@@ -79,17 +79,19 @@ export function complexJoints(scene) {
  * The core's traversal, depth first until a leaf, then back up to the first unexplored node, framed by a start and an
  * end. Each event has the operation ('start', 'push', 'pop', 'end'), the node (link index, -1 for the root node K0),
  * the stack after it (link indices, the root's T0 implicit at the bottom), whether the node is a leaf and, for a pop,
- * the node it goes `back` to.
+ * the node it goes `back` to. The stack after a push is the path from the root to the node, after a pop the path to
+ * its parent, so each event computes it when read: the list stays O(links) on a 10,000-link chain, where a copy of
+ * the stack per event would be 10⁸ entries.
  */
 export function traversal(scene) {
   const { roots, children } = childrenOf(scene);
+  const path = (top) => () => (top < 0 ? [] : chainTo(scene, top));
   const events = [{ op: 'start', node: -1, stack: [], leaf: roots.length === 0 }];
-  const stack = [];
   for (const { kind, link } of scene.traversalEvents()) {
-    if (kind === 'push') stack.push(link);
-    else stack.pop();
-    const event = { op: kind, node: link, stack: stack.slice(), leaf: children[link].length === 0 };
-    if (kind === 'pop') event.back = scene.links[link].parent;
+    const top = kind === 'push' ? link : scene.links[link].parent;
+    const event = { op: kind, node: link, leaf: children[link].length === 0 };
+    Object.defineProperty(event, 'stack', { get: path(top), enumerable: true });
+    if (kind === 'pop') event.back = top;
     events.push(event);
   }
   events.push({ op: 'end', node: -1, stack: [], leaf: false });

@@ -1,5 +1,6 @@
 // The ikplay playground: loads the package, builds the view and the panels, and runs the frame loop.
 import './styles.css';
+import './embed.css';
 import { loadIkplay } from 'ikplay';
 import { SceneView } from './scene-view.js';
 import { App } from './app.js';
@@ -15,8 +16,10 @@ import { JacobianView } from './jacobian-view.js';
 import { Scrubber } from './scrubber.js';
 import { Hud } from './hud.js';
 import { IkSession } from './ik-session.js';
+import { RealtimePlayer } from './realtime-player.js';
 import { installAutomation } from './automation.js';
-import { readUrlState } from './url-state.js';
+import { startFromUrl, showProblems } from './page-start.js';
+import { installMessageApi } from './message-api.js';
 import { saveFile, openFile, shareLink } from './file-io.js';
 import { sampleWorkspace, workspaceObject, planeNormal } from './overlays.js';
 import { h } from './elements.js';
@@ -32,7 +35,10 @@ function toast(message, kind = 'info') {
   setTimeout(() => el.remove(), 4000);
 }
 
+/** Shows tab `name`, or the first shown one when the `panels` URL parameter hides it. */
 function selectTab(name) {
+  const tabs = [...document.querySelectorAll('[role=tab]')].filter((t) => !t.hidden);
+  if (!tabs.some((t) => t.dataset.tab === name)) name = tabs[0]?.dataset.tab;
   for (const tab of document.querySelectorAll('[role=tab]')) {
     const on = tab.dataset.tab === name;
     tab.setAttribute('aria-selected', String(on));
@@ -58,6 +64,7 @@ jacobian.clear(
   'Switch to IK mode: the Jacobian of the current pose appears here, with its inverse and singular values.',
 );
 const session = new IkSession({ app, view, panel, plot, jacobian, posePanel, scrubber, hud });
+const realtime = new RealtimePlayer({ app, view, container: $('viewport'), onPlay: () => session.pause() });
 
 // ---- top bar
 const presetSelect = $('preset');
@@ -225,25 +232,17 @@ app.addEventListener('error', ({ detail }) => {
   );
 });
 
-// ---- start: the URL's scene, else the default preset
-const shared = readUrlState();
-let started = false;
-if (shared) {
-  try {
-    app.loadDocument(shared.scene, { frame: true, pose: shared.pose?.length ? shared.pose : null });
-    started = true;
-  } catch (error) {
-    toast(`The shared scene did not load: ${error.message}`, 'error');
-  }
-}
-if (!started) app.loadPreset(DEFAULT_PRESET);
-app.setMode(shared?.mode ?? 'fk');
+// ---- start from the URL (its Share-link state, or preset / scene URL, mode, solver, target), else the default preset
+const api = installAutomation({ app, session, panel, plot, presets });
+const { params, problems } = await startFromUrl({ app, api, ik, presets, defaultPreset: DEFAULT_PRESET });
 hud.set({ mode: MODE_NAMES[app.mode] });
 app.dispatchEvent(new CustomEvent('mode', { detail: { mode: app.mode } }));
-installAutomation({ app, session, panel, plot, presets });
+showProblems($('viewport'), problems);
+installMessageApi(api, params.allowOrigins);
 
 function frame(now) {
   session.tick(now);
+  realtime.tick(now);
   interpolation.tick(now);
   view.renderIfNeeded();
   requestAnimationFrame(frame);

@@ -1,0 +1,118 @@
+// How the page starts from its URL: the layout (embed, panels), then the Share link's state or the query's preset or
+// scene URL, then mode, solver and target. Every field is checked (url-state.js and the core); what is wrong is
+// listed in the view's notice with its field named, and the page starts with the rest (the default preset when no
+// scene loads), so a bad link never leaves a blank or broken page.
+import { h } from './elements.js';
+import { splitError } from './scene-document.js';
+import { readQuery, readHash, PANELS } from './url-state.js';
+
+/** The embed layout (no top bar; the view takes the room) and the tabs `panels` lists (all when null). */
+export function applyLayout({ embed, panels }) {
+  document.body.classList.toggle('embed', embed);
+  const shown = panels ?? (embed ? [] : PANELS);
+  document.body.classList.toggle('no-panels', shown.length === 0);
+  for (const tab of document.querySelectorAll('[role=tab]')) tab.hidden = !shown.includes(tab.dataset.tab);
+  return shown;
+}
+
+/** Lists `problems` ({ path, message }) in the view's notice; an empty list removes it. */
+export function showProblems(container, problems) {
+  container.querySelector('.url-notice')?.remove();
+  if (!problems.length) return;
+  const notice = h(
+    'div',
+    { class: 'url-notice', role: 'alert', dataset: { problems: String(problems.length) } },
+    h('b', {}, 'This link was not fully applied'),
+    h(
+      'ul',
+      {},
+      problems.map(({ path, message }) => h('li', { dataset: { path } }, h('code', {}, path), ` ${message}`)),
+    ),
+    h('button', { class: 'link', 'aria-label': 'dismiss', onclick: () => notice.remove() }, 'Dismiss'),
+  );
+  container.append(notice);
+}
+
+const asProblem = (error, fallbackPath) => {
+  const { path, message } = splitError(error);
+  return { path: path || fallbackPath, message };
+};
+
+/** Fetches the scene JSON at `url`; throws with `scene:` first. */
+async function fetchScene(url) {
+  let response;
+  try {
+    response = await fetch(url, { credentials: 'omit' });
+  } catch (error) {
+    throw new Error(`scene: could not fetch ${url} (${error.message})`);
+  }
+  if (!response.ok) throw new Error(`scene: could not fetch ${url} (HTTP ${response.status})`);
+  const text = await response.text();
+  try {
+    return JSON.parse(text);
+  } catch (error) {
+    throw new Error(`scene: ${url} is not JSON (${error.message})`);
+  }
+}
+
+/**
+ * Starts the page from the URL; returns { params, problems, shown } (params: readQuery's, shown: the tabs shown).
+ * `api` is window.ikplay (the solver and the target go through it, as any caller's would).
+ */
+export async function startFromUrl({ app, api, ik, presets, defaultPreset }) {
+  const { params, errors } = readQuery(location.search, {
+    presets: Object.keys(presets),
+    methods: ik.solverMethods.map((m) => m.name),
+  });
+  const { state, errors: hashErrors } = readHash(location.hash);
+  const problems = [...errors, ...hashErrors];
+  const shown = applyLayout(params);
+
+  let loaded = false;
+  if (state) {
+    try {
+      app.loadDocument(state.scene, { frame: true });
+      loaded = true;
+      if (params.preset || params.sceneUrl)
+        problems.push({
+          path: params.preset ? 'preset' : 'scene',
+          message: 'ignored: the link\u2019s #scene gives the scene',
+        });
+    } catch (error) {
+      problems.push(asProblem(error, '#scene.scene'));
+    }
+    if (loaded && state.pose) {
+      try {
+        app.scene.forwardKinematics(Float64Array.from(state.pose)); // the core's check: length and range
+        app.setPose(state.pose, 'url');
+      } catch (error) {
+        const { path, message } = splitError(error);
+        problems.push({ path: `#scene.${path || 'pose'}`, message: `${message}; the scene's own pose is shown` });
+      }
+    }
+  }
+  if (!loaded && params.sceneUrl) {
+    try {
+      app.loadDocument(await fetchScene(params.sceneUrl), { frame: true });
+      loaded = true;
+    } catch (error) {
+      problems.push(asProblem(error, 'scene'));
+    }
+  }
+  if (!loaded) app.loadPreset(params.preset ?? defaultPreset);
+
+  app.setMode((loaded && state?.mode) || params.mode || 'fk');
+  if (params.solver) {
+    try {
+      await api.setSolver(params.solver);
+    } catch (error) {
+      problems.push(asProblem(error, 'solver'));
+    }
+  }
+  if (params.target) {
+    const effector = app.scene.effectors[0]?.name;
+    if (effector === undefined) problems.push({ path: 'target', message: 'the scene has no effector to aim' });
+    else await api.setTarget(effector, { position: params.target });
+  }
+  return { params, problems, shown };
+}

@@ -19,10 +19,19 @@ double dampedLeastSquaresStep(const Eigen::MatrixXd& jacobian, const Eigen::Vect
     const double ratio = smallest / threshold;
     lambda = ratio < 1.0 ? damping * std::sqrt(1.0 - ratio * ratio) : 0.0;
   }
-  Eigen::MatrixXd normal = jacobian * jacobian.transpose();
-  normal.diagonal().array() += lambda * lambda;
-  // With lambda = 0 far from singularities the matrix is positive definite, so LDLT stays valid.
-  step = jacobian.transpose() * normal.ldlt().solve(error);
+  // The smaller of the two systems, chosen by size: J^T (J J^T + lambda^2 I)^-1 e (rows x rows) when the chain has
+  // more joints than goal rows, (J^T J + lambda^2 I)^-1 J^T e (joints x joints) otherwise; the same step, and for a
+  // tall J without damping the second is the least-squares step where J J^T has no inverse.
+  if (jacobian.rows() <= jacobian.cols()) {
+    Eigen::MatrixXd normal = jacobian * jacobian.transpose();
+    normal.diagonal().array() += lambda * lambda;
+    // With lambda = 0 far from singularities the matrix is positive definite, so LDLT stays valid.
+    step = jacobian.transpose() * normal.ldlt().solve(error);
+  } else {
+    Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
+    normal.diagonal().array() += lambda * lambda;
+    step = normal.ldlt().solve(jacobian.transpose() * error);
+  }
   if (!step.allFinite()) step.setZero();
   return lambda;
 }

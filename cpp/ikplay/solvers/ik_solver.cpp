@@ -22,6 +22,19 @@ namespace {
 // fall is a stall (small rises are the oscillation of a search that cannot improve, not a run-away).
 constexpr double kDivergence = 1.1;
 
+// The same effectors with the same parts, weights and switches, in the same order (the targets may differ).
+bool sameGoalShape(const std::vector<Goal>& a, const std::vector<Goal>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].effector != b[i].effector || a[i].position.has_value() != b[i].position.has_value() ||
+        a[i].orientation.has_value() != b[i].orientation.has_value() || a[i].weight != b[i].weight ||
+        a[i].enabled != b[i].enabled) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* statusName(SolveStatus status) { return enumName(kSolveStatusNames, status); }
@@ -73,12 +86,17 @@ struct IkSolver::State {
     if (c.options.maxTargetDistance < 0.0) c.options.maxTargetDistance = 0.25 * evidence->largestReach();
   }
 
-  // Takes `goals`, which checkGoalsForMethod passed, and makes the method's step for them.
+  // Takes `goals`, which checkGoalsForMethod passed, and makes the method's step for them. Goals of the same shape as
+  // the current ones (a dragged target, the next target of a batch) keep the step and the workspace's sizes: a step
+  // depends on which effectors have which parts, not on where the targets are.
   void takeGoals(std::vector<Goal> goals) {
+    const bool sameShape = step && sameGoalShape(c.goals, goals);
     c.goals = std::move(goals);
-    c.point.pose.assign(c.model.dof(), 0.0);
-    c.refresh();  // sizes the Jacobian and error for the method's workspace
-    step = method->create(c);
+    if (!sameShape) {
+      c.point.pose.assign(c.model.dof(), 0.0);
+      c.refresh();  // sizes the Jacobian and error for the method's workspace
+      step = method->create(c);
+    }
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
     c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
   }

@@ -360,7 +360,15 @@ export function createApi(core) {
     liveObjects: () => core.liveObjects(),
   };
   warmUp(api);
+  loadedApi = api;
   return api;
+}
+
+let loadedApi = null;
+
+/** The API of the module loaded last (by loadIkplay), or null: what ikplay/three's synchronous constructors use. */
+export function loadedIkplay() {
+  return loadedApi;
 }
 
 // The engine compiles a WebAssembly function when it is first called; a first solve would pay for that inside its

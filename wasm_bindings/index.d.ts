@@ -49,6 +49,8 @@ export interface LinkJson {
     pitch?: number;
     limits?: [number, number];
     value?: number;
+    /** A coupled joint (URDF's mimic): value = multiplier * (the joint of link `link`) + offset; not in the pose. */
+    mimic?: { link: string; multiplier?: number; offset?: number };
   };
 }
 export interface DhJson {
@@ -475,3 +477,4 @@ export declare function universalJointLinks(
   axis1: Vec3,
   axis2: Vec3,
 ): LinkJson[];
+export * from './urdf.js';

@@ -1,14 +1,20 @@
 // The benchmark of record (`npm run bench`): every method of the core's table with its DEFAULT options on every
-// target set, solved natively (ikplay and Orocos KDL) and in WebAssembly through `ikplay bench` on the same targets;
-// tuned options (bench/solver_options.json) only as second rows labelled "tuned"; on the unreachable sets, each
-// method's final distance against the best any method reached. The issue's figures are checked and the results
-// written to bench/results/ with the machine named. Figures are printed, never asserted.
-//   node bench/run.mjs [--n N] [--sets ur5,threelink-far,...] [--out FILE.md]
+// target set, solved natively (ikplay and Orocos KDL), in WebAssembly under Node through `ikplay bench` and in
+// WebAssembly in headless Chromium (bench/browser/), on the same targets; the JavaScript peers closed-chain-ik and
+// three.js's CCDIKSolver (bench/peers.mjs) on the sets they take, scored by the same forward-kinematics check; the
+// real-time scenes (bench/robots/realtime.json) per frame in Node and in Chromium. Tuned options
+// (bench/solver_options.json) only as second rows labelled "tuned"; on the unreachable sets, each method's final
+// distance against the best any method reached. The issues' figures are checked and the results written to
+// bench/results/ with the machine named. Figures are printed, never asserted.
+//   node bench/run.mjs [--n N] [--sets ur5,threelink-far,...] [--methods lm,dls,...] [--frames F] [--arms A]
+//                      [--no-browser] [--out FILE.md]
 import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { loadIkplay } from '../wasm_bindings/node.mjs';
+import { PEERS } from './peers.mjs';
+import { runCrowd, runHundred } from './realtime/scenes.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const at = (path) => `${root}${path}`;
@@ -20,16 +26,30 @@ const ARMS = ['ur5', 'puma560', 'iiwa14'];
 const DISTANCE_SLACK = 1.05;
 
 function parseArgs(argv) {
-  const options = { n: 1000, sets: null, out: null };
+  const options = { n: 1000, sets: null, methods: null, out: null, frames: null, arms: null, browser: true };
   for (let i = 0; i < argv.length; i += 2) {
     const [flag, value] = [argv[i], argv[i + 1]];
+    if (flag === '--no-browser') {
+      options.browser = false;
+      i--;
+      continue;
+    }
     if (value === undefined) throw new Error(`${flag}: needs a value`);
     if (flag === '--n') options.n = Number(value);
     else if (flag === '--sets') options.sets = value.split(',');
+    else if (flag === '--methods') options.methods = value.split(',');
+    else if (flag === '--frames') options.frames = Number(value);
+    else if (flag === '--arms') options.arms = Number(value);
     else if (flag === '--out') options.out = value;
-    else throw new Error(`unknown option ${flag} (use --n N, --sets a,b, --out FILE.md)`);
+    else
+      throw new Error(
+        `unknown option ${flag} (use --n N, --sets a,b, --methods a,b, --frames F, --arms A, --no-browser, --out FILE.md)`,
+      );
   }
   if (!(Number.isInteger(options.n) && options.n > 0)) throw new Error(`--n: must be a positive integer`);
+  for (const key of ['frames', 'arms'])
+    if (options[key] !== null && !(Number.isInteger(options[key]) && options[key] > 0))
+      throw new Error(`--${key}: must be a positive integer`);
   return options;
 }
 
@@ -92,27 +112,93 @@ const optionsText = (options) =>
 const label = (row) =>
   Object.keys(row.options).length ? `${row.solver} tuned (${optionsText(row.options)})` : row.solver;
 
-/** The rows of one set: wasm rows with their native twin's times, KDL's native rows, methods that do not apply. */
+/**
+ * The rows of one set: WebAssembly rows (Node, with their native twin's and Chromium's times), KDL's native rows, the
+ * JavaScript peers' rows (Node), methods that do not apply.
+ */
 function table(rows) {
   const lines = [
-    '| set | solver | success % | median µs | mean µs | p95 µs | median iterations | statuses | native median µs | native mean µs | wasm / native (mean) |',
-    '| --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: |',
+    '| set | solver | success % | median µs | mean µs | p95 µs | median iterations | statuses | native median µs | native mean µs | Node wasm / native (mean) | Chromium success % | Chromium median µs | Chromium mean µs | Chromium / native (mean) |',
+    '| --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
   ];
+  const where = { native: ' (native)', js: ' (JS, Node)' };
   for (const r of rows) {
     if (!r.applies) {
-      lines.push(`| ${r.set} | ${label(r)} | does not apply: ${r.reason} | | | | | | | | |`);
+      lines.push(
+        `| ${r.set} | ${label(r)}${where[r.runtime] ?? ''} | does not apply: ${r.reason} | | | | | | | | | | | | |`,
+      );
       continue;
     }
-    const n = r.native;
-    const ratio = n && r.runtime === 'wasm' ? fixed(r.mean_us / n.mean_us, 2) : '-';
+    const [n, c] = [r.native, r.chromium];
+    const ratio = (x) => (n && x ? fixed(x.mean_us / n.mean_us, 2) : '-');
     lines.push(
-      `| ${r.set} | ${label(r)}${r.runtime === 'native' ? ' (native)' : ''} | ${fixed(100 * r.success, 2)} | ` +
+      `| ${r.set} | ${label(r)}${where[r.runtime] ?? ''} | ${fixed(100 * r.success, 2)} | ` +
         `${fixed(r.median_us)} | ${fixed(r.mean_us)} | ${fixed(r.p95_us)} | ` +
         `${r.runtime === 'wasm' ? r.median_iterations : '-'} | ${statusText(r.statuses)} | ` +
-        `${n ? fixed(n.median_us) : '-'} | ${n ? fixed(n.mean_us) : '-'} | ${ratio} |`,
+        `${n ? fixed(n.median_us) : '-'} | ${n ? fixed(n.mean_us) : '-'} | ${r.runtime === 'wasm' ? ratio(r) : '-'} | ` +
+        `${c ? fixed(100 * c.success, 2) : '-'} | ${c ? fixed(c.median_us) : '-'} | ${c ? fixed(c.mean_us) : '-'} | ${ratio(c)} |`,
     );
   }
   return lines.join('\n');
+}
+
+/** Nearest-rank quantile. */
+const quantile = (values, q) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.max(0, Math.ceil(q * sorted.length) - 1)];
+};
+
+/**
+ * The rule `ikplay bench` applies to our poses, for a peer's: within the scene's limits (`slack` radians over them: a
+ * peer that keeps its joint values in float32 rounds a limit outward by up to 3e-8) and every goal's effector within
+ * the set's tolerances, by the package's forward kinematics.
+ */
+function reachesGoals(scene, set, pose, goals, slack) {
+  const within = scene.joints.every(
+    (j, i) => !j.limits || (pose[i] >= j.limits[0] - slack && pose[i] <= j.limits[1] + slack),
+  );
+  if (!within) return false;
+  const index = new Map(scene.effectors.map((e, i) => [e.name, i]));
+  const fk = scene.forwardKinematics(pose).effectors;
+  return goals.every((g) => {
+    const k = 7 * index.get(g.effector);
+    if (Math.hypot(...g.position.map((v, axis) => v - fk[k + axis])) > set.tolerance.position) return false;
+    if (set.positionOnly || !g.quaternion) return true;
+    const dot = g.quaternion.reduce((sum, v, c) => sum + v * fk[k + 3 + c], 0);
+    return 2 * Math.acos(Math.min(1, Math.abs(dot))) <= set.tolerance.orientation;
+  });
+}
+
+/** A JavaScript peer (an entry of PEERS) on one set: its summary row, scored by reachesGoals. */
+function peerRow(ik, setName, set, peer) {
+  const scene = ik.loadScene(set.scene);
+  try {
+    const run = peer.run(scene, set);
+    const row = { set: setName, solver: peer.name, options: peer.options, runtime: 'js', applies: run.applies };
+    row.reason = run.reason;
+    if (!run.applies) return row;
+    const us = run.solutions.map((s) => s.us);
+    const ok = run.solutions.filter((s, t) => reachesGoals(scene, set, s.pose, [set.targets[t]].flat(), 1e-6));
+    return {
+      ...row,
+      n: us.length,
+      success: ok.length / us.length,
+      median_us: median(us),
+      mean_us: us.reduce((a, b) => a + b, 0) / us.length,
+      p95_us: quantile(us, 0.95),
+      statuses: statusCounts(run.solutions),
+    };
+  } finally {
+    scene.dispose();
+  }
+}
+
+/** Median and p99 of per-frame times (ms), and how many frames or arm-frames reached their targets. */
+function realtimeLine(scene, runtime, way, run, count) {
+  return (
+    `| ${scene} | ${runtime} | ${way} | ${fixed(median(run.times), 3)} | ${fixed(quantile(run.times, 0.99), 3)} | ` +
+    `${fixed(Math.max(...run.times), 3)} | ${run.reached} of ${count} |`
+  );
 }
 
 /** Per unreachable set and method: its final distance over the best any method reached on the same target. */
@@ -200,20 +286,123 @@ function machine() {
     .split('\n')[0]
     .replace(/\s*\(\)$/, '');
   const gxx = execFileSync('g++', ['--version'], { encoding: 'utf8' }).split('\n')[0];
+  const os = readFileSync('/etc/os-release', 'utf8').match(/^PRETTY_NAME="?([^"\n]*)/m)?.[1] ?? '?';
   return (
-    `${field('Model name')} (${field('Vendor ID')}), ${field('CPU\\(s\\)')} CPUs (lscpu); Node ${process.versions.node}; ` +
-    `${emcc}; ${gxx}, Release build (-O3)`
+    `${field('Model name')} (${field('Vendor ID')}), ${field('CPU\\(s\\)')} CPUs (lscpu), ${os}; Node ${process.versions.node}; ` +
+    `${browser ? `${browser.version}, headless; ` : ''}${emcc}; ${gxx}, Release build (-O3)`
   );
+}
+
+/** The issue's real-time, peer, browser and WebAssembly figures (issue 11's goals), each with what was measured. */
+function realtimeGoals(rows, realtime) {
+  const lines = [];
+  const find = (set, solver, runtime = 'wasm') =>
+    rows.find((r) => r.set === set && r.solver === solver && r.runtime === runtime && !Object.keys(r.options).length);
+  for (const set of [...new Set(rows.map((r) => r.set))]) {
+    const [lm, kdl] = [find(set, 'lm'), find(set, 'KDL LMA', 'native')];
+    if (lm?.applies && kdl?.applies)
+      lines.push(
+        goal(
+          lm.median_us <= 0.25 * kdl.median_us,
+          `${set} lm median ${fixed(lm.median_us)} µs (Node wasm) = ${fixed(lm.median_us / kdl.median_us, 2)} × KDL LMA's ${fixed(kdl.median_us)} µs (native) (goal ≤ 0.25 ×)`,
+        ),
+      );
+  }
+  const tree = find('tree4', 'lm');
+  if (tree?.applies)
+    lines.push(
+      goal(
+        tree.success >= 0.999 && tree.mean_us <= 100,
+        `tree4 lm success ${fixed(100 * tree.success, 2)} %, mean ${fixed(tree.mean_us)} µs (Node wasm) (goal ≥ 99.9 %, ≤ 100 µs)`,
+      ),
+    );
+  for (const set of ['chain40', 'snake40']) {
+    const three = find(set, 'three CCDIKSolver', 'js');
+    for (const [method, bar] of [
+      ['fabrik', 0.995],
+      ['ccd', 0.99],
+    ]) {
+      const r = find(set, method);
+      if (!r?.applies) continue;
+      lines.push(
+        goal(r.success >= bar, `${set} ${method} success ${fixed(100 * r.success, 2)} % (goal ≥ ${100 * bar} %)`),
+      );
+      if (three?.applies)
+        lines.push(
+          goal(
+            three.median_us >= 20 * r.median_us,
+            `${set} ${method} median ${fixed(r.median_us)} µs (Node wasm) is ${fixed(three.median_us / r.median_us, 1)} × faster than three's CCDIKSolver's ${fixed(three.median_us)} µs (goal ≥ 20 ×)`,
+          ),
+        );
+    }
+  }
+  const hundred = realtime.find((r) => r.scene === 'hundred' && r.runtime === 'Chromium' && r.method === 'lm');
+  if (hundred)
+    lines.push(
+      goal(
+        median(hundred.run.times) <= 0.5 && quantile(hundred.run.times, 0.99) <= 2,
+        `hundred (lm, to 1e-4) in Chromium: median ${fixed(median(hundred.run.times), 3)} ms, p99 ${fixed(quantile(hundred.run.times, 0.99), 3)} ms per frame (goal ≤ 0.5 ms, ≤ 2 ms)`,
+      ),
+    );
+  const [one, two] = [1, 2].map((w) =>
+    realtime.find((r) => r.scene === 'crowd' && r.runtime === 'Chromium' && r.workers === w),
+  );
+  if (one)
+    lines.push(
+      goal(
+        median(one.run.times) <= 8,
+        `crowd on one thread in Chromium: median ${fixed(median(one.run.times), 2)} ms per frame for ${one.run.arms} arms, ${one.run.way} (goal ≤ 8 ms)`,
+      ),
+    );
+  if (one && two)
+    lines.push(
+      goal(
+        median(one.run.times) / median(two.run.times) >= 1.8,
+        `crowd with 2 workers in Chromium: median ${fixed(median(two.run.times), 2)} ms per frame, ${fixed(median(one.run.times) / median(two.run.times), 2)} × one thread's throughput (goal ≥ 1.8 ×)`,
+      ),
+    );
+  // WebAssembly against native, per set: the largest ratio of means over the methods with default options.
+  for (const runtime of ['wasm', 'chromium']) {
+    for (const set of [...new Set(rows.map((r) => r.set))]) {
+      const ratios = rows
+        .filter((r) => r.set === set && r.runtime === 'wasm' && r.applies && r.native && !Object.keys(r.options).length)
+        .map((r) => [(runtime === 'wasm' ? r : r.chromium)?.mean_us / r.native.mean_us, r.solver])
+        .filter(([q]) => Number.isFinite(q));
+      if (!ratios.length) continue;
+      const [worst, solver] = ratios.reduce((a, b) => (b[0] > a[0] ? b : a));
+      lines.push(
+        goal(
+          worst <= 1.3,
+          `${set}: ${runtime === 'wasm' ? 'Node' : 'Chromium'} WebAssembly at most ${fixed(worst, 2)} × native (mean, ${solver}) (goal ≤ 1.3 ×)`,
+        ),
+      );
+    }
+  }
+  return lines.join('\n');
 }
 
 const started = Date.now();
 // The machine may be shared: the load when the run began goes into the report beside the times.
 const loadAtStart = loadavg().map((v) => v.toFixed(2));
-const options = parseArgs(process.argv.slice(2));
+let options;
+try {
+  options = parseArgs(process.argv.slice(2));
+} catch (error) {
+  console.error(`bench/run.mjs: ${error.message}`);
+  process.exit(2);
+}
 const ik = await loadIkplay();
-const methods = ik.solverMethods.map((m) => m.name);
+const methods = ik.solverMethods.map((m) => m.name).filter((m) => !options.methods || options.methods.includes(m));
+if (!methods.length)
+  throw new Error(`--methods: none of ${options.methods} (methods: ${ik.solverMethods.map((m) => m.name)})`);
 const jacobianMethods = new Set(ik.solverMethods.filter((m) => m.supports.jacobian).map((m) => m.name));
 const tuned = JSON.parse(readFileSync(at('bench/solver_options.json'), 'utf8'));
+const realtimeSpec = JSON.parse(readFileSync(at('bench/robots/realtime.json'), 'utf8'));
+const robot = (file) => readFileSync(at(`bench/robots/${file}`), 'utf8');
+// The real-time scenes' methods: the spec's, and the two sweeps issue 11 asks to be real-time.
+const HUNDRED_METHODS = [realtimeSpec.hundred.solver.method, 'fabrik', 'ccd'].filter((m) => methods.includes(m));
+// A smaller crowd (--arms) for a quick run; the report says how many.
+if (options.arms) realtimeSpec.crowd.arms = options.arms;
 
 mkdirSync(setsDir, { recursive: true });
 console.error(`writing target sets (${options.n} targets each) to build/bench/sets`);
@@ -231,8 +420,10 @@ native([
 const nativeRows = JSON.parse(readFileSync(nativeJson, 'utf8'));
 
 const rows = [];
+const setJson = new Map();
 for (const spec of sets) {
   const set = JSON.parse(readFileSync(`${setsDir}/${spec.name}.json`, 'utf8'));
+  setJson.set(spec.name, set);
   for (const n of nativeRows.filter((r) => r.set === spec.name)) {
     if (n.solver.startsWith('KDL') || !n.applies) {
       rows.push({ ...n, runtime: 'native' });
@@ -245,13 +436,77 @@ for (const spec of sets) {
     if (!spec.reachable) row.distances = finalDistances(ik, set, solutions);
     rows.push(row);
   }
+  if (spec.reachable) {
+    for (const peer of PEERS) {
+      console.error(`JS peer: ${spec.name} ${label({ solver: peer.name, options: peer.options })}`);
+      rows.push(peerRow(ik, spec.name, set, peer));
+    }
+  }
+}
+
+const realtime = [];
+const frames = (scene) => options.frames ?? realtimeSpec[scene].frames;
+const hundredSpec = (method) => ({ ...realtimeSpec.hundred, solver: { ...realtimeSpec.hundred.solver, method } });
+for (const method of HUNDRED_METHODS) {
+  console.error(`real time, Node: hundred ${method}`);
+  const run = runHundred(ik, hundredSpec(method), robot(realtimeSpec.hundred.scene), frames('hundred'));
+  realtime.push({ scene: 'hundred', runtime: 'Node', method, run });
+}
+console.error('real time, Node: crowd on one thread');
+realtime.push({
+  scene: 'crowd',
+  runtime: 'Node',
+  workers: 1,
+  run: runCrowd(ik, realtimeSpec.crowd, robot(realtimeSpec.crowd.scene), { frames: frames('crowd') }),
+});
+
+let browser = null;
+if (options.browser) {
+  const { openBenchPage, chromiumVersion } = await import('./chromium.mjs');
+  const page = await openBenchPage();
+  browser = { version: chromiumVersion() };
+  try {
+    // The page's module tiers up while it runs: one set solved first, not timed, so no row pays for compilation.
+    await page.call('runSet', `../../build/bench/sets/${sets[0].name}.json`, 'lm', {});
+    for (const row of rows.filter((r) => r.runtime === 'wasm')) {
+      console.error(`Chromium: ${row.set} ${label(row)}`);
+      const { summary } = await page.call('runSet', `../../build/bench/sets/${row.set}.json`, row.solver, row.options);
+      row.chromium = summary;
+    }
+    for (const method of HUNDRED_METHODS) {
+      console.error(`real time, Chromium: hundred ${method}`);
+      const run = await page.call('hundred', frames('hundred'), method);
+      realtime.push({ scene: 'hundred', runtime: 'Chromium', method, run });
+    }
+    for (const workers of [1, 2]) {
+      console.error(`real time, Chromium: crowd, ${workers === 1 ? 'one thread' : `${workers} workers`}`);
+      const run = await page.call('crowd', frames('crowd'), workers === 1 ? 0 : workers, realtimeSpec.crowd.arms);
+      realtime.push({ scene: 'crowd', runtime: 'Chromium', workers, run });
+    }
+    const errors = page.errors();
+    if (errors.length) throw new Error(`the bench page reported errors: ${errors.join('; ')}`);
+  } finally {
+    await page.close();
+  }
 }
 
 const reachable = rows.filter((r) => index.find((s) => s.name === r.set).reachable);
 const beyond = rows.filter((r) => !index.find((s) => s.name === r.set).reachable);
 const ratios = beyond.length ? distanceRatios(beyond, jacobianMethods) : null;
+const realtimeRows = realtime.map((r) =>
+  r.scene === 'hundred'
+    ? realtimeLine('hundred', r.runtime, `${r.method}, 1 thread`, r.run, `${r.run.frames} frames`)
+    : realtimeLine(
+        'crowd',
+        r.runtime,
+        `lm, ${r.workers === 1 ? '1 thread' : `${r.workers} workers`}: ${r.run.way}`,
+        r.run,
+        `${r.run.solves} arm-frames`,
+      ),
+);
 const minutes = (Date.now() - started) / 60000;
 const date = new Date().toISOString().slice(0, 10);
+const { hundred, crowd } = realtimeSpec;
 const report = `# Benchmark, ${date}
 
 Machine: ${machine()}; load average at the start ${loadAtStart.join(', ')} (1, 5, 15 min).
@@ -259,37 +514,66 @@ Produced by \`npm run bench\` (bench/run.mjs, ${options.n} targets per set, ${fi
 of the core's table (\`ik.solverMethods\`) with its default options (\`defaultSolverOptions\`, what a scene without a
 \`solver\` section gets); the set fixes only the tolerances (1e-5 m and 1e-5 rad) and the time budget (5 ms per target).
 Rows labelled "tuned" run the options printed beside them (bench/solver_options.json) and are not the figures of
-record. ikplay rows are WebAssembly under Node (\`ikplay bench\`, timed inside the module per target); the "native"
-columns are the same method built with g++ on the same targets in the same run. KDL (ChainIkSolverPos_LMA and
-ChainIkSolverPos_NR_JL) is native. Success: the returned pose is inside the limits and forward kinematics puts every
-effector within tolerance (the same check for KDL). "statuses" counts how each solve ended; KDL's codes only say
-converged or not (shown as max-iterations). A method the table says cannot take a set's goals (orientation, several
-effectors), or that the core refuses (analytic2 off a two-link arm), is listed as not applying.
+record. ikplay rows are WebAssembly under Node (\`ikplay bench\`, a process per row, timed inside the module per
+target), with the same method built natively with g++ and the same WebAssembly module in headless Chromium
+(bench/browser/, the package's browser entry, \`ik.runBenchmark\` on the same set, one page for every row after one
+untimed set) on the same targets in the same run. KDL (ChainIkSolverPos_LMA and ChainIkSolverPos_NR_JL on the arms'
+full poses; on the position-only serial chains its LMA with the orientation rows weighted 0) is native. The
+JavaScript peers run under Node (bench/peers.mjs) on the chain built from the scene as the package reads it, from the
+same seed, with the same 5 ms budget: closed-chain-ik's Solver with its defaults but its convergence thresholds set to
+the set's tolerances, its \`solve()\` (5 iterations) called again until it converges or the budget is spent; three.js's
+CCDIKSolver (single effector, position only) with one \`iteration\` per \`update()\`, called again until three.js puts
+the effector within tolerance or the budget is spent. Success: the returned pose is inside the limits and forward
+kinematics (the package's, for every solver and peer) puts every effector within tolerance; a peer's float32 joint
+values may exceed a limit by 1e-6 rad. "statuses" counts how each solve ended; KDL's codes only say converged or not
+(shown as max-iterations); a peer's are converged (by its own test) or timeout. A method the table says cannot take a
+set's goals (orientation, several effectors), or that the core refuses (analytic2 off a two-link arm), is listed as
+not applying.
 
 Sets (bench/robots/README.md): UR5, PUMA 560, iiwa 14: full-pose targets by forward kinematics of poses uniform within
-the published limits, from the mid-limit pose. chain40 (40 joints) and tree4 (4 effectors solved together): position
-targets, from the mid-limit pose. threelink: the lecture's three-link planar arm (unit links, base ±3.14, the others
-continuous), position targets by forward kinematics of random poses, from the straight pose. The "-far" sets:
-position targets at 1.2 to 3 times the chain's reach bound from its first moving joint (in the plane for threelink),
-which no pose reaches.
+the published limits, from the mid-limit pose. chain40 and snake40 (40 joints each) and tree4 (4 effectors solved
+together): position targets, from the mid-limit pose. threelink: the lecture's three-link planar arm (unit links, base
+±3.14, the others continuous), position targets by forward kinematics of random poses, from the straight pose. The
+"-far" sets: position targets at 1.2 to 3 times the chain's reach bound from its first moving joint (in the plane for
+threelink), which no pose reaches.
 
 ## Summary
 
-Default options; success on the reachable sets (WebAssembly; KDL native), and on the unreachable sets the largest
-ratio of a method's final distance to the best any method reached on the same target (1 is the best; n/a: the method
-does not take the set).
+Default options; success on the reachable sets (WebAssembly under Node; KDL native; the peers in JavaScript under
+Node), and on the unreachable sets the largest ratio of a method's final distance to the best any method reached on the
+same target (1 is the best; n/a: the method does not take the set).
 
 ${summary(
   reachable,
   beyond.filter((r) => r.distances || r.applies === false),
 )}
 
+## Real-time scenes
+
+bench/robots/realtime.json, bench/realtime/. \`hundred\`: ${hundred.about}; ${hundred.frames} frames at ${hundred.fps}
+frames per second of target motion, position tolerance ${hundred.solver.positionTolerance}, the method's defaults
+otherwise. \`crowd\`: ${crowd.about}; ${crowd.frames} frames, tolerances ${crowd.solver.positionTolerance} m and
+${crowd.solver.orientationTolerance} rad, lm's defaults otherwise. Each target is the forward kinematics of a hidden
+pose moving smoothly inside the limits (bench/realtime/motion.mjs), so every target is reachable. Timed per frame: the
+solve alone (hundred: \`setTargets\` + \`solve\`; crowd: every arm's \`setTargets\` + \`reset\` to its last pose +
+\`solve\`, or one \`scene.solveMany\` where the package has it), not making the targets; with workers, from posting the
+frame's targets to the last worker's reply. "reached": frames (arm-frames) whose returned pose puts every effector
+within tolerance by forward kinematics.
+
+| scene | runtime | solver | median ms per frame | p99 ms | max ms | reached |
+| --- | --- | --- | ---: | ---: | ---: | --- |
+${realtimeRows.join('\n')}
+
+## Issue 11's goals
+
+${realtimeGoals(rows, realtime)}
+
 ## Reachable targets
 
 ${table(reachable)}
 
 The issue's figures (WebAssembly, default options):
-${successGoals(reachable)}
+${successGoals(reachable.filter((r) => r.runtime !== 'js'))}
 ${
   ratios
     ? `

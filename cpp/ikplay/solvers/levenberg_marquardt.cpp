@@ -42,6 +42,16 @@ bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
   return true;
 }
 
+// square += scale * column column^T over the whole square (loops of the full column length vectorise).
+void addOuterProduct(double scale, const double* __restrict column, Eigen::MatrixXd& square) {
+  const int rows = static_cast<int>(square.rows());
+  double* __restrict target = square.data();
+  for (int c = 0; c < rows; ++c, target += rows) {
+    const double factor = scale * column[c];
+    for (int r = 0; r < rows; ++r) target[r] += column[r] * factor;
+  }
+}
+
 }  // namespace
 
 void LevenbergMarquardt::resize(int rows, int dof) {
@@ -49,8 +59,7 @@ void LevenbergMarquardt::resize(int rows, int dof) {
   // system, not two 10,000 x 10,000 matrices.
   taskSpace_ = rows < dof;
   const int size = taskSpace_ ? rows : dof;
-  normal_.resize(taskSpace_ ? 0 : dof, taskSpace_ ? 0 : dof);
-  masked_.resize(taskSpace_ ? rows : 0, taskSpace_ ? dof : 0);
+  normal_.resize(size, size);
   system_.resize(size, size);
   gradient_.resize(dof);
   rhs_.resize(size);
@@ -83,26 +92,33 @@ bool LevenbergMarquardt::solveJointSpace() {
   return true;
 }
 
-// With J_F the Jacobian of the free joints (held columns zeroed) and J_H h_H the held joints' motion, the free joints'
-// rows of (J^T J + mu I) h = J^T e read (J_F^T J_F + mu I) h_F = J_F^T (e - J_H h_H), whose solution is
-// h_F = J_F^T (J_F J_F^T + mu I)^-1 (e - J_H h_H) (push-through identity).
+// With J_F the Jacobian of the free joints and J_H h_H the held joints' motion, the free joints' rows of
+// (J^T J + mu I) h = J^T e read (J_F^T J_F + mu I) h_F = J_F^T (e - J_H h_H), whose solution is
+// h_F = J_F^T (J_F J_F^T + mu I)^-1 (e - J_H h_H) (push-through identity). J_F J_F^T is J J^T (kept for the point,
+// so rejected trials reuse it) less the held columns' outer products, or the free columns' summed when most are held.
 bool LevenbergMarquardt::solveTaskSpace(const SolverPoint& point) {
   const int dof = static_cast<int>(gradient_.size());
-  const int rows = static_cast<int>(rhs_.size());
-  masked_ = point.jacobian;
+  const int held = static_cast<int>(std::count(held_.begin(), held_.end(), true));
+  // Whichever is fewer: the held columns' outer products taken off J J^T, or the free ones summed afresh.
+  const bool fromFree = 2 * held > dof;
+  if (fromFree) {
+    system_.setZero();
+  } else {
+    system_ = normal_;
+  }
   rhs_ = point.error;
   for (int i = 0; i < dof; ++i) {
-    if (!held_[i]) continue;
-    rhs_.noalias() -= masked_.col(i) * step_[i];
-    masked_.col(i).setZero();
+    if (held_[i]) {
+      rhs_.noalias() -= point.jacobian.col(i) * step_[i];
+      if (!fromFree) addOuterProduct(-1.0, point.jacobian.col(i).data(), system_);
+    } else if (fromFree) {
+      addOuterProduct(1.0, point.jacobian.col(i).data(), system_);
+    }
   }
-  for (int j = 0; j < rows; ++j) {
-    for (int i = j; i < rows; ++i) system_(i, j) = masked_.row(i).dot(masked_.row(j));
-    system_(j, j) += mu_;
-  }
+  system_.diagonal().array() += mu_;
   if (!choleskySolve(system_, rhs_)) return false;
   for (int i = 0; i < dof; ++i) {
-    if (!held_[i]) step_[i] = masked_.col(i).dot(rhs_);
+    if (!held_[i]) step_[i] = point.jacobian.col(i).dot(rhs_);
   }
   return true;
 }
@@ -121,6 +137,10 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
       largestDiagonal_ = std::max(largestDiagonal_, point.jacobian.col(j).squaredNorm());
       if (taskSpace_) continue;
       for (int i = j; i < dof; ++i) normal_(i, j) = normal_(j, i) = point.jacobian.col(i).dot(point.jacobian.col(j));
+    }
+    if (taskSpace_) {
+      normal_.setZero();
+      for (int j = 0; j < dof; ++j) addOuterProduct(1.0, point.jacobian.col(j).data(), normal_);
     }
     gradientCurrent_ = true;
   }

@@ -46,7 +46,6 @@ class LevenbergMarquardt {
   bool gradientCurrent_ = false;
   Eigen::MatrixXd system_;  // the damped system with the held joints taken out; then its factor
   Eigen::VectorXd rhs_;     // its right-hand side; then its solution
-  Eigen::MatrixXd masked_;  // task space: J with the held joints' columns zeroed
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
   std::vector<bool> held_;  // joints held at a limit in this trial

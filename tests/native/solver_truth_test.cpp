@@ -245,9 +245,9 @@ TEST(SolverTruth, WithABudgetEveryMethodRestartsAfterAStallAndGetsCloseToTheBest
       best = std::min(best, result.error);
     }
     for (const auto& [method, error] : reached) {
-      // The closest approach to a target beyond reach is a stretched, singular pose, where the LU route's J J^T has no
-      // inverse: pinv stops short of it by construction (its status says singular on reachable targets there).
-      if (method != "pinv") EXPECT_LE(error, 1.05 * best) << method << " trial " << trial;
+      // Every method, pinv included: its LU route has no inverse at the stretched, singular closest approach, but
+      // each restarted search gets its own iterations to come near it.
+      EXPECT_LE(error, 1.05 * best) << method << " trial " << trial;
     }
   }
 }

@@ -204,7 +204,9 @@ function writeSolveOutput(out, trace, solutions) {
   const SLICE = 1000;
   process.stdout.write(`${JSON.stringify(out).slice(0, -1)},"trace":[`);
   for (let i = 0; i < trace.length; i += SLICE) {
-    const slice = trace.slice(i, i + SLICE).map((t) => ({ iteration: t.iteration, error: t.error, stepNorm: t.stepNorm }));
+    const slice = trace
+      .slice(i, i + SLICE)
+      .map((t) => ({ iteration: t.iteration, error: t.error, stepNorm: t.stepNorm }));
     process.stdout.write((i > 0 ? ',' : '') + JSON.stringify(slice).slice(1, -1));
   }
   process.stdout.write(`]${solutions ? `,"solutions":${JSON.stringify(solutions)}` : ''}}\n`);

@@ -46,16 +46,20 @@ export class FigureSolver extends EventTarget {
   }
 
   /**
-   * One run: every parameter the method reads (its own default where none was chosen), so that nothing of the
-   * solver section the scene was loaded with outlives the figure's choice.
+   * The solver options of a section: every parameter its method reads (the method's own default where none was
+   * chosen), so that nothing of the solver section the scene was loaded with outlives the figure's choice.
    */
-  specs() {
-    const method = this.method;
+  paramsFor({ method: name = this.params.method, ...chosen }) {
+    const method = this.#method(name);
     const params = { method: method.name, nullspaceGains: [], restPose: [] };
     for (const p of method.parameters)
       if (p.kind !== 'numbers' && !PAGE_RECORDS.has(p.name)) params[p.name] = p.default;
-    Object.assign(params, this.chosen);
-    return [{ method: method.name, params }];
+    return Object.assign(params, chosen);
+  }
+
+  /** One run (no race in a figure). */
+  specs() {
+    return [{ method: this.params.method, params: this.paramsFor(this.section()) }];
   }
 
   setPlaying(playing) {

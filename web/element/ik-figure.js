@@ -13,10 +13,11 @@ import { ConvergencePlot } from '../src/convergence-plot.js';
 import { JacobianView } from '../src/jacobian-view.js';
 import { Hud } from '../src/hud.js';
 import { automationApi, plainReport } from '../src/automation.js';
-import { splitError } from '../src/scene-document.js';
 import { TERMINAL } from '../src/solver-status.js';
 import { h, formatNumber } from '../src/elements.js';
 import { presets, DEFAULT_PRESET } from '../src/presets/index.js';
+// The package's browser entry: its URDF reader, where this build of the package has one.
+import * as ikplay from 'ikplay';
 import { FigureView } from './figure-view.js';
 import { FigureSolver } from './figure-solver.js';
 import { loadCore } from './core.js';
@@ -42,6 +43,14 @@ const THEME_COLORS = {
 
 const sheet = new CSSStyleSheet();
 sheet.replaceSync(`${uplotCss}\n${figureCss}`);
+
+/** Where an error came from, in words: an attribute, the inline scene, or a method call. */
+const where = (attribute) =>
+  attribute === 'inline'
+    ? 'inline scene'
+    : attribute === 'wasm' || IkFigure.observedAttributes.includes(attribute)
+      ? `${attribute} attribute`
+      : `${attribute}()`;
 
 const mathml = (source) => katex.renderToString(source, { output: 'mathml', throwOnError: false });
 
@@ -264,8 +273,10 @@ export class IkFigure extends HTMLElement {
   }
 
   #fail(attribute, error) {
-    const { path, message } = splitError(error);
-    const detail = { attribute, path: path || attribute, message };
+    // The core's "<field path>: <problem>", or an attribute's own ("solver-params: ...").
+    const text = String(error?.message ?? error);
+    const named = /^([\w.[\]-]+): ([^]*)$/.exec(text);
+    const detail = { attribute, path: named?.[1] ?? attribute, message: named?.[2] ?? text };
     this.#errors.set(attribute, detail);
     this.#emit('ik-error', detail);
   }
@@ -287,9 +298,7 @@ export class IkFigure extends HTMLElement {
           { dataset: { attribute, path } },
           h('code', {}, path),
           ` ${message}`,
-          path === attribute
-            ? ''
-            : h('span', { class: 'muted' }, ` (${attribute === 'inline' ? 'inline scene' : `${attribute} attribute`})`),
+          path === attribute ? '' : h('span', { class: 'muted' }, ` (${where(attribute)})`),
         ),
       ),
     );
@@ -317,7 +326,7 @@ export class IkFigure extends HTMLElement {
     return script ? read.parseJson('inline', script.textContent) : null;
   }
 
-  /** A scene JSON file, or a URDF file when the package reads URDF (ik.sceneFromURDF). */
+  /** A scene JSON file, or a URDF file when the package reads URDF (sceneFromURDF). */
   async #fetchScene(url) {
     let response;
     try {
@@ -328,10 +337,10 @@ export class IkFigure extends HTMLElement {
     if (!response.ok) throw new Error(`scene: could not fetch "${url}" (HTTP ${response.status})`);
     const text = await response.text();
     if (/^\s*</.test(text)) {
-      const { ik } = this.#live;
-      if (typeof ik.sceneFromURDF !== 'function')
+      const { sceneFromURDF } = ikplay;
+      if (typeof sceneFromURDF !== 'function')
         throw new Error(`scene: "${url}" is XML (URDF); this build of the package reads scene JSON only`);
-      return ik.sceneFromURDF(text);
+      return sceneFromURDF(text).scene;
     }
     return read.parseJson('scene', text);
   }
@@ -346,18 +355,11 @@ export class IkFigure extends HTMLElement {
     const method = this.hasAttribute('solver') ? this.getAttribute('solver').trim() : this.#sourceSolver.method;
     const section = { ...(method === this.#sourceSolver.method ? this.#sourceSolver : {}), ...params };
     if (method) section.method = method;
-    const before = app.doc.solver;
+    // Tried on a solver of its own first: a refused choice leaves the figure's runs as they were.
+    app.scene.createSolver({ ...panel.paramsFor(section), targets: app.targets, pose: app.pose }).dispose();
     panel.setSection(section);
     app.setSolver(panel.section());
     session.configure({ keepSection: true });
-    const error = session.runner.error;
-    if (error) {
-      // Back to the solver that worked, so that the figure keeps answering step().
-      panel.setSection(before ?? {});
-      app.setSolver(panel.section());
-      session.configure({ keepSection: true });
-      throw error;
-    }
   }
 
   async #target() {

@@ -59,7 +59,14 @@ export class ConvergencePlot {
           labelFont: '11px system-ui',
           incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000], // whole iterations only
         },
-        { ...axis, size: 52, values: (u, ticks) => ticks.map((t) => (t == null ? '' : t.toExponential(0))) },
+        {
+          ...axis,
+          size: 52,
+          // Decades only: the log scale's 2..9 lines would pack the grid into bands on a short plot.
+          filter: (u, splits) =>
+            splits.map((v) => (Math.abs(Math.log10(v) - Math.round(Math.log10(v))) < 1e-6 ? v : null)),
+          values: (u, ticks) => ticks.map((t) => (t == null ? '' : t.toExponential(0))),
+        },
       ],
       series: [
         { label: 'iteration' },

@@ -1,22 +1,14 @@
-// Cyclic coordinate descent sweep.
+// Cyclic coordinate descent sweep, O(n): each joint's change carried to the effectors it moves.
 #include "ikplay/solvers/cyclic_coordinate_descent.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/solvers/sweep_step.hpp"
 
 namespace ikplay {
-namespace {
-
-bool isAncestorOrSelf(const Model& model, int ancestor, int link) {
-  for (; link >= 0; link = model.links[link].parent) {
-    if (link == ancestor) return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 void AxisAlignment::add(const glm::dvec3& axis, const glm::dvec3& from, const glm::dvec3& to, double weight) {
   // Only the components perpendicular to the axis turn.
@@ -46,19 +38,39 @@ double AxisAlignment::angle(double pitch) const {
   return phi;
 }
 
-void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
-                                  std::vector<double>& pose, KinematicsData& data) {
+namespace {
+
+// Per link: the enabled goals whose effector the link's joint moves.
+std::vector<std::vector<int>> goalsBelow(const Model& model, const std::vector<Goal>& goals) {
+  std::vector<std::vector<int>> below(model.links.size());
+  for (size_t g = 0; g < goals.size(); ++g) {
+    if (!goals[g].enabled) continue;
+    for (int link = model.effectors[goals[g].effector].link; link >= 0; link = model.links[link].parent) {
+      if (model.links[link].poseCount > 0) below[link].push_back(static_cast<int>(g));
+    }
+  }
+  return below;
+}
+
+void sweepJoints(SolverContext& c, const std::vector<std::vector<int>>& goalsBelow, std::vector<Transform>& effectors) {
+  const Model& model = c.model;
+  const KinematicsData& data = c.point.data;
+  const double maxStep = c.options.maxJointStep;
+  effectors.resize(c.goals.size());
+  for (size_t g = 0; g < c.goals.size(); ++g) effectors[g] = data.effectors[c.goals[g].effector];
+  // Leaf to root: a link's own frame depends only on its ancestors, which this sweep has not moved yet, so the frame
+  // forward kinematics gave before the sweep is still the link's (with coupled joints it is kept current).
   for (int link = static_cast<int>(model.links.size()) - 1; link >= 0; --link) {
     const Link& arc = model.links[link];
-    if (arc.poseIndex < 0) continue;
+    if (arc.poseCount == 0 || goalsBelow[link].empty()) continue;
     const Transform& frame = data.links[link];
     const glm::dvec3 axis = frame.rotation * arc.joint.axis;
     AxisAlignment alignment;
     double slide = 0.0;
     double slideWeight = 0.0;
-    for (const Goal& goal : goals) {
-      if (!goal.enabled || !isAncestorOrSelf(model, link, model.effectors[goal.effector].link)) continue;
-      const Transform& effector = data.effectors[goal.effector];
+    for (int g : goalsBelow[link]) {
+      const Goal& goal = c.goals[g];
+      const Transform& effector = effectors[g];
       if (goal.position) {
         alignment.add(axis, effector.translation - frame.translation, *goal.position - frame.translation, goal.weight);
         const double gap = glm::dot(*goal.position - effector.translation, axis);
@@ -71,26 +83,55 @@ void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& g
         for (int k = 0; k < 3; ++k) alignment.add(axis, effector.rotation[k], target[k], goal.weight);
       }
     }
-    double& q = pose[arc.poseIndex];
+    double& q = c.point.pose[arc.poseIndex];
+    const double before = q;
+    double change = 0.0;
     if (jointTypeInfo(arc.joint.type).angular) {
-      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle(arc.joint.pitch));
+      change = alignment.angle(arc.joint.pitch);
     } else if (slideWeight > 0.0) {
-      q = clampToBounds(bounds, arc.poseIndex, q + slide / slideWeight);
+      change = slide / slideWeight;
     }
-    forwardKinematics(model, pose, data);
+    if (maxStep > 0.0) change = std::min(std::max(change, -maxStep), maxStep);
+    q = clampToBounds(c.bounds, arc.poseIndex, q + change);
+    if (q == before) continue;
+    if (model.hasMimics()) {
+      // A coupled joint anywhere may follow this one: forward kinematics places everything (O(n) per joint).
+      forwardKinematics(model, c.point.pose, c.point.data);
+      for (size_t g = 0; g < c.goals.size(); ++g) effectors[g] = data.effectors[c.goals[g].effector];
+      continue;
+    }
+    const Transform moved = jointDisplacement(arc, frame, before, q);
+    for (int g : goalsBelow[link]) effectors[g] = moved * effectors[g];
   }
 }
+
+class CyclicCoordinateDescentStep final : public SweepStep {
+ public:
+  explicit CyclicCoordinateDescentStep(const SolverContext& c) : goalsBelow_(goalsBelow(c.model, c.goals)) {}
+
+ private:
+  void sweep(SolverContext& c) override { sweepJoints(c, goalsBelow_, effectors_); }
+
+  std::vector<std::vector<int>> goalsBelow_;
+  std::vector<Transform> effectors_;  // each goal's effector frame, current during a sweep
+};
+
+}  // namespace
 
 extern const SolverMethodInfo kCyclicCoordinateDescentMethod{
     "ccd",
     "Cyclic coordinate descent",
-    "One joint at a time, leaf to root, each turned (or slid) to best align the effector with its target.",
+    "One joint at a time, leaf to root, each turned (or slid) toward its best alignment of the effectors with their "
+    "targets, by at most the max joint step.",
     {},
     {false, true, true, true, false, false},
-    {"limits"},
-    {},
-    [](const SolverContext&) -> std::unique_ptr<MethodStep> {
-      return std::make_unique<SweepStep<cyclicCoordinateDescentSweep>>();
+    {"limits", "maxJointStep"},
+    // Turning each joint all the way to its best angle curls a limited chain into a local minimum (on the 40-joint
+    // snake a third of the targets needed restarts); at most 0.3 per sweep, only a tenth did, and chains converged in
+    // fewer sweeps.
+    {{"maxJointStep", 0.3}},
+    [](const SolverContext& c) -> std::unique_ptr<MethodStep> {
+      return std::make_unique<CyclicCoordinateDescentStep>(c);
     }};
 
 }  // namespace ikplay

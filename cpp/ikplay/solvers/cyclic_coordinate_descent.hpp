@@ -1,12 +1,7 @@
 // Cyclic coordinate descent: one joint at a time, leaf to root, each set to its best value for the goals it moves.
 #pragma once
 
-#include <vector>
-
-#include "ikplay/forward_kinematics.hpp"
-#include "ikplay/goals.hpp"
-#include "ikplay/model.hpp"
-#include "ikplay/solvers/joint_bounds.hpp"
+#include "ikplay/transform.hpp"
 
 namespace ikplay {
 
@@ -24,11 +19,10 @@ struct AxisAlignment {
   double angle(double pitch = 0.0) const;
 };
 
-// One sweep over every joint that moves an enabled goal, leaf to root. A joint that turns (revolute, helical) turns
-// to best align the effector's position (relative to the joint) and frame axes with their goals, one that slides
-// (prismatic) slides by the mean along-axis position error; both clamped to `bounds`. `data` holds the kinematics of
-// `pose` before and after.
-void cyclicCoordinateDescentSweep(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
-                                  std::vector<double>& pose, KinematicsData& data);
+// The method (kCyclicCoordinateDescentMethod) sweeps every joint that moves an enabled goal, leaf to root, once per
+// iteration. A joint that turns (revolute, helical) turns to best align the effectors' positions (relative to the
+// joint) and frame axes with their goals; one that slides (prismatic) slides by the weighted mean along-axis position
+// error; each change at most maxJointStep, and clamped to the limits. Each change is carried to the effector frames it
+// moves (jointDisplacement), so a sweep costs O(links + joints x goals below them), not a forward kinematics per joint.
 
 }  // namespace ikplay

@@ -1,7 +1,8 @@
-// FABRIK iteration with joint-value fitting.
+// FABRIK's forward and backward reaching over the goals' tree of joint points, O(n) per iteration.
 #include "ikplay/solvers/fabrik.hpp"
 
-#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/solvers/cyclic_coordinate_descent.hpp"
@@ -17,71 +18,226 @@ glm::dvec3 placeAt(const glm::dvec3& anchor, const glm::dvec3& point, double len
   return distance > 0.0 ? anchor + direction * (length / distance) : anchor;
 }
 
-// Current position of chain point m: a joint's origin, or the effector after the last joint.
-glm::dvec3 chainPoint(const std::vector<int>& chain, int m, const KinematicsData& data, int effector) {
-  return m < static_cast<int>(chain.size()) ? data.links[chain[m]].translation : data.effectors[effector].translation;
-}
+// A point of FABRIK's tree: a moving joint on a goal's path, or a goal's effector (a leaf). Nodes are stored parent
+// before child.
+struct Node {
+  int link = -1;  // the joint's link; for an effector, -1
+  int goal = -1;  // the effector's goal; for a joint, -1
+  int parent = -1;
+  // From the parent node's world frame after its motion (the model's root frame for parent -1) to this joint's frame
+  // before its motion; for an effector, to its point.
+  Transform offset;
+  double weight = 0.0;  // the goals' weights below
+  int firstChild = -1;
+  int nextSibling = -1;
+};
 
-void solveGoal(const Model& model, const Goal& goal, const JointBounds& bounds, std::vector<double>& pose,
-               KinematicsData& data) {
-  std::vector<int> chain;  // moving joints from the root to the effector
-  for (int link = model.effectors[goal.effector].link; link >= 0; link = model.links[link].parent) {
-    if (model.links[link].poseIndex >= 0) chain.push_back(link);
-  }
-  std::reverse(chain.begin(), chain.end());
-  const int k = static_cast<int>(chain.size());
-  if (k == 0) return;
-  std::vector<glm::dvec3> points(k + 1);
-  std::vector<double> lengths(k);
-  for (int m = 0; m <= k; ++m) points[m] = chainPoint(chain, m, data, goal.effector);
-  for (int m = 0; m < k; ++m) lengths[m] = glm::length(points[m + 1] - points[m]);
+// Links whose children lie within this fraction of their distance of the axis (or within kOnAxis scene units) do not
+// decide the joint's angle: turning it barely moves them.
+constexpr double kOnAxisFraction = 1e-9;
+constexpr double kOnAxis = 1e-12;
+// How many levels of such points a joint looks through (a spherical joint is three zero-length links).
+constexpr int kLookThrough = 3;
+// A joint turns its next two bones toward the forward pass's points: its child alone would leave the rest of the chain
+// where its own hinges cannot follow (aligning one bone, FABRIK crawled on 40-joint hinge chains at about 1/k).
+constexpr int kBones = 2;
+// And it turns the effectors it carries toward their targets, weighted as this many bones' points: with the bones
+// alone a branch that needed its sub-base moved was outvoted by the branches content where they were (on the
+// 4-effector tree from nearby starts 14 of 40 targets converged; with the effectors at weight 1, 40; at 3, chains also
+// converged in fewer iterations than at 1: the 40-joint snake's median 11 against 16, and 40 with the bones alone).
+constexpr double kEffectorWeight = 3.0;
 
-  const glm::dvec3 base = points[0];
-  points[k] = *goal.position;
-  for (int m = k - 1; m >= 0; --m) points[m] = placeAt(points[m + 1], points[m], lengths[m]);
-  points[0] = base;
-  for (int m = 0; m < k; ++m) points[m + 1] = placeAt(points[m], points[m + 1], lengths[m]);
-
-  for (int j = 0; j < k; ++j) {
-    const Link& arc = model.links[chain[j]];
-    const glm::dvec3 origin = data.links[chain[j]].translation;
-    const glm::dvec3 axis = data.links[chain[j]].rotation * arc.joint.axis;
-    double& q = pose[arc.poseIndex];
-    if (jointTypeInfo(arc.joint.type).angular) {
-      AxisAlignment alignment;
-      for (int m = j + 1; m <= k; ++m) {
-        const glm::dvec3 current = chainPoint(chain, m, data, goal.effector);
-        alignment.add(axis, current - origin, points[m] - origin, 1.0);
-        alignment.addAxial(glm::dot(points[m] - current, axis), 1.0);
+class FabrikStep final : public SweepStep {
+ public:
+  explicit FabrikStep(const SolverContext& c) {
+    const Model& model = c.model;
+    std::vector<int> nodeOf(model.links.size(), -1);
+    for (const Goal& goal : c.goals) {
+      if (!goal.enabled || !goal.position) continue;
+      for (int link = model.effectors[goal.effector].link; link >= 0; link = model.links[link].parent) {
+        if (model.links[link].poseCount > 0) nodeOf[link] = 0;
       }
-      q = clampToBounds(bounds, arc.poseIndex, q + alignment.angle(arc.joint.pitch));
-    } else {
-      double slide = 0.0;
-      for (int m = j + 1; m <= k; ++m) slide += glm::dot(points[m] - chainPoint(chain, m, data, goal.effector), axis);
-      q = clampToBounds(bounds, arc.poseIndex, q + slide / (k - j));
     }
-    forwardKinematics(model, pose, data);
+    // Joints in link order (parents first), then the effectors.
+    for (int link = 0; link < static_cast<int>(model.links.size()); ++link) {
+      if (nodeOf[link] < 0) continue;
+      nodeOf[link] = static_cast<int>(nodes_.size());
+      Node node;
+      node.link = link;
+      node.parent = nearestNode(model, model.links[link].parent, nodeOf);
+      nodes_.push_back(node);
+    }
+    joints_ = static_cast<int>(nodes_.size());
+    for (size_t g = 0; g < c.goals.size(); ++g) {
+      const Goal& goal = c.goals[g];
+      if (!goal.enabled || !goal.position) continue;
+      Node node;
+      node.goal = static_cast<int>(g);
+      node.parent = nearestNode(model, model.effectors[goal.effector].link, nodeOf);
+      node.weight = goal.weight;
+      nodes_.push_back(node);
+    }
+    for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {
+      Node& node = nodes_[i];
+      if (node.parent < 0) continue;
+      nodes_[node.parent].weight += node.weight;
+      node.nextSibling = nodes_[node.parent].firstChild;
+      nodes_[node.parent].firstChild = i;
+    }
+    effectorsBelow_.resize(joints_);
+    for (int k = joints_; k < static_cast<int>(nodes_.size()); ++k) {
+      for (int p = nodes_[k].parent; p >= 0; p = nodes_[p].parent) effectorsBelow_[p].push_back(k);
+    }
+    points_.resize(nodes_.size());
+    reached_.resize(nodes_.size());
+    frames_.resize(joints_);
+    measureOffsets(c);
   }
-}
+
+ private:
+  // The joint node at `link` or above it, -1 for none.
+  static int nearestNode(const Model& model, int link, const std::vector<int>& nodeOf) {
+    for (; link >= 0; link = model.links[link].parent) {
+      if (nodeOf[link] >= 0) return nodeOf[link];
+    }
+    return -1;
+  }
+
+  // The offsets from the kinematics in c.point.data. Between two nodes there are only fixed joints and coupled ones
+  // (mimics, whose motion is then taken at its value at the start of the sweep), so without coupled joints the
+  // offsets are constant and measured once.
+  void measureOffsets(const SolverContext& c) {
+    const Model& model = c.model;
+    const KinematicsData& data = c.point.data;
+    for (Node& node : nodes_) {
+      Transform here;
+      if (node.link >= 0) {
+        const Link& arc = model.links[node.link];
+        here = (arc.parent < 0 ? model.root : data.links[arc.parent]) * arc.origin;
+      } else {
+        const Effector& effector = model.effectors[c.goals[node.goal].effector];
+        here = data.links[effector.link] * translation(effector.offset);
+      }
+      node.offset = node.parent < 0 ? here : ikplay::inverse(data.links[nodes_[node.parent].link]) * here;
+    }
+  }
+
+  const Transform& parentFrame(const Node& node, const std::vector<Transform>& frames) const {
+    static const Transform kIdentity;
+    return node.parent < 0 ? kIdentity : frames[node.parent];
+  }
+
+  void sweep(SolverContext& c) override {
+    const KinematicsData& data = c.point.data;
+    if (c.model.hasMimics()) measureOffsets(c);
+    // The joint frames after their motion, as forward kinematics gave them, and every point.
+    for (int i = 0; i < joints_; ++i) frames_[i] = data.links[nodes_[i].link];
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      points_[i] = transformPoint(parentFrame(nodes_[i], frames_), nodes_[i].offset.translation);
+    }
+    forwardReaching(c);
+    backwardReaching(c);
+  }
+
+  // Leaf to root: each point on the line from where its children were put, at its distance from them; a sub-base at
+  // the weighted centroid of what its children ask.
+  void forwardReaching(const SolverContext& c) {
+    for (size_t i = joints_; i < nodes_.size(); ++i) reached_[i] = *c.goals[nodes_[i].goal].position;
+    for (int i = joints_ - 1; i >= 0; --i) {
+      glm::dvec3 sum(0.0);
+      for (int child = nodes_[i].firstChild; child >= 0; child = nodes_[child].nextSibling) {
+        const double length = glm::length(points_[child] - points_[i]);
+        sum += nodes_[child].weight * placeAt(reached_[child], points_[i], length);
+      }
+      reached_[i] = nodes_[i].weight > 0.0 ? sum / nodes_[i].weight : points_[i];
+    }
+  }
+
+  // Root to leaf: each joint's value from its frame before its motion (its parent's new frame and the fixed offset),
+  // the points below it and its effectors, which turn (or slide) with it; each change carried to those effectors.
+  void backwardReaching(SolverContext& c) {
+    effectors_.assign(points_.begin() + joints_, points_.end());
+    for (int i = 0; i < joints_; ++i) {
+      const Node& node = nodes_[i];
+      const Link& arc = c.model.links[node.link];
+      double& q = c.point.pose[arc.poseIndex];
+      const Transform start = parentFrame(node, frames_) * node.offset;  // before the joint's motion
+      Transform frame = start;
+      jointTypeInfo(arc.joint.type).moveFrame(frame, arc.joint, &q);
+      const glm::dvec3 axis = frame.rotation * arc.joint.axis;
+      const bool turns = jointTypeInfo(arc.joint.type).angular;
+      AxisAlignment alignment;
+      for (int child = node.firstChild; child >= 0; child = nodes_[child].nextSibling) {
+        align(c, frame, axis, child, frame, turns, kBones, kLookThrough, alignment);
+      }
+      for (int k : effectorsBelow_[i]) {
+        const glm::dvec3 from = effectors_[k - joints_] - frame.translation;
+        const glm::dvec3 to = reached_[k] - frame.translation;
+        alignment.add(axis, from, to, kEffectorWeight * nodes_[k].weight);
+        alignment.addAxial(glm::dot(to - from, axis), kEffectorWeight * nodes_[k].weight);
+      }
+      const double before = q;
+      if (turns) {
+        q = clampToBounds(c.bounds, arc.poseIndex, q + alignment.angle(arc.joint.pitch));
+      } else if (alignment.axialWeight > 0.0) {
+        // A slide moves every point alike: by their weighted mean gap along the axis.
+        q = clampToBounds(c.bounds, arc.poseIndex, q + alignment.axialGap / alignment.axialWeight);
+      }
+      if (q != before) {
+        const Transform moved = jointDisplacement(arc, frame, before, q);
+        for (int k : effectorsBelow_[i]) effectors_[k - joints_] = transformPoint(moved, effectors_[k - joints_]);
+      }
+      frames_[i] = start;
+      jointTypeInfo(arc.joint.type).moveFrame(frames_[i], arc.joint, &q);
+    }
+  }
+
+  // Adds the pair of node `child` (where it is, where the forward pass put it) to the alignment of the joint with frame
+  // `joint` and world `axis`, and while `bones` last, the pairs of the points below it; `carrier` is the world frame
+  // `child` hangs from. For a joint that `turns`, a point on the axis does not count as a bone (it adds only its gap
+  // along the axis, for a screw): up to `passes` of them hand the turn on to the points below.
+  void align(const SolverContext& c, const Transform& joint, const glm::dvec3& axis, int child,
+             const Transform& carrier, bool turns, int bones, int passes, AxisAlignment& alignment) const {
+    const Node& node = nodes_[child];
+    const glm::dvec3 from = transformPoint(carrier, node.offset.translation) - joint.translation;
+    const glm::dvec3 to = reached_[child] - joint.translation;
+    const glm::dvec3 across = from - glm::dot(from, axis) * axis;
+    alignment.addAxial(glm::dot(to - from, axis), node.weight);
+    if (!turns || glm::length(across) > kOnAxisFraction * glm::length(from) + kOnAxis) {
+      alignment.add(axis, from, to, node.weight);
+      --bones;
+    } else if (passes-- == 0) {
+      return;
+    }
+    if (bones == 0 || node.link < 0) return;
+    const Link& arc = c.model.links[node.link];
+    Transform frame = carrier * node.offset;
+    jointTypeInfo(arc.joint.type).moveFrame(frame, arc.joint, &c.point.pose[arc.poseIndex]);
+    for (int below = node.firstChild; below >= 0; below = nodes_[below].nextSibling) {
+      align(c, joint, axis, below, frame, turns, bones, passes, alignment);
+    }
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<std::vector<int>> effectorsBelow_;  // per joint node: the effector nodes it carries
+  int joints_ = 0;                                // nodes_[0, joints_) are joints, the rest effectors
+  std::vector<glm::dvec3> points_;                // where each point is at the start of the iteration
+  std::vector<glm::dvec3> reached_;               // where the forward pass put it
+  std::vector<Transform> frames_;      // each joint's world frame after its motion (new ones during backward reaching)
+  std::vector<glm::dvec3> effectors_;  // each effector node's position during backward reaching
+};
 
 }  // namespace
-
-void fabrikIteration(const Model& model, const std::vector<Goal>& goals, const JointBounds& bounds,
-                     std::vector<double>& pose, KinematicsData& data) {
-  for (const Goal& goal : goals) {
-    if (goal.enabled && goal.position) solveGoal(model, goal, bounds, pose, data);
-  }
-}
 
 extern const SolverMethodInfo kFabrikMethod{
     "fabrik",
     "FABRIK",
-    "Forward and backward reaching passes over the joint positions, then the joint values fitted to them; "
-    "position goals.",
+    "Forward and backward reaching over the joint points: effectors onto their targets and back from the base, "
+    "sub-bases at their branches' centroid, each joint turned in its own plane within its limits; position goals.",
     {},
     {false, false, true, true, false, false},
     {"limits"},
     {},
-    [](const SolverContext&) -> std::unique_ptr<MethodStep> { return std::make_unique<SweepStep<fabrikIteration>>(); }};
+    [](const SolverContext& c) -> std::unique_ptr<MethodStep> { return std::make_unique<FabrikStep>(c); }};
 
 }  // namespace ikplay

@@ -3,6 +3,8 @@
 import { sphericalJointLinks } from 'ikplay';
 import puma560 from './puma560.dh.json';
 import panda from './panda.dh.json';
+import { hundred } from './hundred.js';
+import { crowd } from './crowd.js';
 
 const HALF_PI = Math.PI / 2;
 const deg = (d) => (d * Math.PI) / 180;
@@ -196,6 +198,8 @@ export const presets = {
     goal: (dof) => Array.from({ length: dof }, (_, i) => 0.3 * Math.sin(2.3 * i)),
     solver: { method: 'dls' },
   },
+  hundred,
+  crowd,
   blank: {
     label: 'Blank: one link',
     about: 'Start from a single revolute link; select it and add children.',

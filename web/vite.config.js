@@ -10,5 +10,7 @@ export default defineConfig({
   base: './',
   resolve: { alias: { ikplay: here('../wasm_bindings/browser.mjs') } },
   build: { outDir: here('dist'), emptyOutDir: true, chunkSizeWarningLimit: 2000 },
+  // Module workers (the package's solve pool, the crowd preset's) are bundled as ES modules: they import and await.
+  worker: { format: 'es' },
   server: { fs: { allow: [here('..')] } },
 });

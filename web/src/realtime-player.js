@@ -47,7 +47,7 @@ class HundredDriver {
     this.view.updatePose(scene.forwardKinematics(result.pose), result.pose);
     targets.forEach((target, i) => this.markers.children[i].position.set(...target.position));
     const reached = result.errors.filter((e) => e.position <= spec.solver.positionTolerance).length;
-    return { ms, text: `${reached} of ${targets.length} targets within ${spec.solver.positionTolerance}` };
+    return { ms, t, reached, text: `${reached} of ${targets.length} targets within ${spec.solver.positionTolerance}` };
   }
 
   /** The pose the page keeps when the motion stops. */
@@ -107,7 +107,8 @@ class CrowdDriver {
         reached += w.reply.reached;
       }
       const ms = performance.now() - this.posted;
-      shown = { ms, text: `${reached.toLocaleString('en')} of ${this.spec.arms.toLocaleString('en')} arms on target` };
+      const text = `${reached.toLocaleString('en')} of ${this.spec.arms.toLocaleString('en')} arms on target`;
+      shown = { ms, t: this.postedAt, reached, text };
       this.view.requestRender();
       this.busy = false;
     }
@@ -117,6 +118,7 @@ class CrowdDriver {
         w.worker.postMessage({ t });
       }
       this.posted = performance.now();
+      this.postedAt = t;
       this.busy = true;
     }
     return shown;
@@ -158,6 +160,9 @@ export class RealtimePlayer {
     this.driver?.dispose();
     this.driver = null;
     this.spec = this.#realtime();
+    this.times = [];
+    for (const key of ['ms', 'clock', 'reached']) delete this.bar.dataset[key];
+    this.clock = 0;
     this.bar.hidden = !this.spec;
     if (this.spec) this.#idle();
   }
@@ -200,7 +205,8 @@ export class RealtimePlayer {
       if (this.times.length > WINDOW) this.times.shift();
       const what = this.spec.kind === 'crowd' ? 'per frame, posted to drawn' : 'solve per frame';
       this.readout.textContent = `${medianOf(this.times).toFixed(2)} ms ${what} (median of ${this.times.length}) \u00b7 ${shown.text}`;
-      this.bar.dataset.ms = String(medianOf(this.times));
+      // For tests and automation: the motion time of the frame shown, and how many targets (arms) it reached.
+      Object.assign(this.bar.dataset, { ms: medianOf(this.times), clock: shown.t, reached: shown.reached });
     } else this.readout.textContent = shown.text;
   }
 }

@@ -1,4 +1,4 @@
-// Saving and loading the scene JSON as a file, and sharing it as a link.
+// Saving and loading the scene JSON as a file (or opening a URDF), and sharing it as a link.
 import { urlFor } from './url-state.js';
 
 /** The document with the shown pose written into the joints' values (link scenes), ready to save. */
@@ -23,21 +23,48 @@ export function saveFile(app) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-/** Opens a file picker; loads the chosen scene; `onError(message)` when it does not load. */
-export function openFile(app, onError) {
+/**
+ * Loads what was opened or dropped: a scene (.json), or a URDF with the mesh files it names beside it (drawn by
+ * `robots`, a URDFRobotView). `notify(message, kind)` reports errors and how a URDF is drawn.
+ */
+export async function openFiles(app, robots, files, notify) {
+  const urdf = files.find((f) => /\.urdf$/i.test(f.name));
+  const file = urdf ?? files[0];
+  if (!file) return;
+  try {
+    if (!urdf) {
+      app.loadDocument(JSON.parse(await file.text()), { frame: true });
+      return;
+    }
+    const { meshes, missing } = await robots.open(urdf, files);
+    if (!meshes && missing.length) {
+      notify(`${urdf.name}: drawn as bones; open its mesh files with it to see them (${missing.join(', ')})`, 'info');
+    }
+  } catch (error) {
+    notify(`${file.name}: ${error.message}`, 'error');
+  }
+}
+
+/** Opens a file picker for a scene, or a URDF with its mesh files (select them together). */
+export function openFile(app, robots, notify) {
   const input = document.createElement('input');
   input.type = 'file';
-  input.accept = 'application/json,.json';
-  input.onchange = async () => {
-    const file = input.files?.[0];
-    if (!file) return;
-    try {
-      app.loadDocument(JSON.parse(await file.text()), { frame: true });
-    } catch (error) {
-      onError(`${file.name}: ${error.message}`);
-    }
-  };
+  input.multiple = true;
+  input.accept = 'application/json,.json,.urdf,.stl,.dae,.obj,.glb,.gltf';
+  input.onchange = () => openFiles(app, robots, [...(input.files ?? [])], notify);
   input.click();
+}
+
+/** Files dropped on `element` open as with the Open button. */
+export function acceptDrops(element, app, robots, notify) {
+  element.addEventListener('dragover', (e) => {
+    if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
+  });
+  element.addEventListener('drop', (e) => {
+    if (!e.dataTransfer?.files.length) return;
+    e.preventDefault();
+    openFiles(app, robots, [...e.dataTransfer.files], notify);
+  });
 }
 
 export async function shareLink(app) {

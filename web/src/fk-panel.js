@@ -79,7 +79,22 @@ export class FkPanel {
     return scene.effectors[0]?.link ?? scene.links.length - 1;
   }
 
+  /** A coupled (mimic) joint's source pose index, multiplier and offset (from the document), or null. */
+  #mimicOf(link) {
+    const mimic = this.app.doc?.links?.find((l) => l.name === link.name)?.joint?.mimic;
+    const source = mimic && this.app.scene.links.find((l) => l.name === mimic.link);
+    return source
+      ? { index: source.joint.poseIndex, multiplier: mimic.multiplier ?? 1, offset: mimic.offset ?? 0 }
+      : null;
+  }
+
   #thetaTex(link) {
+    const mimic = this.#mimicOf(link);
+    if (mimic) {
+      const { index, multiplier: m, offset: o } = mimic;
+      const gain = m === 1 ? '' : m === -1 ? '-' : `${fixed(m, 3)}\\,`;
+      return `${gain}\\theta_{${index + 1}}${o === 0 ? '' : `${o > 0 ? '+' : '-'}${fixed(Math.abs(o), 3)}`}`;
+    }
     const j = link.joint.poseIndex;
     return j >= 0 ? String.raw`\theta_{${j + 1}}` : '';
   }
@@ -89,7 +104,7 @@ export class FkPanel {
     const link = this.app.scene.links[f.link];
     const A = `A_{${f.link + 1}}`;
     const J = `J_{${f.link + 1}}(${this.#thetaTex(link)})`;
-    if (link.joint.poseIndex < 0) return A; // a joint without values (fixed) has no articulation
+    if (link.joint.poseIndex < 0 && !this.#mimicOf(link)) return A; // a fixed joint has no articulation
     return isIdentity(f.A) ? J : String.raw`\left(${A}\,${J}\right)`;
   }
 
@@ -273,7 +288,14 @@ export class FkPanel {
     const attachNote = isIdentity(f.A)
       ? 'identity: a zero-length link'
       : `origin: move (${x}, ${y}, ${z})${rotates(f.A) ? ', then rotate' : ''}`;
-    const theta = poseIndex >= 0 ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${valueUnit(this.app.ik, type)}` : '';
+    const mimic = this.#mimicOf(link);
+    const unit = valueUnit(this.app.ik, type);
+    const theta = mimic
+      ? `${fixed(mimic.multiplier, 3)}\u00b7\u03b8${mimic.index + 1} + ${fixed(mimic.offset, 3)} = ` +
+        `${fixed(mimic.multiplier * this.app.pose[mimic.index] + mimic.offset, 3)}${unit} (mimic)`
+      : poseIndex >= 0
+        ? `\u03b8${poseIndex + 1} = ${fixed(f.value, 3)}${unit}`
+        : '';
     const jointNote = JOINT_NOTES[type]?.(axisName(axis), theta) ?? `${type} joint`;
     this.detail.replaceChildren(
       h(
@@ -289,7 +311,7 @@ export class FkPanel {
         h(
           'div',
           { class: 'k' },
-          tex(poseIndex < 0 ? `J_{${f.link + 1}} = I` : `J_{${f.link + 1}}(${this.#thetaTex(link)})`),
+          tex(poseIndex < 0 && !mimic ? `J_{${f.link + 1}} = I` : `J_{${f.link + 1}}(${this.#thetaTex(link)})`),
           ' articulation',
         ),
         matrixTable(f.J, 3, { dataset: { fk: 'articulation' } }),

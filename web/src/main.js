@@ -20,7 +20,8 @@ import { RealtimePlayer } from './realtime-player.js';
 import { installAutomation } from './automation.js';
 import { startFromUrl, showProblems } from './page-start.js';
 import { installMessageApi } from './message-api.js';
-import { saveFile, openFile, shareLink } from './file-io.js';
+import { saveFile, openFile, acceptDrops, shareLink } from './file-io.js';
+import { URDFRobotView } from './urdf-robot.js';
 import { sampleWorkspace, workspaceObject, planeNormal } from './overlays.js';
 import { h } from './elements.js';
 import { typesetAll } from './math.js';
@@ -82,7 +83,9 @@ for (const button of document.querySelectorAll('#modes button')) {
 $('undo').addEventListener('click', () => app.undo());
 $('redo').addEventListener('click', () => app.redo());
 $('save').addEventListener('click', () => saveFile(app));
-$('open').addEventListener('click', () => openFile(app, (m) => toast(m, 'error')));
+const robots = new URDFRobotView(app, view);
+$('open').addEventListener('click', () => openFile(app, robots, toast));
+acceptDrops(document.body, app, robots, toast);
 $('share').addEventListener('click', async () => toast(await shareLink(app)));
 for (const tab of document.querySelectorAll('[role=tab]'))
   tab.addEventListener('click', () => selectTab(tab.dataset.tab));

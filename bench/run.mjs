@@ -258,6 +258,34 @@ function summary(reachableRows, ratioRows) {
   return lines.join('\n');
 }
 
+/**
+ * Median µs per target on each reachable set, default options: lm natively, in WebAssembly under Node and in Chromium,
+ * KDL's LMA, the sweeps (ccd, fabrik) under Node, and each peer (median over all its targets, solved or not). For
+ * the README.
+ */
+function speedSummary(rows) {
+  const find = (set, solver, runtime) =>
+    rows.find((r) => r.set === set && r.solver === solver && r.runtime === runtime && !Object.keys(r.options).length);
+  const cell = (r, pick = (x) => x) => {
+    if (!r) return '';
+    if (!r.applies) return 'n/a';
+    return pick(r) ? fixed(pick(r).median_us) : '-';
+  };
+  const lines = [
+    '| set | lm native | lm Node wasm | lm Chromium | KDL LMA | ccd Node wasm | fabrik Node wasm | closed-chain-ik | three CCDIKSolver |',
+    '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
+  ];
+  for (const set of [...new Set(rows.map((r) => r.set))]) {
+    const lm = find(set, 'lm', 'wasm');
+    lines.push(
+      `| ${set} | ${cell(lm, (r) => r.native)} | ${cell(lm)} | ${cell(lm, (r) => r.chromium)} | ` +
+        `${cell(find(set, 'KDL LMA', 'native'))} | ${cell(find(set, 'ccd', 'wasm'))} | ${cell(find(set, 'fabrik', 'wasm'))} | ` +
+        `${cell(find(set, 'closed-chain-ik', 'js'))} | ${cell(find(set, 'three CCDIKSolver', 'js'))} |`,
+    );
+  }
+  return lines.join('\n');
+}
+
 const goal = (ok, text) => `- ${ok ? 'met' : 'NOT met'}: ${text}`;
 
 /** The issue's success figures on the reachable sets, each with what was measured (WebAssembly, default options). */
@@ -547,6 +575,11 @@ ${summary(
   reachable,
   beyond.filter((r) => r.distances || r.applies === false),
 )}
+
+Median µs per target, default options (the peers with theirs, as above; their medians include unsolved targets,
+which run to the budget):
+
+${speedSummary(reachable)}
 
 ## Real-time scenes
 

@@ -1,4 +1,6 @@
 // The ikplay playground: loads the package, builds the view and the panels, and runs the frame loop.
+// lil-gui's stylesheet as a file, before the page's styles that adjust it (its package exports no CSS path).
+import '../../node_modules/lil-gui/dist/lil-gui.css';
 import './styles.css';
 import './embed.css';
 import { loadIkplay } from 'ikplay';

@@ -15,13 +15,18 @@ export function installMessageApi(api, allowOrigins, { target = window } = {}) {
   // An opaque origin ("null": a sandboxed frame) cannot be addressed, so it gets no answer.
   const answer = (event, body) =>
     event.origin !== 'null' && event.source?.postMessage({ id: event.data.id, ...body }, event.origin);
-  const fail = (event, error) => answer(event, { type: 'ikplay-error', error: splitErrorPlain(error) });
+  const fail = (event, error, path) =>
+    answer(event, { type: 'ikplay-error', error: path ? { message: error.message, path } : splitErrorPlain(error) });
 
   async function onMessage(event) {
     const message = event.data;
     if (!message || typeof message !== 'object' || message.type !== CALL) return; // not ours (devtools, extensions)
     if (!allowed.has(event.origin))
-      return fail(event, new Error(`allow-origin: ${event.origin} may not drive this page (not in allow-origin)`));
+      return fail(
+        event,
+        new Error(`allow-origin: ${event.origin} may not drive this page (not listed)`),
+        'allow-origin',
+      );
     const { method, args = [] } = message;
     if (typeof method !== 'string' || !methods.includes(method))
       return fail(event, new Error(`method: unknown ${JSON.stringify(method)}; one of ${methods.join(', ')}`));

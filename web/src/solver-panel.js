@@ -94,7 +94,8 @@ export class SolverPanel extends EventTarget {
       this.raceStatus,
     );
     paramsContainer.append(this.formula, this.annulus, guiHost);
-    this.gui = new GUI({ container: guiHost, title: 'Solver' });
+    // Its stylesheet comes as a file (main.js) rather than an injected <style>, which the page's CSP refuses.
+    this.gui = new GUI({ container: guiHost, title: 'Solver', injectStyles: false });
     this.gui.domElement.style.width = '100%';
     this.#build();
   }

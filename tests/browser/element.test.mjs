@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtemp, writeFile, rm, readdir } from 'node:fs/promises';
+import { mkdtemp, writeFile, rm, readdir, copyFile, readFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -13,6 +13,12 @@ import { startBrowser, artifacts } from './harness.mjs';
 
 const repo = fileURLToPath(new URL('../..', import.meta.url));
 const ELEMENT = 'node_modules/ikplay/wasm_bindings/dist/ikplay-element.js';
+
+const READY = `<script type="module">
+  await customElements.whenDefined('ik-figure');
+  await Promise.all([...document.querySelectorAll('ik-figure')].map((f) => f.ready));
+  document.body.dataset.ready = 'true';
+</script>`;
 
 /** A page: the one script tag, the body, and a flag once every figure is ready (for the harness' open()). */
 const page = (body, { title = 'figure', style = '' } = {}) => `<!doctype html>
@@ -28,11 +34,7 @@ const page = (body, { title = 'figure', style = '' } = {}) => `<!doctype html>
 <style>body { font: 16px/1.5 Georgia, serif; max-width: 46rem; margin: 2rem auto; padding: 0 12px; } ${style}</style>
 </head><body>
 ${body}
-<script type="module">
-  await customElements.whenDefined('ik-figure');
-  await Promise.all([...document.querySelectorAll('ik-figure')].map((f) => f.ready));
-  document.body.dataset.ready = 'true';
-</script>
+${READY}
 </body></html>`;
 
 const TWO_LINK_SCENE = {
@@ -71,7 +73,10 @@ const PAGES = {
   'inline.html': page(
     `<ik-figure id="f" mode="fk" controls="sliders status"><script type="application/json">${JSON.stringify(TWO_LINK_SCENE)}</script></ik-figure>`,
   ),
-  'url.html': page(`<ik-figure id="f" scene="scenes/arm.json" mode="ik" solver="pinv"></ik-figure>`),
+  'url.html': page(
+    `<ik-figure id="f" scene="scenes/arm.json" mode="ik" solver="pinv"></ik-figure>
+<ik-figure id="urdf" scene="scenes/ur5.urdf" mode="ik" solver="lm"></ik-figure>`,
+  ),
   'bad.html': page(
     `<p id="before">The page around the figure.</p>
 <ik-figure id="bad" preset="two-link" target="1,two,0"></ik-figure>
@@ -100,7 +105,13 @@ before(async () => {
   execFileSync('tar', ['xzf', join(dir, tarball), '-C', join(dir, 'node_modules/ikplay'), '--strip-components=1']);
   execFileSync('mkdir', ['-p', join(dir, 'scenes')]);
   await writeFile(join(dir, 'scenes/arm.json'), JSON.stringify({ ...TWO_LINK_SCENE, name: 'arm from a URL' }));
+  await copyFile(join(repo, 'tests/data/urdf/ur5.urdf'), join(dir, 'scenes/ur5.urdf'));
   for (const [name, html] of Object.entries(PAGES)) await writeFile(join(dir, name), html);
+  // The README's lesson page as it is printed there, with a flag for the harness once its figures are ready.
+  const readme = await readFile(join(repo, 'README.md'), 'utf8');
+  const lesson = /```html\n(<!doctype html>[^]*?)```/.exec(readme)[1];
+  await writeFile(join(dir, 'readme.html'), lesson.replace('</html>', `${READY}</html>`));
+  await writeFile(join(dir, 'favicon.ico'), ''); // what a browser asks a page without an icon link for
   browser = await startBrowser({ root: dir });
 });
 after(async () => {
@@ -292,10 +303,19 @@ test('events: ik-step per step, ik-stop once with the status, ik-pose when a sli
   assert.deepEqual(q.consoleErrors, []);
   await q.close();
 
+  // Scenes from URLs: a scene JSON file, and a URDF file read by the package's sceneFromURDF.
   const r = await browser.open('url.html');
   assert.equal((await figureCall(r, 'f', 'scene')).name, 'arm from a URL');
   assert.equal((await figureCall(r, 'f', 'state')).solver, 'pinv');
   assert.equal((await figureCall(r, 'f', 'step')).iteration, 1);
+  const ur5 = await figureCall(r, 'urdf', 'scene');
+  assert.equal(ur5.name, 'ur5');
+  assert.equal((await figureCall(r, 'urdf', 'state')).pose.length, 6);
+  assert.equal((await figureCall(r, 'urdf', 'step')).iteration, 1);
+  await r.evaluate(() => document.getElementById('urdf').scrollIntoView());
+  await r.screenshot({ path: join(artifacts, 'element-urdf.png') });
+  await waitDrawn(r, '#urdf');
+  assert.deepEqual(r.consoleErrors, []);
   await r.close();
 });
 
@@ -417,5 +437,19 @@ test('views: top and front are orthographic along z and y; interp with autoplay 
   assert.match(await p.locator('#interp [part=formula]').getAttribute('data-tex'), /^\\theta\(t\) = \(1-t\)/);
   assert.ok(await p.locator('#interp [part=formula] math').count(), 'typeset as MathML');
   assert.deepEqual(p.consoleErrors, []);
+  await p.close();
+});
+
+test("the README's ten-line lesson page works as printed", async () => {
+  const p = await browser.open('readme.html', { width: 390, height: 844 });
+  const ids = await p.evaluate(() => [...document.querySelectorAll('ik-figure')].map((f, i) => (f.id = `r${i}`)));
+  assert.equal(ids.length, 2);
+  for (const id of ids) {
+    await p.evaluate((i) => document.getElementById(i).scrollIntoView(), id);
+    await waitDrawn(p, `#${id}`);
+    assert.equal((await figureCall(p, id, 'step')).iteration, 1);
+  }
+  assert.deepEqual(p.consoleErrors, []);
+  await p.screenshot({ path: join(artifacts, 'element-readme-390.png'), fullPage: true });
   await p.close();
 });

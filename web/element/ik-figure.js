@@ -16,8 +16,7 @@ import { automationApi, plainReport } from '../src/automation.js';
 import { TERMINAL } from '../src/solver-status.js';
 import { h, formatNumber } from '../src/elements.js';
 import { presets, DEFAULT_PRESET } from '../src/presets/index.js';
-// The package's browser entry: its URDF reader, where this build of the package has one.
-import * as ikplay from 'ikplay';
+import { sceneFromURDF } from 'ikplay';
 import { FigureView } from './figure-view.js';
 import { FigureSolver } from './figure-solver.js';
 import { loadCore } from './core.js';
@@ -82,6 +81,7 @@ export class IkFigure extends HTMLElement {
   #ready;
   #resolveReady;
   #loading = false;
+  #loadError = null;
   #controlsShown = null; // the `controls` attribute's list; null: the mode's default
 
   constructor() {
@@ -100,7 +100,10 @@ export class IkFigure extends HTMLElement {
     watch(this, { frame: (now) => this.#frame(now), shown: () => this.#live?.view.requestRender() });
     if (!this.#live && !this.#loading) {
       this.#loading = true;
-      this.#start().catch((error) => this.#showError('wasm', error));
+      this.#start().catch((error) => {
+        this.#loadError = error;
+        this.#showError('wasm', error);
+      });
     }
   }
 
@@ -326,7 +329,7 @@ export class IkFigure extends HTMLElement {
     return script ? read.parseJson('inline', script.textContent) : null;
   }
 
-  /** A scene JSON file, or a URDF file when the package reads URDF (sceneFromURDF). */
+  /** A scene JSON file, or a URDF file (XML: the package's sceneFromURDF reads it). */
   async #fetchScene(url) {
     let response;
     try {
@@ -336,12 +339,7 @@ export class IkFigure extends HTMLElement {
     }
     if (!response.ok) throw new Error(`scene: could not fetch "${url}" (HTTP ${response.status})`);
     const text = await response.text();
-    if (/^\s*</.test(text)) {
-      const { sceneFromURDF } = ikplay;
-      if (typeof sceneFromURDF !== 'function')
-        throw new Error(`scene: "${url}" is XML (URDF); this build of the package reads scene JSON only`);
-      return sceneFromURDF(text).scene;
-    }
+    if (/^\s*</.test(text)) return sceneFromURDF(text).scene;
     return read.parseJson('scene', text);
   }
 
@@ -460,6 +458,7 @@ export class IkFigure extends HTMLElement {
   #poseWords() {
     const { app } = this.#live;
     if (app.mode === 'ik') return null;
+    if (!app.scene) return '';
     const f = (v) => formatNumber(v, 3);
     const effector = app.scene.frames(app.pose).effectors[0];
     const at = effector ? `; ${effector.name} at (${effector.position.map(f).join(', ')})` : '';
@@ -526,8 +525,8 @@ export class IkFigure extends HTMLElement {
   // ---- the page's frame loop (visibility.js) and printing
 
   #frame(now) {
-    const { session, interpolation, view } = this.#live ?? {};
-    if (!session) return;
+    const { app, session, interpolation, view } = this.#live ?? {};
+    if (!app?.scene) return; // still loading, or its first scene failed
     session.tick(now);
     interpolation.tick(now);
     view.renderIfNeeded();
@@ -546,7 +545,7 @@ export class IkFigure extends HTMLElement {
 
   async #call(name, ...args) {
     await this.#ready;
-    if (!this.#api) throw new Error('ik-figure: the WebAssembly module did not load');
+    if (!this.#api) throw new Error(`ik-figure: the WebAssembly module did not load (${this.#loadError?.message})`);
     try {
       return await this.#api[name](...args);
     } catch (error) {

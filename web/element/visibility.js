@@ -5,7 +5,13 @@ const hooks = new WeakMap(); // figure → { frame(now), shown() }
 let running = false;
 
 function frame(now) {
-  for (const figure of shown) hooks.get(figure).frame(now);
+  for (const figure of shown) {
+    try {
+      hooks.get(figure).frame(now);
+    } catch (error) {
+      reportError(error); // one figure's fault does not stop the others' frames
+    }
+  }
   if (shown.size) requestAnimationFrame(frame);
   else running = false;
 }

@@ -36,7 +36,7 @@ const wasmNotInlined = {
 export default defineConfig({
   root: here('.'),
   publicDir: false,
-  resolve: { alias: { ikplay: here('../../wasm_bindings/browser.mjs') } },
+  resolve: { alias: { ikplay: here('package-face.js') } },
   plugins: [pageCssOut, wasmNotInlined],
   build: {
     outDir: here('../../wasm_bindings/dist'),

@@ -28,6 +28,7 @@ export async function openBenchPage() {
       await route.fulfill({ response, headers });
     });
     const page = await browser.open('bench/browser/index.html');
+    await page.evaluate(() => window.benchPage.ready());
     if (!(await page.evaluate(() => window.crossOriginIsolated)))
       throw new Error('the bench page is not cross-origin isolated (its times would be in 100 µs steps)');
     return {

@@ -12,15 +12,14 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { loadIkplay } from '../wasm_bindings/node.mjs';
+import * as entry from '../wasm_bindings/node.mjs';
 import { PEERS } from './peers.mjs';
-import { runCrowd, runHundred } from './realtime/scenes.mjs';
+import { runCrowd, runCrowdInPool, runHundred } from './realtime/scenes.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const at = (path) => `${root}${path}`;
 const nativeBench = at('build/native/bench/ikplay_bench');
 const cli = at('wasm_bindings/cli.mjs');
-const setsDir = at('build/bench/sets');
 const ARMS = ['ur5', 'puma560', 'iiwa14'];
 // The issue's bars: a within-5 % final distance on the unreachable sets.
 const DISTANCE_SLACK = 1.05;
@@ -59,8 +58,8 @@ function native(args) {
 
 /** `ikplay bench` in WebAssembly on one set with the method and options: the summary and every solution. */
 function wasmRun(set, setName, method, options) {
-  const file = at(`build/bench/wasm-${setName}-${method}.json`);
-  const solutionsFile = at(`build/bench/wasm-${setName}-${method}-solutions.json`);
+  const file = `${workDir}/wasm-${setName}-${method}.json`;
+  const solutionsFile = `${workDir}/wasm-${setName}-${method}-solutions.json`;
   writeFileSync(file, JSON.stringify({ ...set, scene: { ...set.scene, solver: { ...options, method } } }));
   const r = spawnSync(process.execPath, [cli, 'bench', file, '--out', solutionsFile], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`ikplay bench ${setName} ${method}: ${r.stderr}`);
@@ -419,7 +418,12 @@ try {
   console.error(`bench/run.mjs: ${error.message}`);
   process.exit(2);
 }
-const ik = await loadIkplay();
+const ik = await entry.loadIkplay();
+// A run's files (sets, inputs and solutions) under build/bench/n<N>/: a smaller run (the smoke test) beside a full one
+// does not overwrite its sets.
+const workDir = at(`build/bench/n${options.n}`);
+const setsPath = `build/bench/n${options.n}/sets`;
+const setsDir = at(setsPath);
 const methods = ik.solverMethods.map((m) => m.name).filter((m) => !options.methods || options.methods.includes(m));
 if (!methods.length)
   throw new Error(`--methods: none of ${options.methods} (methods: ${ik.solverMethods.map((m) => m.name)})`);
@@ -433,14 +437,14 @@ const HUNDRED_METHODS = [realtimeSpec.hundred.solver.method, 'fabrik', 'ccd'].fi
 if (options.arms) realtimeSpec.crowd.arms = options.arms;
 
 mkdirSync(setsDir, { recursive: true });
-console.error(`writing target sets (${options.n} targets each) to build/bench/sets`);
+console.error(`writing target sets (${options.n} targets each) to ${setsDir}`);
 native(['--n', String(options.n), '--write-sets', setsDir]);
 const index = JSON.parse(readFileSync(`${setsDir}/index.json`, 'utf8'));
 const sets = index.filter((s) => !options.sets || options.sets.includes(s.name));
 if (!sets.length) throw new Error(`--sets: none of ${options.sets} (sets: ${index.map((s) => s.name)})`);
 
 console.error(`native: ${methods.join(', ')} (defaults, then tuned: ${Object.keys(tuned)}) and KDL`);
-const nativeJson = at(`build/bench/native-${options.n}.json`);
+const nativeJson = `${workDir}/native.json`;
 native([
   ...['--n', String(options.n), '--sets', sets.map((s) => s.name).join(','), '--solvers', methods.join(',')],
   ...['--tuned', '--json', nativeJson],
@@ -487,6 +491,19 @@ realtime.push({
   workers: 1,
   run: runCrowd(ik, realtimeSpec.crowd, robot(realtimeSpec.crowd.scene), { frames: frames('crowd') }),
 });
+// With the package's worker pool (worker_threads), where it has one.
+if (entry.createSolvePool) {
+  console.error('real time, Node: crowd in 2 workers');
+  const pool = entry.createSolvePool({ workers: 2 });
+  try {
+    const run = await runCrowdInPool(ik, pool, realtimeSpec.crowd, robot(realtimeSpec.crowd.scene), {
+      frames: frames('crowd'),
+    });
+    realtime.push({ scene: 'crowd', runtime: 'Node', workers: 2, run });
+  } finally {
+    pool.terminate();
+  }
+}
 
 let browser = null;
 if (options.browser) {
@@ -495,10 +512,10 @@ if (options.browser) {
   browser = { version: chromiumVersion() };
   try {
     // The page's module tiers up while it runs: one set solved first, not timed, so no row pays for compilation.
-    await page.call('runSet', `../../build/bench/sets/${sets[0].name}.json`, 'lm', {});
+    await page.call('runSet', `../../${setsPath}/${sets[0].name}.json`, 'lm', {});
     for (const row of rows.filter((r) => r.runtime === 'wasm')) {
       console.error(`Chromium: ${row.set} ${label(row)}`);
-      const { summary } = await page.call('runSet', `../../build/bench/sets/${row.set}.json`, row.solver, row.options);
+      const { summary } = await page.call('runSet', `../../${setsPath}/${row.set}.json`, row.solver, row.options);
       row.chromium = summary;
     }
     for (const method of HUNDRED_METHODS) {

@@ -1,9 +1,11 @@
 // The benchmark page (bench/run.mjs opens it in headless Chromium): the WebAssembly sets through the package's
 // browser entry, and the real-time scenes on the page's thread and in workers. Served from the repository's root.
-import { loadIkplay } from '../../wasm_bindings/browser.mjs';
-import { runHundred, runCrowd, crowdTargets } from '../realtime/scenes.mjs';
+import * as entry from '../../wasm_bindings/browser.mjs';
+import { runHundred, runCrowd, runCrowdInPool, crowdTargets } from '../realtime/scenes.mjs';
 
-const ik = await loadIkplay();
+// The module compiles while the page says it is ready; every call waits for it (a loaded machine may take long).
+const loading = entry.loadIkplay();
+let ik;
 const json = async (path) => (await fetch(path)).json();
 const text = async (path) => (await fetch(path)).text();
 
@@ -50,6 +52,10 @@ async function crowdInWorkers(spec, sceneJson, count, frames) {
 
 window.benchPage = {
   userAgent: navigator.userAgent,
+  /** Resolves once the module is loaded. */
+  async ready() {
+    ik = await loading;
+  },
   /** `ikplay bench`'s run of one set (a URL under build/bench/sets) with the method and options. */
   async runSet(path, method, options) {
     const set = await json(path);
@@ -67,7 +73,19 @@ window.benchPage = {
     const full = (await json('../robots/realtime.json')).crowd;
     const spec = { ...full, arms: arms ?? full.arms };
     const sceneJson = await text(`../robots/${spec.scene}`);
-    return workers ? crowdInWorkers(spec, sceneJson, workers, frames) : runCrowd(ik, spec, sceneJson, { frames });
+    if (!workers) return runCrowd(ik, spec, sceneJson, { frames });
+    // The package's worker pool where it has one, else the page's own workers (bench/browser/crowd-worker.mjs).
+    if (!entry.createSolvePool) return crowdInWorkers(spec, sceneJson, workers, frames);
+    const pool = entry.createSolvePool({ workers });
+    try {
+      return await runCrowdInPool(ik, pool, spec, sceneJson, { frames });
+    } catch (error) {
+      // A pool that fails on the page is reported, and the page's own workers measured instead.
+      const run = await crowdInWorkers(spec, sceneJson, workers, frames);
+      return { ...run, way: `${run.way} in the page's own workers (the package's pool failed: ${error.message})` };
+    } finally {
+      pool.terminate();
+    }
   },
 };
 document.body.dataset.ready = 'true';

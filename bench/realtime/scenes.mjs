@@ -61,6 +61,18 @@ export function runHundred(ik, spec, sceneJson, frames = spec.frames) {
   return { frames, times, iterations, reached };
 }
 
+/** solveMany's inputs from packed targets (7 per effector): positions, and quaternions when the scene asks. */
+function splitTargets(packed, spec) {
+  const goals = packed.length / 7;
+  const positions = new Float64Array(3 * goals);
+  const quaternions = spec.orientation ? new Float64Array(4 * goals) : undefined;
+  for (let g = 0; g < goals; g++) {
+    positions.set(packed.subarray(7 * g, 7 * g + 3), 3 * g);
+    quaternions?.set(packed.subarray(7 * g + 3, 7 * g + 7), 4 * g);
+  }
+  return { positions, quaternions };
+}
+
 /**
  * Arms [begin, end) of a crowd: their poses (each arm warm-started from its last), one solver re-aimed per arm, or
  * `scene.solveMany` when the package has it. `solve(packed)` takes the arms' packed targets (7 per arm, arm-major,
@@ -89,14 +101,7 @@ export class CrowdSlice {
     const count = this.end - this.begin;
     const started = performance.now();
     if (this.batch) {
-      const effectors = scene.effectors.length;
-      const positions = new Float64Array(3 * effectors * count);
-      const quaternions = spec.orientation ? new Float64Array(4 * effectors * count) : undefined;
-      for (let g = 0; g < effectors * count; g++) {
-        positions.set(packed.subarray(7 * g, 7 * g + 3), 3 * g);
-        quaternions?.set(packed.subarray(7 * g + 3, 7 * g + 7), 4 * g);
-      }
-      poses.set(scene.solveMany({ positions, quaternions, starts: poses }, spec.solver).poses);
+      poses.set(scene.solveMany({ ...splitTargets(packed, spec), starts: poses }, spec.solver).poses);
     } else {
       for (let k = 0; k < count; k++) {
         this.solver.setTargets(targetObjects(scene.effectors, packed, 7 * k, spec.orientation));
@@ -142,6 +147,30 @@ export function runCrowd(ik, spec, sceneJson, { arms = spec.arms, frames = spec.
       reached += slice.reached(packed);
     }
     return { arms, frames, times, reached, solves: arms * frames, way: slice.way };
+  } finally {
+    slice.dispose();
+  }
+}
+
+/**
+ * `crowd` across the package's worker pool (`createSolvePool`): per frame, one `pool.solveMany` of every arm from its
+ * last pose, timed from the call to its result.
+ */
+export async function runCrowdInPool(ik, pool, spec, sceneJson, { arms = spec.arms, frames = spec.frames } = {}) {
+  const slice = new CrowdSlice(ik, spec, sceneJson, 0, arms);
+  const times = [];
+  let reached = 0;
+  try {
+    for (let f = 0; f < frames; f++) {
+      const packed = crowdTargets(slice.scene, spec, f, 0, arms);
+      const started = performance.now();
+      const targets = { ...splitTargets(packed, spec), starts: slice.poses };
+      slice.poses.set((await pool.solveMany(sceneJson, targets, spec.solver)).poses);
+      times.push(performance.now() - started);
+      reached += slice.reached(packed);
+    }
+    const way = `the package's worker pool (createSolvePool, pool.solveMany)`;
+    return { arms, frames, times, reached, solves: arms * frames, way, workers: pool.size };
   } finally {
     slice.dispose();
   }

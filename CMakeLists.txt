@@ -33,11 +33,13 @@ if(EMSCRIPTEN)
   # Emscripten 3.1.6 implements C++ exceptions in JS (its cache has no wasm-exceptions runtime): with -fexceptions
   # every call that may unwind goes through a JS trampoline, which made the solvers three times slower than native.
   # So only the code that reads input and builds models is compiled with it: it catches parser errors and must free
-  # what it built when it throws InvalidInput. The numeric code only throws on invalid input before it starts work;
-  # such a throw still reaches the binding's catch, unwinding those frames without landing pads.
+  # what it built when it throws InvalidInput. A throw unwinding frames built without it skips their destructors (a
+  # leak), so every file that throws is on this list, and the numeric code's entry points check their inputs first
+  # (solvers/solver_problem.cpp), before they own anything.
   set_source_files_properties(
     cpp/ikplay/scene.cpp cpp/ikplay/json_reader.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
-    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp
+    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp cpp/ikplay/goals.cpp cpp/ikplay/pose.cpp cpp/ikplay/workspace.cpp
+    cpp/ikplay/solvers/solver_methods.cpp cpp/ikplay/solvers/solver_problem.cpp cpp/ikplay/solvers/analytic_two_link.cpp
     PROPERTIES COMPILE_OPTIONS -fexceptions)
 endif()
 

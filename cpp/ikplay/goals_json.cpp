@@ -8,6 +8,7 @@
 
 #include "ikplay/enum_names.hpp"
 #include "ikplay/json_reader.hpp"
+#include "ikplay/limits.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
@@ -119,7 +120,7 @@ Goal readGoal(const Model& model, const Json& value, const std::string& path) {
 }
 
 std::vector<Goal> readGoals(const Model& model, const Json& value, const std::string& path) {
-  readArray(value, path);
+  readArray(value, path, kMaxTargets, "targets");
   std::vector<Goal> goals;
   for (size_t i = 0; i < value.size(); ++i) goals.push_back(readGoal(model, value[i], element(path, i)));
   return goals;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "ikplay/limits.hpp"
+
 namespace ikplay::json {
 namespace {
 
@@ -126,6 +128,10 @@ class TrackingParser : public nlohmann::json_sax<Json> {
 
 Json parseJson(const std::string& text, const std::string& name, const std::string& root) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) fail(name, "empty document");
+  if (text.size() > kMaxDocumentBytes) {
+    fail(name, "the document is " + std::to_string(text.size()) + " bytes, more than the " +
+                   std::to_string(kMaxDocumentBytes >> 20) + " MiB one document may hold");
+  }
   checkNesting(text, name);
   Json result;
   TrackingParser parser(text, name, root, result);
@@ -214,6 +220,14 @@ std::string readNonEmptyString(const Json& value, const std::string& path) {
 
 const Json& readArray(const Json& value, const std::string& path) {
   if (!value.is_array()) fail(path, "must be an array, got " + describe(value));
+  return value;
+}
+
+const Json& readArray(const Json& value, const std::string& path, size_t most, const char* what) {
+  readArray(value, path);
+  if (value.size() > most) {
+    fail(path, "at most " + std::to_string(most) + " " + what + ", got " + std::to_string(value.size()));
+  }
   return value;
 }
 

@@ -51,6 +51,8 @@ bool readBool(const Json& value, const std::string& path);
 std::string readString(const Json& value, const std::string& path);
 std::string readNonEmptyString(const Json& value, const std::string& path);
 const Json& readArray(const Json& value, const std::string& path);
+// An array of at most `most` elements (limits.hpp): "<path>: at most 10000 <what>, got 10001".
+const Json& readArray(const Json& value, const std::string& path, size_t most, const char* what);
 // A string naming one of `allowed` (for the message "must be a string (one of <allowed>)"); the caller looks it up
 // and calls failUnknown when it is none of them.
 std::string readChoice(const Json& value, const std::string& path, const std::string& allowed);

@@ -1,6 +1,7 @@
 // Building and validating the kinematic tree, and the numbering of its pose vector.
 #include "ikplay/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ikplay/joints/joint_type.hpp"
@@ -45,9 +46,11 @@ int Model::addLink(const std::string& name, int parent, const Transform& origin,
   const JointTypeInfo& type = jointTypeInfo(joint.type);
   Link link{name, parent, origin, joint, -1, 0, std::nullopt};
   if (!inRange(joint.axis)) fail(field + ".joint.axis", kRangeProblem);
-  const double axisLength = glm::length(joint.axis);
-  if (axisLength > 0.0) {
-    link.joint.axis = joint.axis / axisLength;
+  // Scaled by its largest component first: squaring a component below 1e-154 would lose its digits (or all of it)
+  // to underflow, so any non-zero axis normalises to length 1 to rounding.
+  const double largest = std::max({std::abs(joint.axis.x), std::abs(joint.axis.y), std::abs(joint.axis.z)});
+  if (largest > 0.0) {
+    link.joint.axis = glm::normalize(joint.axis / largest);
   } else if (type.values > 0) {
     fail(field + ".joint.axis", "must be a non-zero 3-vector");
   }

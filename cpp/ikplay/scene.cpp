@@ -9,6 +9,7 @@
 #include "ikplay/goals_json.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/json_reader.hpp"
+#include "ikplay/limits.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
@@ -63,7 +64,7 @@ LinkSpec readLink(const Json& value, const std::string& path) {
     const auto nonZeroAxis = [&](const char* key, glm::dvec3& axis) {
       if (const Json* value = joint.find(key)) {
         axis = readVec3(*value, joint.path(key));
-        if (link.type != JointType::Fixed && glm::length(axis) == 0.0)
+        if (link.type != JointType::Fixed && axis == glm::dvec3(0.0))
           fail(joint.path(key), "must be a non-zero 3-vector");
       }
     };
@@ -103,7 +104,7 @@ DhChain readDh(const Json& value, const std::string& path) {
   DhChain chain;
   chain.convention = readEnum(object.require("convention", "one of " + enumNames(kDhConventionNames)),
                               object.path("convention"), "convention", kDhConventionNames);
-  const Json& joints = readArray(object.require("joints", "an array"), object.path("joints"));
+  const Json& joints = readArray(object.require("joints", "an array"), object.path("joints"), kMaxLinks, "joints");
   for (size_t i = 0; i < joints.size(); ++i) {
     const JsonObject row(joints[i], element(object.path("joints"), i), {"type", "a", "alpha", "d", "theta", "limits"});
     DhJoint joint;
@@ -261,7 +262,7 @@ Scene readScene(const Json& value, const std::string& path) {
   if (links && dh) fail(top.name(), "must have exactly one of links or dh, not both");
   if (!links && !dh) fail(top.name(), "must have links or dh");
   if (links) {
-    readArray(*links, top.path("links"));
+    readArray(*links, top.path("links"), kMaxLinks, "links");
     for (size_t i = 0; i < links->size(); ++i) {
       scene.links.push_back(readLink((*links)[i], element(top.path("links"), i)));
     }
@@ -269,13 +270,15 @@ Scene readScene(const Json& value, const std::string& path) {
     scene.dh = readDh(*dh, top.path("dh"));
   }
   if (const Json* effectors = top.find("effectors")) {
-    readArray(*effectors, top.path("effectors"));
+    readArray(*effectors, top.path("effectors"), kMaxEffectors, "effectors");
     for (size_t i = 0; i < effectors->size(); ++i) {
       scene.effectors.push_back(readEffector((*effectors)[i], element(top.path("effectors"), i)));
     }
   }
   // The targets name effectors, so buildModel reads them; the solver section is complete in itself.
-  if (const Json* targets = top.find("targets")) scene.targetsJson = readArray(*targets, top.path("targets")).dump();
+  if (const Json* targets = top.find("targets")) {
+    scene.targetsJson = readArray(*targets, top.path("targets"), kMaxTargets, "targets").dump();
+  }
   if (const Json* solver = top.find("solver")) {
     readSolverOptions(*solver, top.path("solver"));
     scene.solverJson = solver->dump();

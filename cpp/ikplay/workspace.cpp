@@ -56,11 +56,15 @@ struct CellHash {
 }  // namespace
 
 WorkspaceSamples sampleWorkspace(const Model& model, int count, std::uint32_t seed) {
-  if (count < 0 || count > kMaxWorkspaceSamples) {
-    throw InvalidInput("count: must be 0 to " + std::to_string(kMaxWorkspaceSamples) + ", got " +
-                       std::to_string(count));
-  }
   const int ne = static_cast<int>(model.effectors.size());
+  // Each sample holds a point and a direction per effector: the bound is on points, so memory stays bounded.
+  const int most = kMaxWorkspaceSamples / std::max(ne, 1);
+  if (count < 0 || count > most) {
+    const std::string over =
+        ne > 1 ? " (" + std::to_string(kMaxWorkspaceSamples) + " points over " + std::to_string(ne) + " effectors)"
+               : "";
+    throw InvalidInput("count: must be 0 to " + std::to_string(most) + over + ", got " + std::to_string(count));
+  }
   std::vector<JointLimits> ranges;
   for (int link : model.poseLinks()) ranges.push_back(jointRange(model.links[link].joint));
   std::vector<glm::dvec3> tools;

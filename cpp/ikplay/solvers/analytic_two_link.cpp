@@ -131,20 +131,29 @@ class TwoLinkStep final : public MethodStep {
   std::vector<double> nearest_;
 };
 
-std::unique_ptr<MethodStep> createTwoLinkStep(const SolverContext& c) {
+// The index of the one enabled goal, or -1 when there is not exactly one.
+int onlyEnabledGoal(const std::vector<Goal>& goals) {
   int enabled = 0;
   int goal = -1;
-  for (size_t i = 0; i < c.goals.size(); ++i) {
-    if (!c.goals[i].enabled) continue;
+  for (size_t i = 0; i < goals.size(); ++i) {
+    if (!goals[i].enabled) continue;
     ++enabled;
     goal = static_cast<int>(i);
   }
-  if (enabled != 1) throw InvalidInput("targets: analytic2 needs exactly one enabled target");
-  const std::optional<TwoLinkArm> arm = detectTwoLinkArm(c.model, c.goals[goal].effector);
-  if (!arm) {
+  return enabled == 1 ? goal : -1;
+}
+
+void checkTwoLinkProblem(const Model& model, const std::vector<Goal>& goals) {
+  const int goal = onlyEnabledGoal(goals);
+  if (goal < 0) throw InvalidInput("targets: analytic2 needs exactly one enabled target");
+  if (!detectTwoLinkArm(model, goals[goal].effector)) {
     throw InvalidInput("solver.method: analytic2 needs a planar two-link arm (two revolute joints with parallel axes)");
   }
-  return std::make_unique<TwoLinkStep>(*arm, goal);
+}
+
+std::unique_ptr<MethodStep> createTwoLinkStep(const SolverContext& c) {
+  const int goal = onlyEnabledGoal(c.goals);
+  return std::make_unique<TwoLinkStep>(*detectTwoLinkArm(c.model, c.goals[goal].effector), goal);
 }
 
 }  // namespace
@@ -157,6 +166,7 @@ extern const SolverMethodInfo kAnalyticTwoLinkMethod{
     {false, false, false, false, false, false},
     {},
     {},
-    createTwoLinkStep};
+    createTwoLinkStep,
+    checkTwoLinkProblem};
 
 }  // namespace ikplay

@@ -9,8 +9,8 @@
 #include "ikplay/enum_names.hpp"
 #include "ikplay/jacobian.hpp"
 #include "ikplay/joints/joint_type.hpp"
-#include "ikplay/number_text.hpp"
 #include "ikplay/limits.hpp"
+#include "ikplay/number_text.hpp"
 #include "ikplay/solvers/reach_evidence.hpp"
 #include "ikplay/solvers/solver_problem.hpp"
 #include "ikplay/task_space.hpp"
@@ -47,6 +47,7 @@ struct IkSolver::State {
   std::optional<ReachEvidence> evidence;
   std::string beyondReach;  // rules 1 and 2 of the evidence for the current goals (empty: none)
   std::vector<double> start;
+  std::string startMoved;  // the words every stop adds when the start pose had to be moved into the limits
 
   int iteration = 0;
   int restarts = 0;
@@ -110,6 +111,7 @@ struct IkSolver::State {
 
   void restart(const std::vector<double>& pose) {
     c.point.pose = pose;
+    moveStartIntoLimits();
     c.random = Random(c.options.seed);
     iteration = 0;
     searchStart = 0;
@@ -130,7 +132,25 @@ struct IkSolver::State {
 
   void stop(SolveStatus why, std::string words) {
     status = why;
-    reason = std::move(words);
+    reason = std::move(words) + startMoved;
+  }
+
+  // A start outside the limits the solver keeps is moved into them (a periodic joint by whole turns when that
+  // suffices), and every stop says so: a solver started there would otherwise report on a pose its limits forbid
+  // (converged at iteration 0, say).
+  void moveStartIntoLimits() {
+    std::string moved;
+    int count = 0;
+    for (int i = 0; i < c.model.dof(); ++i) {
+      const double inside = projectToBounds(c.bounds, i, c.point.pose[i]);
+      if (inside == c.point.pose[i]) continue;
+      if (++count <= 5) moved += (moved.empty() ? "" : ", ") + std::to_string(i);
+      c.point.pose[i] = inside;
+    }
+    if (count > 5) moved += " and " + std::to_string(count - 5) + " more";
+    startMoved = moved.empty()
+                     ? ""
+                     : "; the start pose was outside the joint limits and was moved into them (pose[" + moved + "])";
   }
 
   // A search that ended without reaching the goals: unreachable when the evidence says so, else `otherwise`.
@@ -202,8 +222,8 @@ struct IkSolver::State {
     if (options.recordTrace) {
       trace.push_back(traceEntry());
       if (trace.size() * traceEntryValues() >= kMaxTraceValues && !c.reached()) {
-        return stop(SolveStatus::MaxIterations,
-                    "the trace is full: it holds at most " + std::to_string(trace.size()) + " iterations of this problem");
+        return stop(SolveStatus::MaxIterations, "the trace is full: it holds at most " + std::to_string(trace.size()) +
+                                                    " iterations of this problem");
       }
     }
     if (c.reached()) {
@@ -296,8 +316,7 @@ struct IkSolver::State {
   }
 };
 
-IkSolver::IkSolver(Model model, std::vector<Goal> goals, SolverOptions options, std::vector<double> start)
-{
+IkSolver::IkSolver(Model model, std::vector<Goal> goals, SolverOptions options, std::vector<double> start) {
   // Checked before anything is allocated: in WebAssembly this file is compiled without exception support, so a throw
   // passing through here must find nothing to free.
   const SolverMethodInfo& method = checkSolverProblem(model, goals, options, start);
@@ -345,9 +364,9 @@ SolveResult IkSolver::solve() {
   while (s.status == SolveStatus::Running) {
     s.iterate();
     if (s.status == SolveStatus::Running && s.iteration % clockEvery == 0 && Clock::now() - started >= budget) {
-      s.endSearch(SolveStatus::Timeout, budgeted ? "time budget of " + numberText(limitMs) + " ms spent"
-                                                 : "the limit of " + numberText(kMaxSolveMs / 1000.0) +
-                                                       " s on one solve reached");
+      s.endSearch(SolveStatus::Timeout,
+                  budgeted ? "time budget of " + numberText(limitMs) + " ms spent"
+                           : "the limit of " + numberText(kMaxSolveMs / 1000.0) + " s on one solve reached");
     }
   }
   SolveResult result;
@@ -372,7 +391,7 @@ StepReport IkSolver::report() const { return state_->report(); }
 void IkSolver::reset() { state_->restart(state_->start); }
 
 void IkSolver::reset(const std::vector<double>& start) {
-  checkStartPose(state_->c.model, state_->c.options, start);
+  state_->c.model.checkPose(start);
   state_->start = start;
   state_->restart(start);
 }
@@ -384,7 +403,7 @@ void IkSolver::setGoals(std::vector<Goal> goals) {
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose) {
-  checkStartPose(state_->c.model, state_->c.options, pose);
+  state_->c.model.checkPose(pose);
   checkGoalsForMethod(*state_->method, state_->c.model, goals);
   const std::vector<double> current = pose;
   state_->takeGoals(std::move(goals));

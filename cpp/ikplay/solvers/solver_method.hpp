@@ -74,8 +74,14 @@ struct SolverMethodInfo {
   std::vector<const char*> parameters;
   // Its own defaults where they differ from SolverOptions' (name, value).
   std::vector<std::pair<const char*, double>> defaults;
-  // Checks what the method needs of the problem (throws InvalidInput naming the field) and makes its step.
+  // Makes its step for a problem that passed checkSolverProblem (solver_problem.hpp); never throws but bad_alloc.
   std::unique_ptr<MethodStep> (*create)(const SolverContext& context);
+  // What the method needs of the problem beyond what every method is checked for (analytic2: one target on a planar
+  // two-link arm): throws InvalidInput naming the field; nullptr when nothing.
+  void (*check)(const Model& model, const std::vector<Goal>& goals) = nullptr;
+  // The most joint values it takes (0: the scene's limit only) and why, for the message.
+  int maxDof = 0;
+  const char* maxDofWhy = "";
 };
 
 // Parameters every method reads.

@@ -2,6 +2,7 @@
 // SolverOptions' member initialisers (solver_types.hpp) or a method's own (its `defaults`).
 #include <limits>
 
+#include "ikplay/limits.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
@@ -17,8 +18,8 @@ const std::vector<SolverParameter> kParameters = {
     {"orientationTolerance", "orientation tolerance (rad)",
      "Converged when every orientation goal is within this angle (radians).", &O::orientationTolerance, 0.0, kBig, true,
      1e-8, 1e-2, 1e-8},
-    {"maxIterations", "max iterations", "The iteration limit of one solve.", &O::maxIterations, 1, 1e9, false, 1, 2000,
-     1},
+    {"maxIterations", "max iterations", "The iteration limit of one solve.", &O::maxIterations, 1, kMaxIterations,
+     false, 1, 2000, 1},
     {"timeBudgetMs", "time budget ms (0: none)", "Stop after this many milliseconds of solving; 0: no limit.",
      &O::timeBudgetMs, 0.0, kBig, false, 0, 50, 1},
     {"damping", "damping \u03bb",
@@ -55,7 +56,7 @@ const std::vector<SolverParameter> kParameters = {
     {"maxRestarts", "random restarts",
      "Restarts from a random pose within the limits after a stall: lm always, every other iterative method when a "
      "time budget is set.",
-     &O::maxRestarts, 0, 1e9, false, 0, 200, 1},
+     &O::maxRestarts, 0, kMaxRestarts, false, 0, 200, 1},
     {"seed", "random seed", "The restarts' random generator (deterministic).", &O::seed, 0, 9007199254740991.0, false,
      0, 1000, 1},
     {"stallIterations", "stall window", "Progress is judged over windows of this many iterations.", &O::stallIterations,

@@ -1,5 +1,6 @@
 // The package's JS face over the WebAssembly core: scenes, forward kinematics and solvers with typed arrays in and
 // out and explicit dispose(). Loaders for Node (node.mjs) and browsers (browser.mjs) hand the instantiated core here.
+import { throwingCore } from './boundary.mjs';
 
 const FRAME = 7; // position xyz + quaternion xyzw per frame in the packed arrays
 
@@ -34,7 +35,8 @@ function reportToJs(report) {
   return { ...report, atLimit: Array.from(report.atLimit ?? []) };
 }
 
-export function createApi(core) {
+export function createApi(rawCore) {
+  const core = throwingCore(rawCore);
   let defaults;
   const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
   let methods;
@@ -358,6 +360,8 @@ export function createApi(core) {
     loadScene: (json) => new Scene(json),
     /** Number of core objects not yet disposed (for leak checks). */
     liveObjects: () => core.liveObjects(),
+    /** Bytes of the module's heap in use (malloc's count): flat over repeated calls when nothing leaks. */
+    heapBytes: () => core.heapBytes(),
   };
   warmUp(api);
   loadedApi = api;

@@ -1,11 +1,14 @@
-// Shared pieces of the embind layer: C++ exceptions become JS Errors, typed arrays cross in one copy.
+// Shared pieces of the embind layer: C++ exceptions become JS Errors without leaking, typed arrays cross in one copy.
 #pragma once
 
 #include <emscripten/val.h>
 
 #include <cstdint>
 #include <exception>
+#include <new>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace ikplay::wasm {
@@ -19,22 +22,57 @@ struct LiveObject {
   static inline int count = 0;
 };
 
-[[noreturn]] inline void throwJsError(const std::string& message) {
-  emscripten::val::global("Error").new_(emscripten::val(message)).throw_();
-  __builtin_unreachable();
+// How an error crosses to JS: never as a throw. A JS exception thrown through C++ (val::throw_) skips embind's
+// cleanup of the call's arguments and the destructors of every C++ frame it passes (about 1.2 kB a call; a refused
+// solver's whole state). So a failed call returns a default value and leaves its message here, with `pending` set; the
+// JS face (boundary.mjs) reads the flag after every call and throws the Error once the call has returned and freed
+// everything.
+struct CallError {
+  static inline int pending = 0;
+  static inline std::string message;
+  // Messages name a field and say what is wrong; one that echoes a huge input is cut to this many bytes.
+  static constexpr size_t kLongest = 1000;
+  static void set(const std::string& text);
+};
+
+inline void CallError::set(const std::string& text) {
+  if (text.size() <= kLongest) {
+    message = text;
+  } else {
+    size_t end = kLongest;
+    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;  // not inside a UTF-8 character
+    message = text.substr(0, end) + "...";
+  }
+  pending = 1;
 }
 
-// Runs `body`, turning any C++ exception into a JS Error with its message, so the module stays usable. The JS throw
-// happens after the catch block has ended, so the C++ exception and everything unwound before it are freed first.
+// The message for an allocation that failed: what was being built, and the heap it could not grow.
+std::string outOfMemoryMessage(const char* what);
+
+// Runs `body`; a C++ exception becomes CallError (see there) and a default value, so the module stays usable. `what`
+// names the work for an allocation failure: "out of memory while building the solver (...)".
 template <typename Body>
-auto guarded(Body&& body) -> decltype(body()) {
-  std::string message;
+auto guarded(const char* what, Body&& body) noexcept -> decltype(body()) {
+  using Result = decltype(body());
   try {
     return body();
+  } catch (const std::bad_alloc&) {
+    CallError::set(outOfMemoryMessage(what));
   } catch (const std::exception& e) {
-    message = e.what();
+    CallError::set(e.what());
+  } catch (...) {
+    CallError::set(std::string("internal error while ") + what);
   }
-  throwJsError(message);
+  if constexpr (std::is_same_v<Result, emscripten::val>) {
+    return emscripten::val::undefined();
+  } else if constexpr (!std::is_void_v<Result>) {
+    return Result{};
+  }
+}
+
+template <typename Body>
+auto guarded(Body&& body) noexcept -> decltype(body()) {
+  return guarded("answering the call", std::forward<Body>(body));
 }
 
 // A JS array or typed array of numbers as a vector. Non-numbers become NaN, which the core rejects by field name.

@@ -74,7 +74,7 @@ std::vector<double> poseArgument(const Model& model, const val& pose, const char
 SceneModel::SceneModel(const std::string& json) : scene(parseScene(json)), model(buildModel(scene)) {}
 
 SceneModel* SceneModel::create(const std::string& json) {
-  return guarded([&] { return new SceneModel(json); });
+  return guarded("building the scene", [&] { return new SceneModel(json); });
 }
 
 std::string SceneModel::toJson() const {
@@ -82,6 +82,10 @@ std::string SceneModel::toJson() const {
 }
 
 val SceneModel::describe() const {
+  return guarded("describing the scene", [&] { return describeModel(); });
+}
+
+val SceneModel::describeModel() const {
   val out = val::object();
   std::vector<std::string> linkNames, jointTypes, effectorNames;
   std::vector<int> parents, poseIndices, effectorLinks;
@@ -136,7 +140,7 @@ val SceneModel::describe() const {
 val SceneModel::defaultPose() const { return toFloat64Array(model.defaultPose()); }
 
 val SceneModel::forwardKinematics(const val& pose) {
-  return guarded([&] {
+  return guarded("computing forward kinematics", [&] {
     ikplay::forwardKinematics(model, poseArgument(model, pose, "pose"), data);
     val out = val::object();
     out.set("links", packTransforms(data.links));
@@ -165,14 +169,16 @@ val SceneModel::arcs(const val& pose) {
 }
 
 val SceneModel::traversalEvents() const {
-  val out = val::array();
-  for (const TraversalEvent& e : ikplay::traversalEvents(model)) {
-    val event = val::object();
-    event.set("kind", std::string(enumName(kTraversalStepNames, e.step)));
-    event.set("link", e.link);
-    out.call<void>("push", event);
-  }
-  return out;
+  return guarded("listing the traversal", [&] {
+    val out = val::array();
+    for (const TraversalEvent& e : ikplay::traversalEvents(model)) {
+      val event = val::object();
+      event.set("kind", std::string(enumName(kTraversalStepNames, e.step)));
+      event.set("link", e.link);
+      out.call<void>("push", event);
+    }
+    return out;
+  });
 }
 
 val SceneModel::twoLinkArm(int effector) const {
@@ -216,7 +222,7 @@ val SceneModel::twoLinkSolutions(const val& target, int effector) const {
 }
 
 val SceneModel::sampleWorkspace(int count, double seed) const {
-  return guarded([&] {
+  return guarded("sampling the workspace", [&] {
     if (!(seed >= 0.0 && seed <= 4294967295.0 && seed == std::floor(seed))) {
       throw InvalidInput("seed: must be an integer from 0 to 2^32 - 1");
     }

@@ -21,7 +21,7 @@ std::vector<double> poseArgument(const Model& model, const emscripten::val& pose
 
 struct SceneModel {
   explicit SceneModel(const std::string& json);
-  // What JS `new` calls: a failed parse unwinds in C++ before the JS Error is thrown, so nothing leaks.
+  // What JS `new` calls: nullptr and the CallError when the scene is refused (js_interop.hpp), so nothing leaks.
   static SceneModel* create(const std::string& json);
 
   std::string toJson() const;
@@ -39,6 +39,7 @@ struct SceneModel {
   // `seed` arrives as a JS number and is checked to be a 32-bit unsigned integer.
   emscripten::val sampleWorkspace(int count, double seed) const;
   emscripten::val planeNormal() const;
+  emscripten::val describeModel() const;
 
   LiveObject live;
   Scene scene;

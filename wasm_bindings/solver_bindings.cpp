@@ -70,7 +70,7 @@ class SolverHandle {
   // What JS `new` calls; see SceneModel::create.
   static SolverHandle* create(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson,
                               const val& start) {
-    return guarded([&] { return new SolverHandle(scene, goalsJson, optionsJson, start); });
+    return guarded("building the solver", [&] { return new SolverHandle(scene, goalsJson, optionsJson, start); });
   }
 
   val step() {
@@ -84,14 +84,16 @@ class SolverHandle {
 
   // Where the solver stands without iterating: the iteration-0 point of a plot, on the same scale as the steps.
   val report() const {
-    const StepReport r = solver_.report();
-    val out = stepReportToJs(solver_, r);
-    out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
-    return out;
+    return guarded("reporting", [&] {
+      const StepReport r = solver_.report();
+      val out = stepReportToJs(solver_, r);
+      out.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), r.errors));
+      return out;
+    });
   }
 
   val solve() {
-    return guarded([&] {
+    return guarded("solving", [&] {
       const SolveResult r = solver_.solve();
       val out = outcomeToJs(r.status, r.reason, r.error, r.closestError);
       out.set("iterations", r.iterations);
@@ -169,17 +171,19 @@ class SolverHandle {
   }
 
   val trace() const {
-    val out = val::array();
-    for (const TraceEntry& t : solver_.trace()) {
-      val e = val::object();
-      e.set("iteration", t.iteration);
-      e.set("error", t.error);
-      e.set("stepNorm", t.stepNorm);
-      e.set("pose", toFloat64Array(t.pose));
-      e.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), t.errors));
-      out.call<void>("push", e);
-    }
-    return out;
+    return guarded("copying the trace", [&] {
+      val out = val::array();
+      for (const TraceEntry& t : solver_.trace()) {
+        val e = val::object();
+        e.set("iteration", t.iteration);
+        e.set("error", t.error);
+        e.set("stepNorm", t.stepNorm);
+        e.set("pose", toFloat64Array(t.pose));
+        e.set("errors", goalErrorsToJs(solver_.model(), solver_.goals(), t.errors));
+        out.call<void>("push", e);
+      }
+      return out;
+    });
   }
 
  private:

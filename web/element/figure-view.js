@@ -65,7 +65,7 @@ export class FigureView extends SceneView {
     const center = planar ? new THREE.Vector3(...this.scene.root.position) : box.getCenter(new THREE.Vector3());
     const radius = planar ? this.size.reach * 1.05 : Math.max(box.getSize(p).length() / 2, this.size.reach * 0.6);
     const camera = orthographic ? this.orthographic : this.perspective;
-    this.halfHeight = radius * 1.15;
+    this.halfHeight = radius * (planar ? 1.3 : 1.15); // a planar arm's reach clear of the state strip
     this.#use(camera);
     this.resize(); // the camera's aspect (and the orthographic frustum) from the view's size
     let distance = radius * 4;

@@ -3,6 +3,9 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 
 const FLOOR = 1e-14; // log scale: an exact zero is drawn at the floor
+/** uPlot's axis filter keeping the powers of ten of a log axis' splits. */
+const decades = (u, splits) =>
+  splits.map((v) => (Math.abs(Math.log10(v) - Math.round(Math.log10(v))) < 1e-6 ? v : null));
 
 /** The axes' colours on the playground's dark panel; a figure on a light page passes its own. */
 const PLOT_COLORS = { axis: '#9aa6b5', grid: '#2a313b' };
@@ -63,8 +66,9 @@ export class ConvergencePlot {
           ...axis,
           size: 52,
           // Decades only: the log scale's 2..9 lines would pack the grid into bands on a short plot.
-          filter: (u, splits) =>
-            splits.map((v) => (Math.abs(Math.log10(v) - Math.round(Math.log10(v))) < 1e-6 ? v : null)),
+          grid: { ...axis.grid, filter: decades },
+          ticks: { ...axis.ticks, filter: decades },
+          filter: decades,
           values: (u, ticks) => ticks.map((t) => (t == null ? '' : t.toExponential(0))),
         },
       ],

@@ -182,6 +182,10 @@ test('a plain page with one script tag shows a working figure from the packed fi
   await p.setViewportSize({ width: 390, height: 844 });
   await waitDrawn(p);
   await p.screenshot({ path: join(artifacts, 'element-light-390.png'), fullPage: true });
+  // Down to 320 px wide nothing sticks out sideways.
+  await p.setViewportSize({ width: 320, height: 700 });
+  await waitDrawn(p);
+  assert.ok((await p.evaluate(() => document.documentElement.scrollWidth)) <= 320);
   await p.close();
 });
 

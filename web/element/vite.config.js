@@ -42,6 +42,8 @@ export default defineConfig({
     outDir: here('../../wasm_bindings/dist'),
     emptyOutDir: false,
     chunkSizeWarningLimit: 3000,
+    // Library mode leaves an ES module's whitespace and names for the consumer's bundler; this file is served as is.
+    rollupOptions: { output: { minify: true } },
     lib: { entry: here('index.js'), formats: ['es'], fileName: () => 'ikplay-element.js' },
   },
 });

@@ -200,6 +200,15 @@ test('20 figures on a page: one .wasm request, off-screen figures neither draw n
   const errors = [];
   p.on('pageerror', (e) => errors.push(String(e)));
   p.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  // Counts the WebGL contexts the page makes.
+  await p.addInitScript(() => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    window.webglContexts = 0;
+    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+      if (/^(webgl|webgl2|experimental-webgl)$/.test(type)) window.webglContexts++;
+      return getContext.call(this, type, ...rest);
+    };
+  });
   await p.setViewportSize({ width: 1280, height: 800 });
   await p.goto(`${browser.url}twenty.html`);
   await p.waitForSelector('body[data-ready=true]', { timeout: 30000 });
@@ -230,6 +239,7 @@ test('20 figures on a page: one .wasm request, off-screen figures neither draw n
   await p.waitForFunction(() => document.getElementById('f1').state().iteration >= 1);
   assert.deepEqual(errors, []);
   assert.equal(wasm.length, 1);
+  assert.equal(await p.evaluate(() => window.webglContexts), 1, 'one WebGL context for the 20 figures');
   await p.close();
 });
 

@@ -6,7 +6,11 @@ import * as THREE from 'three';
 let shared = null;
 
 function sharedRenderer() {
-  shared ??= new THREE.WebGLRenderer({ antialias: true });
+  if (!shared) {
+    shared = new THREE.WebGLRenderer({ antialias: true });
+    // Lost anyway (other WebGL on the page, a GPU reset): the next frame makes a new one.
+    shared.domElement.addEventListener('webglcontextlost', () => (shared = null));
+  }
   return shared;
 }
 

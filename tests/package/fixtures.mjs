@@ -88,3 +88,12 @@ export const badScenes = () => {
     ],
   ];
 };
+
+/** A seeded generator of numbers in [0, 1) (a linear congruential one): a failing case can be reproduced. */
+export function seededRandom(seed) {
+  let s = seed >>> 0;
+  return () => {
+    s = (Math.imul(s, 1664525) + 1013904223) >>> 0;
+    return s / 2 ** 32;
+  };
+}

@@ -20,17 +20,9 @@ import {
 import { CCDIKSolver } from 'three/addons/animation/CCDIKSolver.js';
 import { loadIkplay } from 'ikplay';
 import { IKSolver, applyPose, sceneFromObject3D } from 'ikplay/three';
+import { seededRandom } from './fixtures.mjs';
 
 const ik = await loadIkplay();
-
-// A seeded generator: a failure names a case that can be reproduced.
-function random(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (Math.imul(s, 1664525) + 1013904223) >>> 0;
-    return s / 2 ** 32;
-  };
-}
 
 // The documentation example: a cylinder skinned to root -> bone0 -> bone1 -> bone2 -> bone3 (the effector), and a
 // target bone under the root; bone indices 0..5 as there.
@@ -110,7 +102,7 @@ function runApp(Solver, { links, frames, targets, options, prepare }) {
   mesh.updateMatrixWorld(true);
   const iks = [{ target: 5, effector: 4, links }];
   const solver = new Solver(mesh, iks, options);
-  const next = random(3);
+  const next = seededRandom(3);
   const results = [];
   for (let t = 0; t < targets; t++) {
     const goal = reachableTarget(mesh, bones, links, next);
@@ -161,7 +153,7 @@ test('rotationMin/rotationMax bound each Euler angle, and limitation keeps a bon
   // A target those limits allow is reached.
   const { mesh, bones } = docsMesh();
   const solver = new IKSolver(mesh, [{ target: 5, effector: 4, links }], { method: 'lm' });
-  const next = random(9);
+  const next = seededRandom(9);
   const goal = reachableTarget(mesh, bones, links, next, (bone, l) => {
     if (l.limitation) bone.rotation.set(0.8 * next() - 0.3, 0, 0);
     else if (l.rotationMin) bone.rotation.set(0.5 * next() - 0.25, 0.4 * next() - 0.2, 0.4 * next() - 0.3);
@@ -249,7 +241,7 @@ test('sceneFromObject3D and applyPose agree with three.js world matrices, rest p
   });
   assert.equal(description.dof, 4);
   const scene = ik.loadScene(description.scene);
-  const next = random(5);
+  const next = seededRandom(5);
   const inverse = new Matrix4();
   for (let trial = 0; trial < 50; trial++) {
     const pose = Array.from({ length: 4 }, () => 4 * next() - 2);

@@ -11,7 +11,7 @@ import { DOMParser, Document, Element } from '@xmldom/xmldom';
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import URDFLoader from 'urdf-loader';
 import { applyToURDFRobot, loadIkplay, sceneFromURDF, sceneFromURDFRobot } from 'ikplay';
-import { robot as referenceRobot } from './fixtures.mjs';
+import { robot as referenceRobot, seededRandom } from './fixtures.mjs';
 
 const urdfDir = new URL('../data/urdf/', import.meta.url);
 const urdfText = (name) => readFileSync(new URL(name, urdfDir), 'utf8');
@@ -32,15 +32,6 @@ function loaderRobot(text) {
   const loader = new URDFLoader();
   loader.parseVisual = false;
   return loader.parse(new DOMParser().parseFromString(text, 'text/xml'));
-}
-
-// A seeded generator, so a failure names a pose that can be reproduced.
-function random(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (Math.imul(s, 1664525) + 1013904223) >>> 0;
-    return s / 2 ** 32;
-  };
 }
 
 function randomPose(scene, next) {
@@ -65,7 +56,7 @@ test('FK of every URDF matches urdf-loader to 1e-9 on 300 random poses, mimic jo
       urdf.jointLinks,
       `${file}: the pose holds the URDF's moving joints in document order`,
     );
-    const next = random(17);
+    const next = seededRandom(17);
     let worst = 0;
     for (let trial = 0; trial < 300; trial++) {
       const pose = randomPose(scene, next);

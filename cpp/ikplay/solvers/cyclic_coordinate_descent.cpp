@@ -128,8 +128,9 @@ extern const SolverMethodInfo kCyclicCoordinateDescentMethod{
     {"limits", "maxJointStep"},
     // Turning each joint all the way to its best angle curls a limited chain into a local minimum (on the 40-joint
     // snake a third of the targets needed restarts); at most 0.3 per sweep, only a tenth did, and chains converged in
-    // fewer sweeps.
-    {{"maxJointStep", 0.3}},
+    // fewer sweeps. A sweep is cheap, so a search is judged stalled once ten sweeps remove less than 1 % of the error
+    // (a restart then does better: the 4-effector tree in 5 ms went from 73 % to 88 %; no chain lost a target).
+    {{"maxJointStep", 0.3}, {"stallTolerance", 0.01}},
     [](const SolverContext& c) -> std::unique_ptr<MethodStep> {
       return std::make_unique<CyclicCoordinateDescentStep>(c);
     }};

@@ -34,8 +34,9 @@ const std::vector<SolverParameter> kParameters = {
     {"svdCutoff", "SVD cutoff", "Singular values below cutoff \u00d7 \u03c3_max count as zero.", &O::svdCutoff, 0.0,
      1.0, false, 0, 0.01, 1e-6},
     {"maxJointStep", "max joint step (0: off)",
-     "The largest change of any joint value per iteration (the step is scaled down; default π/4, Buss and "
-     "Kim's γ_max, which keeps the pseudoinverse sane near singularities); 0: no clamp.",
+     "The largest change of any joint value per iteration (a velocity step is scaled down, ccd caps each joint's "
+     "turn; default π/4, Buss and Kim's γ_max, which keeps the pseudoinverse sane near singularities; ccd: 0.3); "
+     "0: no clamp.",
      &O::maxJointStep, 0.0, kBig, false, 0, 1, 0.01},
     {"maxTargetDistance", "max target distance (−1: auto, 0: off)",
      "Each position error is clamped to this length before the step is solved (Buss's D_max: too big a step sends "

@@ -229,9 +229,12 @@ export class FkPanel {
     );
   }
 
-  /** Live numbers: the world matrix and the factor detail follow the pose. */
+  /**
+   * Live numbers: the world matrix and the factor detail follow the pose; while the panel's tab is hidden (a solver
+   * playing in IK mode) they are brought up to date when it is shown instead (main.js calls refresh then).
+   */
   refresh() {
-    if (!this.worldTable || this.index < 0) return;
+    if (!this.worldTable || this.index < 0 || this.container.closest('[hidden]')) return;
     this.product = chainProduct(this.app.scene, this.app.pose, this.index);
     updateTable(this.worldTable, this.product.world, 4);
     this.#renderDetail();

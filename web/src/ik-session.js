@@ -4,7 +4,7 @@ import { SolverRunner } from './solver-runner.js';
 import { STATUS_WORDS } from './solver-status.js';
 import { OVERLAY_COLORS } from './scene-view.js';
 import { raceVerdict } from './race-verdict.js';
-import { twoLinkGeometry, annulusObject, ellipsoidObject, solutionCount } from './overlays.js';
+import { twoLinkGeometry, annulusObject, ellipsoidObject, placeEllipsoid, solutionCount } from './overlays.js';
 
 const GHOSTS = 6;
 const hex = (c) => `#${c.toString(16).padStart(6, '0')}`;
@@ -55,6 +55,8 @@ export class IkSession {
 
   #jacobianTime;
   #raceTimings = new WeakMap(); // per run: its timed fresh solve (race-verdict.js)
+  #ghosts = []; // the trace entries the ghosts show
+  #raceEntry = null; // the trace entry the race competitor shows
 
   #lastIndex() {
     return Math.max(0, (this.runner.primary?.trace.length ?? 1) - 1);
@@ -164,17 +166,29 @@ export class IkSession {
     const k = Math.min(this.scrub, a.trace.length - 1);
     const entry = a.trace[k];
     const fk = app.setPose(entry.pose, 'solver');
-    // Ghost poses: earlier iterations, evenly spread over the ones before the scrubbed one.
+    // Ghost poses: earlier iterations, evenly spread over the ones before the scrubbed one. A recorded iteration's
+    // pose never changes, so its FK is computed once (kept on the entry) and unchanged ghosts are not redrawn.
+    const fkOf = (e) => (e.fk ??= app.scene.forwardKinematics(e.pose));
+    const picks = [];
     if (this.options.ghosts && k > 0) {
       const stride = Math.max(1, Math.ceil(k / GHOSTS));
-      const picks = [];
-      for (let i = k - stride; i >= 0 && picks.length < GHOSTS; i -= stride) picks.unshift(a.trace[i].pose);
-      view.setGhosts(picks.map((p) => app.scene.forwardKinematics(p)));
-    } else view.clearGhosts();
+      for (let i = k - stride; i >= 0 && picks.length < GHOSTS; i -= stride) picks.unshift(a.trace[i]);
+    }
+    const shown = view.ghosts.length === this.#ghosts.length; // the view drops its ghosts with a new scene or mode
+    if (!shown || picks.length !== this.#ghosts.length || picks.some((e, i) => e !== this.#ghosts[i])) {
+      this.#ghosts = picks;
+      if (picks.length) view.setGhosts(picks.map(fkOf));
+      else view.clearGhosts();
+    }
     if (b) {
       const entryB = b.trace[Math.min(k, b.trace.length - 1)];
-      view.setFigure('raceB', app.scene.forwardKinematics(entryB.pose), OVERLAY_COLORS.raceB, `B \u00b7 ${b.method}`);
-    } else view.setOverlay('raceB', null);
+      if (entryB !== this.#raceEntry || !view.extra.raceB)
+        view.setFigure('raceB', fkOf(entryB), OVERLAY_COLORS.raceB, `B \u00b7 ${b.method}`);
+      this.#raceEntry = entryB;
+    } else {
+      view.setOverlay('raceB', null);
+      this.#raceEntry = null;
+    }
     const solutions = a.solutions && k > 0 ? a.solutions : null;
     if (solutions?.length === 2) {
       view.setFigure('solutionA', app.scene.forwardKinematics(solutions[0]), OVERLAY_COLORS.solutionA, 'elbow 1');
@@ -227,7 +241,9 @@ export class IkSession {
     }
     this.jacobian.show(report, this.app.scene);
     if (this.options.ellipsoid && report.ellipsoid) {
-      this.view.setOverlay('ellipsoid', ellipsoidObject(report.ellipsoid, 0.12));
+      const shown = this.view.extra.ellipsoid;
+      if (shown?.userData.ellipsoid) (placeEllipsoid(shown, report.ellipsoid, 0.12), this.view.requestRender());
+      else this.view.setOverlay('ellipsoid', ellipsoidObject(report.ellipsoid, 0.12));
     } else this.view.setOverlay('ellipsoid', null);
   }
 

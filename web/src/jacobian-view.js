@@ -33,7 +33,13 @@ export class JacobianView {
     this.report = null;
   }
 
+  /** Draws the report kept while the tab was hidden. */
+  flush() {
+    if (this.#pending) this.show(...this.#pending);
+  }
+
   clear(message) {
+    this.#pending = null;
     this.report = null;
     this.container.replaceChildren(h('p', { class: 'hint' }, message));
   }
@@ -56,9 +62,19 @@ export class JacobianView {
     );
   }
 
-  /** Shows `report` (solver.jacobian()) for `scene`. */
+  #pending = null;
+
+  /**
+   * Shows `report` (solver.jacobian()) for `scene`. While its tab is hidden the report is only kept, and drawn by
+   * flush() when the tab is shown: a playing solver does not rebuild tables nobody sees.
+   */
   show(report, scene) {
     this.report = report;
+    if (this.container.closest('[hidden]')) {
+      this.#pending = [report, scene];
+      return;
+    }
+    this.#pending = null;
     // The core's task rows: "hand vx" is the effector and the direction (a planar chain keeps only its plane's).
     const rowLabels = Array.from(report.rowLabels, (label) => {
       const split = label.lastIndexOf(' ');

@@ -47,6 +47,9 @@ function selectTab(name) {
     tab.setAttribute('aria-selected', String(on));
     $(`panel-${tab.dataset.tab}`).hidden = !on;
   }
+  // Panels skip their updates while hidden; the one shown catches up.
+  if (name === 'jacobian') jacobian.flush();
+  if (name === 'pose') fkPanel.refresh();
 }
 
 typesetAll();
@@ -56,7 +59,7 @@ const app = new App(ik, view);
 const scrubber = new Scrubber($('scrubber'));
 const hud = new Hud($('hud'));
 const posePanel = new PosePanel($('pose-sliders'), app);
-new FkPanel($('fk-product'), app, view);
+const fkPanel = new FkPanel($('fk-product'), app, view);
 const interpolation = new Interpolation($('interpolation'), app, scrubber);
 new ChainEditor($('chain-editor'), app);
 new DhTable($('dh-table'), app);
@@ -71,7 +74,9 @@ const realtime = new RealtimePlayer({ app, view, container: $('viewport'), onPla
 
 // ---- top bar
 const presetSelect = $('preset');
-presetSelect.append(...Object.entries(presets).map(([id, p]) => h('option', { value: id }, p.label)));
+// A scene that is no preset (opened, pasted, from a link or window.ikplay) shows as "custom scene".
+const customOption = h('option', { value: '', disabled: true }, 'custom scene');
+presetSelect.append(customOption, ...Object.entries(presets).map(([id, p]) => h('option', { value: id }, p.label)));
 presetSelect.addEventListener('change', () => {
   session.pause();
   app.loadPreset(presetSelect.value);
@@ -219,7 +224,7 @@ app.addEventListener('mode', ({ detail: { mode } }) => {
 app.addEventListener('scene', () => {
   $('scene-name').textContent = app.doc.name ?? 'untitled scene';
   $('scene-about').textContent = presets[app.presetId]?.about ?? '';
-  if (presets[app.presetId]) presetSelect.value = app.presetId;
+  presetSelect.value = presets[app.presetId] ? app.presetId : '';
   $('error-banner').hidden = true;
   // The view drops its overlays with every new scene (the cloud would be stale): the toggle follows.
   workspaceButton.setAttribute('aria-pressed', 'false');

@@ -90,10 +90,7 @@ export function annulusObject({ inner, outer, shoulder, normal }) {
  * The velocity manipulability ellipsoid the core computed (report.ellipsoid of solver.jacobian()): its axes and
  * radii (the singular values of J_v) drawn times `scale`, at the effector.
  */
-export function ellipsoidObject({ center, radii, axes }, scale) {
-  const axis = (k) => new THREE.Vector3(axes[3 * k], axes[3 * k + 1], axes[3 * k + 2]);
-  // A flat axis is still drawn, as a thin disc.
-  const drawn = Array.from(radii, (r) => Math.max(r * scale, scale * 1e-3));
+export function ellipsoidObject(ellipsoid, scale) {
   const group = new THREE.Group();
   const mesh = new THREE.Mesh(
     new THREE.SphereGeometry(1, 32, 16),
@@ -104,6 +101,15 @@ export function ellipsoidObject({ center, radii, axes }, scale) {
     new THREE.LineBasicMaterial({ color: 0xffd166, transparent: true, opacity: 0.3 }),
   );
   group.add(mesh, wire);
+  group.userData.ellipsoid = true;
+  return placeEllipsoid(group, ellipsoid, scale);
+}
+
+/** Moves an ellipsoidObject to a new { center, radii, axes } (a playing solver's: no new geometry per update). */
+export function placeEllipsoid(group, { center, radii, axes }, scale) {
+  const axis = (k) => new THREE.Vector3(axes[3 * k], axes[3 * k + 1], axes[3 * k + 2]);
+  // A flat axis is still drawn, as a thin disc.
+  const drawn = Array.from(radii, (r) => Math.max(r * scale, scale * 1e-3));
   group.quaternion.setFromRotationMatrix(new THREE.Matrix4().makeBasis(axis(0), axis(1), axis(2)));
   group.scale.set(...drawn);
   group.position.set(...center);

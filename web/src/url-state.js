@@ -11,7 +11,7 @@ export const PANELS = ['chain', 'pose', 'solver', 'jacobian'];
 /** The core's bound on every number it reads (kMaxMagnitude in cpp/ikplay/model.hpp). */
 const MAX_MAGNITUDE = 1e9;
 /**
- * The longest `#scene=` the page decodes: a 10,000-link chain (the core's kMaxLinks) compresses to about 60 kB, so
+ * The longest `#scene=` the page decodes: a 10,000-link chain (the core's kMaxLinks) compresses to about 95 kB, so
  * this leaves room for any scene the core accepts while a pasted megabyte of text is refused before decoding.
  */
 export const MAX_HASH_CHARS = 2_000_000;

@@ -1,13 +1,81 @@
 // The package's JS face over the WebAssembly core: scenes, forward kinematics and solvers with typed arrays in and
 // out and explicit dispose(). Loaders for Node (node.mjs) and browsers (browser.mjs) hand the instantiated core here.
-import { throwingCore } from './boundary.mjs';
+import { checkFinite, throwingCore } from './boundary.mjs';
 
 const FRAME = 7; // position xyz + quaternion xyzw per frame in the packed arrays
+// The packed layouts the binding reads and writes in a solver's scratch area (solver_bindings.cpp says them too):
+// a target is GOAL_STRIDE numbers [effector, flags, px, py, pz, qx, qy, qz, qw, weight]; a solve's result starts with
+// RESULT_HEADER numbers [status, reason index, iterations, restarts, error, closestError, goals, solutions, nearest].
+const GOAL_STRIDE = 10;
+const HAS_POSITION = 1;
+const HAS_QUATERNION = 2;
+const ENABLED = 4;
+const RESULT_HEADER = 9;
+const TARGET_KEYS = new Set(['effector', 'position', 'quaternion', 'weight', 'enabled']);
+const COMPONENTS = ['x', 'y', 'z', 'w'];
+
+/**
+ * Writes the n-vector `value` into `out` at `at`: an array, a typed array or any array-like of numbers, or an object
+ * with numeric x, y, z (and w for n = 4), as three.js's Vector3 and Quaternion are.
+ */
+function writeVector(value, n, field, out, at) {
+  if (value !== null && typeof value === 'object') {
+    if (typeof value.length === 'number') {
+      if (value.length !== n) throw new Error(`${field}: must be ${n} numbers, got ${value.length}`);
+      for (let i = 0; i < n; i++) {
+        const v = value[i];
+        if (typeof v !== 'number') throw new Error(`${field}[${i}]: must be a number`);
+        out[at + i] = v;
+      }
+      return;
+    }
+    if (typeof value.x === 'number') {
+      for (let i = 0; i < n; i++) {
+        const v = value[COMPONENTS[i]];
+        if (typeof v !== 'number') throw new Error(`${field}.${COMPONENTS[i]}: must be a number`);
+        out[at + i] = v;
+      }
+      return;
+    }
+  }
+  throw new Error(`${field}: must be ${n} numbers (an array, a typed array or {${COMPONENTS.slice(0, n).join(', ')}})`);
+}
+
+/** An n-vector from any of the forms writeVector reads, as a Float64Array. */
+export function readVector(value, n, field) {
+  const out = new Float64Array(n);
+  writeVector(value, n, field, out, 0);
+  return out;
+}
+
+// JSON.stringify's replacer for the documents the JS face sends: typed arrays become arrays, and a vector object
+// (own keys exactly x, y, z or x, y, z, w, all numbers: a three.js Vector3; Quaternion has its own toJSON) its array.
+function vectorsAsArrays(key, value) {
+  if (ArrayBuffer.isView(value)) return Array.from(value);
+  if (value !== null && typeof value === 'object' && !Array.isArray(value) && typeof value.x === 'number') {
+    const keys = Object.keys(value);
+    if ((keys.length === 3 || keys.length === 4) && keys.every((k, i) => k === COMPONENTS[i])) {
+      return keys.map((k) => value[k]);
+    }
+  }
+  return value;
+}
+
+function jsonText(value, field) {
+  checkFinite(value, field);
+  try {
+    return JSON.stringify(value, vectorsAsArrays);
+  } catch (e) {
+    // JSON.stringify recurses once per level: a document nested thousands deep overflows the stack.
+    if (e instanceof RangeError) throw new Error(`${field || 'scene'}: nested deeper than a document may (64 levels)`);
+    throw e;
+  }
+}
 
 function sceneText(json) {
   if (typeof json === 'string') return json;
   if (json === null || typeof json !== 'object') throw new Error('scene: must be a JSON object or its text');
-  return JSON.stringify(json);
+  return jsonText(json, '');
 }
 
 function poseArray(pose, field, dof) {
@@ -35,8 +103,73 @@ function reportToJs(report) {
   return { ...report, atLimit: Array.from(report.atLimit ?? []) };
 }
 
+// Development builds say once when the safety net frees something (bundlers replace process.env.NODE_ENV).
+const DEVELOPMENT = globalThis.process?.env?.NODE_ENV !== 'production' && globalThis.process?.env !== undefined;
+
+/** Writes a pose of `dof` numbers (any array-like) into `heap` at `base`: "pose: expected 6 values, got 5". */
+function writePose(pose, dof, field, heap, base) {
+  if (pose === null || typeof pose !== 'object' || typeof pose.length !== 'number') {
+    throw new Error(`${field}: must be an array of numbers`);
+  }
+  if (pose.length !== dof) throw new Error(`${field}: expected ${dof} values, got ${pose.length}`);
+  for (let i = 0; i < dof; i++) {
+    if (typeof pose[i] !== 'number') throw new Error(`${field}[${i}]: must be a number`);
+  }
+  heap.set(pose, base);
+}
+
+/** Packs targets[i] into GOAL_STRIDE numbers at `at`; the core then checks the numbers (checkGoal). */
+function packTarget(target, i, scene, out, at) {
+  const field = `targets[${i}]`;
+  if (target === null || typeof target !== 'object' || Array.isArray(target)) {
+    throw new Error(`${field}: must be an object`);
+  }
+  for (const key in target) {
+    if (!TARGET_KEYS.has(key)) {
+      throw new Error(`${field}: unknown key "${key}" (allowed: ${[...TARGET_KEYS].join(', ')})`);
+    }
+  }
+  const { effector, position, quaternion, weight = 1, enabled = true } = target;
+  if (effector === undefined) {
+    if (!scene.effectors.length) throw new Error(`${field}: the scene has no effectors`);
+    out[at] = 0;
+  } else if (typeof effector !== 'string') {
+    throw new Error(`${field}.effector: must be a string`);
+  } else {
+    const index = scene.effectorIndex(effector);
+    if (index < 0) throw new Error(`${field}.effector: unknown effector "${effector}"`);
+    out[at] = index;
+  }
+  let flags = 0;
+  if (position !== undefined) {
+    writeVector(position, 3, `${field}.position`, out, at + 2);
+    flags |= HAS_POSITION;
+  }
+  if (quaternion !== undefined) {
+    writeVector(quaternion, 4, `${field}.quaternion`, out, at + 5);
+    flags |= HAS_QUATERNION;
+  }
+  if (!flags) throw new Error(`${field}: needs a position or a quaternion`);
+  if (typeof weight !== 'number') throw new Error(`${field}.weight: must be a number`);
+  if (typeof enabled !== 'boolean') throw new Error(`${field}.enabled: must be true or false`);
+  out[at + 1] = flags | (enabled ? ENABLED : 0);
+  out[at + 9] = weight;
+}
+
 export function createApi(rawCore) {
   const core = throwingCore(rawCore);
+  const STATUS_NAMES = Object.freeze(core.statusNames());
+  // The safety net for scenes and solvers dropped without dispose(): their core objects are freed once the garbage
+  // collector has taken the JS object (at some later time, or never before exit), said once in development.
+  let toldOfDrop = false;
+  const dropped = new FinalizationRegistry((handle) => {
+    if (handle.isDeleted()) return;
+    handle.delete();
+    if (!toldOfDrop && DEVELOPMENT) {
+      toldOfDrop = true;
+      console.warn('ikplay: a scene or solver was garbage-collected without dispose(); its memory has been freed now');
+    }
+  });
   let defaults;
   const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
   let methods;
@@ -47,14 +180,19 @@ export function createApi(rawCore) {
   class Solver {
     #scene;
     #handle;
-    #targets;
+    #targets; // as given at construction, or null once setTargets has packed new ones into #packedTargets
+    #packedTargets = null;
     #options;
     #start;
+    #scratch = new Float64Array(GOAL_STRIDE); // targets packed in JS before they are copied into the heap
+    #address = 0; // the handle's scratch area (bytes), where packed targets go and results come from
+    #capacity = 0; // its size in doubles
+    #reasons = []; // reason texts by the index a solve reports, fetched once each
 
     constructor(scene, { targets, pose, ...options } = {}) {
-      const section = scene.toJSON();
+      const section = scene.sections();
       this.#scene = scene;
-      this.#targets = targets ?? section.targets ?? [];
+      this.#targets = structuredClone(targets ?? section.targets ?? []);
       this.#options = { ...(section.solver ?? {}), ...options };
       this.#start = poseArray(pose, 'pose') ?? scene.defaultPose();
       this.#rebuild();
@@ -63,12 +201,19 @@ export function createApi(rawCore) {
     #rebuild() {
       const handle = new core.SolverHandle(
         this.#scene.handle,
-        JSON.stringify(this.#targets),
-        JSON.stringify(this.#options),
+        jsonText(this.targets, 'targets'),
+        jsonText(this.#options, 'solver'),
         this.#start,
       );
-      this.#handle?.delete();
+      if (this.#handle) {
+        this.#handle.delete();
+        dropped.unregister(this);
+      }
       this.#handle = handle;
+      dropped.register(this, handle, this);
+      this.#address = handle.scratch(GOAL_STRIDE);
+      this.#capacity = GOAL_STRIDE;
+      this.#reasons = [];
     }
 
     get handle() {
@@ -88,7 +233,20 @@ export function createApi(rawCore) {
     }
 
     get targets() {
-      return structuredClone(this.#targets);
+      if (!this.#packedTargets) return structuredClone(this.#targets);
+      const p = this.#packedTargets;
+      const names = this.#scene.effectors;
+      const out = [];
+      for (let at = 0; at < p.length; at += GOAL_STRIDE) {
+        const flags = p[at + 1];
+        const target = { effector: names[p[at]].name };
+        if (flags & HAS_POSITION) target.position = Array.from(p.subarray(at + 2, at + 5));
+        if (flags & HAS_QUATERNION) target.quaternion = Array.from(p.subarray(at + 5, at + 9));
+        target.weight = p[at + 9];
+        target.enabled = (flags & ENABLED) !== 0;
+        out.push(target);
+      }
+      return out;
     }
 
     /** Exactly one iteration: what it did (errors, step, damping, singular values, joints at limits, status). */
@@ -109,12 +267,52 @@ export function createApi(rawCore) {
      * why in `reason`; `pose` is the closest approach seen, `lastPose` the last iterate.
      */
     solve() {
-      return this.handle.solve();
+      // One crossing: the binding packs the result into the scratch area, read here from the current heap view.
+      // The area only grows, so the capacity known stays a lower bound when it moves.
+      this.#address = this.handle.solveInto();
+      const base = this.#address / 8;
+      const heap = core.HEAPF64;
+      const dof = this.#scene.dof;
+      const reasonIndex = heap[base + 1];
+      const goals = heap[base + 6];
+      const solutions = heap[base + 7];
+      let at = base + RESULT_HEADER;
+      const pose = heap.slice(at, at + dof);
+      const lastPose = heap.slice(at + dof, at + 2 * dof);
+      at += 2 * dof;
+      const names = this.#scene.effectors;
+      const errors = new Array(goals);
+      for (let g = 0; g < goals; g++, at += 3) {
+        errors[g] = { effector: names[heap[at]].name, position: heap[at + 1], orientation: heap[at + 2] };
+      }
+      const elbows = new Array(solutions);
+      for (let k = 0; k < solutions; k++, at += dof) elbows[k] = heap.slice(at, at + dof);
+      const result = {
+        status: STATUS_NAMES[heap[base]],
+        reason: this.#reason(reasonIndex),
+        iterations: heap[base + 2],
+        restarts: heap[base + 3],
+        error: heap[base + 4],
+        closestError: heap[base + 5],
+        errors,
+        pose,
+        closestPose: pose.slice(),
+        lastPose,
+        solutions: elbows,
+      };
+      if (heap[base + 8]) result.nearestReachable = heap.slice(at, at + 3);
+      return result;
+    }
+
+    #reason(index) {
+      if (index < 0) return this.handle.reasonText(index);
+      return (this.#reasons[index] ??= this.handle.reasonText(index));
     }
 
     /** Back to the start pose (or to `pose`, which becomes the start); iteration 0, trace cleared. */
     reset(pose) {
-      if (pose !== undefined) this.#start = poseArray(pose, 'pose');
+      if (pose === undefined) return this.handle.reset(undefined); // the core keeps the start pose
+      this.#start = poseArray(pose, 'pose');
       this.handle.reset(this.#start);
     }
 
@@ -137,8 +335,20 @@ export function createApi(rawCore) {
     /** New targets; by default the solver goes on from its current pose (a target dragged while playing). */
     setTargets(targets, { keepPose = true } = {}) {
       if (!Array.isArray(targets)) throw new Error('targets: must be an array');
-      this.handle.setGoals(JSON.stringify(targets), keepPose);
-      this.#targets = structuredClone(targets);
+      const size = targets.length * GOAL_STRIDE;
+      if (this.#scratch.length < size) this.#scratch = new Float64Array(size);
+      const packed = this.#scratch;
+      for (let i = 0; i < targets.length; i++) packTarget(targets[i], i, this.#scene, packed, i * GOAL_STRIDE);
+      const handle = this.handle;
+      if (this.#capacity < size) {
+        this.#address = handle.scratch(size);
+        this.#capacity = size;
+      }
+      const used = packed.subarray(0, size);
+      core.HEAPF64.set(used, this.#address / 8);
+      handle.setGoalsPacked(targets.length, keepPose);
+      this.#packedTargets = used.slice();
+      this.#targets = null;
     }
 
     /** Changes the target of one effector (position, quaternion, weight, enabled), keeping the others. */
@@ -182,17 +392,23 @@ export function createApi(rawCore) {
     dispose() {
       this.#handle?.delete();
       this.#handle = null;
+      dropped.unregister(this);
     }
   }
+  if (Symbol.dispose) Solver.prototype[Symbol.dispose] = Solver.prototype.dispose;
 
   class Scene {
     #handle;
-    #info;
+    #sections;
+    #effectorIndices;
+    #address = 0; // the handle's scratch area (bytes): a pose in, its frames out
+    #capacity = 0;
 
     constructor(json) {
+      if (json === undefined) throw new Error('scene: new Scene(json) needs the scene (a JSON object or its text)');
       this.#handle = new core.SceneModel(sceneText(json));
+      dropped.register(this, this.#handle, this);
       const d = this.#handle.describe();
-      this.#info = d;
       this.name = d.name;
       this.dof = d.dof;
       this.isDh = d.isDh;
@@ -226,12 +442,27 @@ export function createApi(rawCore) {
 
     #effectorIndex(effector = 0) {
       if (typeof effector === 'string') {
-        const i = this.effectors.findIndex((e) => e.name === effector);
+        const i = this.effectorIndex(effector);
         if (i < 0) throw new Error(`effector: unknown "${effector}"`);
         return i;
       }
       if (!Number.isInteger(effector)) throw new Error('effector: must be a name or an index');
       return effector;
+    }
+
+    /** The index of the effector named `name` in `effectors`, or -1. */
+    effectorIndex(name) {
+      this.#effectorIndices ??= new Map(this.effectors.map((e, i) => [e.name, i]));
+      return this.#effectorIndices.get(name) ?? -1;
+    }
+
+    /** The scene's `targets` and `solver` sections (parsed once; solvers copy what they keep). */
+    sections() {
+      if (!this.#sections) {
+        const { targets, solver } = this.toJSON();
+        this.#sections = { targets, solver };
+      }
+      return this.#sections;
     }
 
     get handle() {
@@ -245,8 +476,34 @@ export function createApi(rawCore) {
     }
 
     /** World frames of every link and effector: Float64Arrays of 7 numbers per frame (x, y, z, qx, qy, qz, qw). */
-    forwardKinematics(pose = this.defaultPose()) {
-      return this.handle.forwardKinematics(poseArray(pose, 'pose'));
+    forwardKinematics(pose, out) {
+      const handle = this.handle;
+      const dof = this.dof;
+      const links = 7 * this.links.length;
+      const size = dof + links + 7 * this.effectors.length;
+      if (this.#capacity < size) {
+        this.#address = handle.scratch(size);
+        this.#capacity = size;
+      }
+      if (pose === undefined) {
+        core.HEAPF64.set(this.defaultPose(), this.#address / 8);
+      } else {
+        writePose(pose, dof, 'pose', core.HEAPF64, this.#address / 8);
+      }
+      const base = handle.forwardKinematicsInto() / 8 + dof;
+      const heap = core.HEAPF64;
+      if (out === undefined) {
+        return { links: heap.slice(base, base + links), effectors: heap.slice(base + links, base + size - dof) };
+      }
+      if (!(out?.links instanceof Float64Array) || out.links.length !== links) {
+        throw new Error(`out.links: must be a Float64Array of ${links} numbers (7 per link)`);
+      }
+      if (!(out.effectors instanceof Float64Array) || out.effectors.length !== size - dof - links) {
+        throw new Error(`out.effectors: must be a Float64Array of ${size - dof - links} numbers (7 per effector)`);
+      }
+      out.links.set(heap.subarray(base, base + links));
+      out.effectors.set(heap.subarray(base + links, base + size - dof));
+      return out;
     }
 
     /** forwardKinematics as named objects: { links: [{ name, position, quaternion }], effectors: [...] }. */
@@ -291,8 +548,10 @@ export function createApi(rawCore) {
      * height, inner, outer, poses (both elbow solutions), reached }, or null when the scene is not a two-link arm.
      */
     twoLinkSolutions(target, effector) {
-      if (!Array.isArray(target) && !ArrayBuffer.isView(target)) throw new Error('target: must be 3 numbers');
-      return this.handle.twoLinkSolutions(Float64Array.from(target), this.#effectorIndex(effector));
+      // Arrays and typed arrays cross as they are (the core checks them); a {x, y, z} object is read here.
+      const point = typeof target?.length === 'number' || target === null ? target : readVector(target, 3, 'target');
+      if (!Array.isArray(point) && !ArrayBuffer.isView(point)) throw new Error('target: must be 3 numbers');
+      return this.handle.twoLinkSolutions(Float64Array.from(point), this.#effectorIndex(effector));
     }
 
     /**
@@ -325,6 +584,31 @@ export function createApi(rawCore) {
       return new Solver(this, options);
     }
 
+    /**
+     * Solves a batch of targets in one call (the loop runs in the module): `positions` holds 3 numbers per effector
+     * per target (target-major), `quaternions` optionally 4, `starts` optionally a start pose per target; `effectors`
+     * (names or indices) defaults to every effector of the scene. Options are the solver's, plus `pose` (the start of
+     * every target) and `warmStart` (each target from the previous one's result).
+     */
+    solveMany(targets, options = {}) {
+      const batch = batchInput(this, targets);
+      const { warmStart = false, ...solverOptions } = options ?? {};
+      if (typeof warmStart !== 'boolean') throw new Error('warmStart: must be true or false');
+      const out = { dof: this.dof, effectors: batch.names, statusNames: STATUS_NAMES };
+      if (batch.count === 0) {
+        const none = { count: 0, poses: new Float64Array(0), statuses: new Uint8Array(0), errors: new Float64Array(0) };
+        const rest = { iterations: new Int32Array(0), positionErrors: none.errors, orientationErrors: none.errors };
+        return { ...none, ...rest, ...out };
+      }
+      const solver = new Solver(this, { ...solverOptions, targets: batch.first });
+      try {
+        const r = solver.handle.solveMany(batch.indices, batch.positions, batch.quaternions, batch.starts, warmStart);
+        return { ...r, ...out };
+      } finally {
+        solver.dispose();
+      }
+    }
+
     /** The scene as JSON (an object); `JSON.stringify` of it reloads to the same tree. */
     toJSON() {
       return JSON.parse(this.handle.toJson());
@@ -333,12 +617,64 @@ export function createApi(rawCore) {
     dispose() {
       if (this.#handle) this.#handle.delete();
       this.#handle = null;
+      dropped.unregister(this);
     }
+  }
+  if (Symbol.dispose) Scene.prototype[Symbol.dispose] = Scene.prototype.dispose;
+
+  /** Checks and converts solveMany's packed targets; `first` is the first target as target objects. */
+  function batchInput(scene, targets) {
+    if (targets === null || typeof targets !== 'object') throw new Error('targets: must be { positions, ... }');
+    const { effectors, positions, quaternions, starts } = targets;
+    const names = (effectors ?? scene.effectors.map((e) => e.name)).map((e, i) => {
+      if (typeof e === 'number' && scene.effectors[e]) return scene.effectors[e].name;
+      if (typeof e === 'string' && scene.effectorIndex(e) >= 0) return e;
+      throw new Error(`effectors[${i}]: must name an effector of the scene, got ${JSON.stringify(e)}`);
+    });
+    if (!names.length) throw new Error('effectors: the scene has no effectors');
+    const numbers = (value, field) => {
+      if (value === undefined) return undefined;
+      if (!(value instanceof Float64Array)) {
+        if (typeof value?.length !== 'number')
+          throw new Error(`${field}: must be a Float64Array or an array of numbers`);
+        value = Float64Array.from(value);
+      }
+      const bad = value.findIndex((v) => !Number.isFinite(v));
+      if (bad >= 0) throw new Error(`${field}[${bad}]: must be a finite number`);
+      return value;
+    };
+    const p = numbers(positions, 'positions');
+    if (p === undefined) throw new Error('positions: required (3 numbers per effector per target)');
+    const k = names.length;
+    if (p.length % (3 * k)) {
+      throw new Error(`positions: ${p.length} numbers is not 3 per effector for ${k} effector(s)`);
+    }
+    const count = p.length / (3 * k);
+    const q = numbers(quaternions, 'quaternions');
+    if (q !== undefined && q.length !== 4 * k * count) {
+      throw new Error(`quaternions: expected ${4 * k * count} numbers (4 per effector per target), got ${q.length}`);
+    }
+    const first = names.map((effector, g) => ({
+      effector,
+      position: Array.from(p.subarray(3 * g, 3 * g + 3)),
+      ...(q ? { quaternion: Array.from(q.subarray(4 * g, 4 * g + 4)) } : {}),
+    }));
+    if (q) {
+      for (let at = 0; at < q.length; at += 4) {
+        if (Math.hypot(q[at], q[at + 1], q[at + 2], q[at + 3]) < 1e-12) {
+          throw new Error(`quaternions[${at}..${at + 3}]: must have non-zero length`);
+        }
+      }
+    }
+    const indices = Int32Array.from(names, (name) => scene.effectorIndex(name));
+    return { names, indices, positions: p, quaternions: q, starts: numbers(starts, 'starts'), count, first };
   }
 
   const api = {
     Scene,
     Solver,
+    /** Solver statuses by their code in solveMany's `statuses`. */
+    statusNames: STATUS_NAMES,
     /** The method table: name, label, summary, formulas, supports, parameters with defaults, ranges and docs. */
     get solverMethods() {
       return methodTable();

@@ -7,6 +7,11 @@ export type JointType = 'revolute' | 'prismatic' | 'helical' | 'fixed';
 /** What a scene link may declare: a joint type, or a complex joint the core expands into revolute links. */
 export type LinkJointType = JointType | 'spherical' | 'universal';
 export type PoseLike = ArrayLike<number>;
+/** A 3-vector wherever the API reads one: an array, a typed array, or an object with x, y, z (three.js Vector3). */
+export type Vector3Like = ArrayLike<number> | { readonly x: number; readonly y: number; readonly z: number };
+/** A quaternion [x, y, z, w], a typed array, or an object with x, y, z, w (three.js Quaternion). */
+export type QuaternionLike =
+  ArrayLike<number> | { readonly x: number; readonly y: number; readonly z: number; readonly w: number };
 
 /** A joint type as the core's registry describes it. */
 export interface JointTypeDescription {
@@ -69,6 +74,14 @@ export interface TargetJson {
   effector: string;
   position?: Vec3;
   quaternion?: Quat;
+  weight?: number;
+  enabled?: boolean;
+}
+/** A target as setTargets and createSolver read it: vectors in any of their forms; `effector` defaults to the first. */
+export interface TargetInput {
+  effector?: string;
+  position?: Vector3Like;
+  quaternion?: QuaternionLike;
   weight?: number;
   enabled?: boolean;
 }
@@ -176,7 +189,12 @@ export interface WorkspaceSamples {
   dextrous: Uint8Array;
 }
 
-export declare class Scene {
+/**
+ * A loaded scene (`ik.loadScene(json)` or `new ik.Scene(json)`). Its core memory is freed by dispose() (also
+ * `[Symbol.dispose]`, so `using scene = ...` works where the language has it); a scene dropped without it is freed
+ * once garbage-collected.
+ */
+export interface Scene {
   readonly name: string;
   /** Number of joint values in a pose (non-fixed joints, in scene order). */
   readonly dof: number;
@@ -187,14 +205,15 @@ export declare class Scene {
   readonly root: { position: Vec3; quaternion: Quat };
   readonly complexJoints: ComplexJoint[];
   defaultPose(): Float64Array;
-  forwardKinematics(pose?: PoseLike): PackedFrames;
+  /** With `out`, the frames are written into its arrays (reused across calls) and `out` is returned. */
+  forwardKinematics(pose?: PoseLike, out?: PackedFrames): PackedFrames;
   frames(pose?: PoseLike): { links: Frame[]; effectors: Frame[] };
   interpolatePose(from: PoseLike, to: PoseLike, t: number): Float64Array;
   arcs(pose?: PoseLike): ArcMatrices;
   traversalEvents(): TraversalEvent[];
   /** null unless the scene is a planar two-link arm moving `effector` (name or index; the first by default). */
   twoLinkArm(effector?: string | number): TwoLinkArm | null;
-  twoLinkSolutions(target: ArrayLike<number>, effector?: string | number): TwoLinkSolutions | null;
+  twoLinkSolutions(target: Vector3Like, effector?: string | number): TwoLinkSolutions | null;
   /** Seeded: the same `count` and `seed` (default 1) give the same samples. */
   sampleWorkspace(count: number, seed?: number): WorkspaceSamples;
   /** The unit normal of the plane the chain moves in, or null for a spatial chain. */
@@ -202,6 +221,14 @@ export declare class Scene {
   toJSON(): SceneJson;
   /** An IK solver; targets and parameters default to the scene's `targets` and `solver` sections. */
   createSolver(options?: CreateSolverOptions): Solver;
+  /** The index of the effector named `name` in `effectors`, or -1. */
+  effectorIndex(name: string): number;
+  /**
+   * Solves a batch of targets in one call, the loop in the module: a solver with `options` (the scene's `solver`
+   * section under them) solves every target from `options.pose` (default: the scene's default pose), from
+   * `targets.starts`, or with `warmStart` from the previous target's result.
+   */
+  solveMany(targets: BatchTargets, options?: SolveManyOptions): BatchResults;
   /** Frees the core's memory for this scene; the object is unusable afterwards. */
   dispose(): void;
 }
@@ -305,7 +332,7 @@ export interface SolverMethodDescription {
   parameters: SolverParameterDescription[];
 }
 export interface CreateSolverOptions extends SolverOptions {
-  targets?: TargetJson[];
+  targets?: TargetInput[];
   /** Start pose; the scene's default pose when absent. */
   pose?: PoseLike;
 }
@@ -404,7 +431,50 @@ export interface TraceEntry {
   errors: EffectorError[];
 }
 
-export declare class Solver {
+/** Packed targets for solveMany: k = effectors.length goals per target, target-major. */
+export interface BatchTargets {
+  /** The goals of every target (names or indices); every effector of the scene by default. */
+  effectors?: (string | number)[];
+  /** 3 numbers per effector per target. */
+  positions: Float64Array | ArrayLike<number>;
+  /** 4 numbers (x, y, z, w) per effector per target; without them the goals are positions only. */
+  quaternions?: Float64Array | ArrayLike<number>;
+  /** scene.dof numbers per target: each target's start pose (not with warmStart). */
+  starts?: Float64Array | ArrayLike<number>;
+}
+export interface SolveManyOptions extends SolverOptions {
+  /** The start pose of every target (and of the first with warmStart). */
+  pose?: PoseLike;
+  /** Each target starts from the previous target's result, as when following a path (default false). */
+  warmStart?: boolean;
+}
+/** solveMany's results, packed target-major. */
+export interface BatchResults {
+  count: number;
+  dof: number;
+  /** The effector of each goal, by name. */
+  effectors: string[];
+  /** dof numbers per target: the closest approach of its solve. */
+  poses: Float64Array;
+  /** Per target, a code into `statusNames`. */
+  statuses: Uint8Array;
+  statusNames: readonly SolverStatus[];
+  /** Per target, the stacked weighted error at its pose (SolveResult.error). */
+  errors: Float64Array;
+  iterations: Int32Array;
+  /** Per target and goal: distance to the target position, at the pose. */
+  positionErrors: Float64Array;
+  /** Per target and goal: angle to the target orientation (0 for position goals). */
+  orientationErrors: Float64Array;
+}
+/** solveManyParallel's options: solveMany's and the number of workers. */
+export interface ParallelOptions extends SolveManyOptions {
+  /** Workers to split the batch across (default: the machine's cores, at most the pool's size). */
+  workers?: number;
+}
+
+/** An IK problem over a scene (`scene.createSolver(options)`); dispose() frees it, as for scenes. */
+export interface Solver {
   readonly method: SolverMethodName;
   readonly options: Required<Omit<SolverOptions, 'nullspaceGains'>> & { nullspaceGains: number[] };
   readonly targets: TargetJson[];
@@ -418,8 +488,8 @@ export declare class Solver {
   reset(pose?: PoseLike): void;
   pose(): Float64Array;
   errors(): EffectorError[];
-  setTargets(targets: TargetJson[], options?: { keepPose?: boolean }): void;
-  setTarget(effector: string, target: Omit<TargetJson, 'effector'>): void;
+  setTargets(targets: TargetInput[], options?: { keepPose?: boolean }): void;
+  setTarget(effector: string, target: Omit<TargetInput, 'effector'>): void;
   setOptions(options: SolverOptions): void;
   jacobian(): JacobianReport;
   trace(): TraceEntry[];
@@ -445,8 +515,11 @@ export interface BenchmarkSummary {
 }
 
 export interface Ikplay {
-  Scene: typeof Scene;
-  Solver: typeof Solver;
+  /** `new ik.Scene(json)`, the same as ik.loadScene(json). */
+  Scene: new (json: string | SceneJson) => Scene;
+  Solver: new (scene: Scene, options?: CreateSolverOptions) => Solver;
+  /** Solver statuses by their code in solveMany's `statuses`. */
+  readonly statusNames: readonly SolverStatus[];
   /** The method table: every method with its label, summary, formulas, support and parameters. */
   readonly solverMethods: SolverMethodDescription[];
   readonly solverDefaults: Required<SolverOptions>;
@@ -462,7 +535,30 @@ export interface Ikplay {
   liveObjects(): number;
 }
 
-export declare function loadIkplay(): Promise<Ikplay>;
+export interface LoadOptions {
+  /** Where the .wasm is, when a bundler did not keep it beside the package's files (each call loads its own module). */
+  wasmUrl?: string | URL;
+  /** The .wasm's bytes (each call loads its own module). */
+  wasmBinary?: ArrayBuffer | ArrayBufferView;
+}
+/** Loads the module; without options once per process or page. A failed load is not kept: calling again retries. */
+export declare function loadIkplay(options?: LoadOptions): Promise<Ikplay>;
+/** Workers (worker_threads in Node, module Web Workers in browsers), each with its own module. */
+export interface SolvePool {
+  /** The number of workers. */
+  readonly size: number;
+  /**
+   * scene.solveMany(targets, options) split into contiguous slices, one per worker (at most `options.workers`), the
+   * results joined in order; with warmStart each slice starts from options.pose.
+   */
+  solveMany(scene: Scene | SceneJson | string, targets: BatchTargets, options?: ParallelOptions): Promise<BatchResults>;
+  /** Stops the workers; batches still out reject. */
+  terminate(): void;
+}
+/** A pool of `workers` (default: the machine's cores) for solveMany batches; terminate() it when done. */
+export declare function createSolvePool(options?: { workers?: number }): SolvePool;
+/** A vector in any form the API reads (Vector3Like, QuaternionLike for n = 4) as a Float64Array; throws naming `field`. */
+export declare function readVector(value: Vector3Like | QuaternionLike, n: 3 | 4, field: string): Float64Array;
 export default loadIkplay;
 export declare function unpackFrames(packed: Float64Array, names: string[]): Frame[];
 export declare function sphericalJointLinks(

@@ -1,19 +1,48 @@
-// Node entry: reads the .wasm beside the glue with fs (the 3.1.6 glue cannot locate it under Node by itself).
+// Node entry: reads the .wasm beside the glue with fs (the 3.1.6 glue cannot locate it under Node by itself), or from
+// loadIkplay({ wasmUrl }) (a path, a file: URL or an http(s) URL) or ({ wasmBinary }).
 import { readFile } from 'node:fs/promises';
+import { availableParallelism } from 'node:os';
+import { Worker } from 'node:worker_threads';
 import createIkplayCore from './dist/ikplay_core.mjs';
-import { createApi } from './ikplay.mjs';
+import { createLoader, wasmLoadError } from './loader.mjs';
+import { createPool } from './solve-pool.mjs';
 
-export { unpackFrames, sphericalJointLinks, universalJointLinks } from './ikplay.mjs';
+export { unpackFrames, sphericalJointLinks, universalJointLinks, readVector } from './ikplay.mjs';
 export { sceneFromURDF, sceneFromURDFRobot, applyToURDFRobot, URDFScene } from './urdf-node.mjs';
 
-let loaded;
-
-/** Loads the WebAssembly core once per process and returns the API. */
-export function loadIkplay() {
-  loaded ??= readFile(new URL('./dist/ikplay_core.wasm', import.meta.url))
-    .then((wasmBinary) => createIkplayCore({ wasmBinary }))
-    .then(createApi);
-  return loaded;
+async function readWasm(wasmUrl = new URL('./dist/ikplay_core.wasm', import.meta.url)) {
+  const url = wasmUrl instanceof URL ? wasmUrl : URL.canParse(wasmUrl) ? new URL(wasmUrl) : null;
+  try {
+    if (url && (url.protocol === 'http:' || url.protocol === 'https:')) {
+      const response = await fetch(url);
+      if (!response.ok) throw new Error(`HTTP ${response.status}`);
+      return new Uint8Array(await response.arrayBuffer());
+    }
+    return await readFile(url ?? wasmUrl);
+  } catch (error) {
+    throw wasmLoadError(String(wasmUrl), error);
+  }
 }
 
+/** Loads the WebAssembly core (once per process without options; a failed load is tried again) and returns the API. */
+export const loadIkplay = createLoader(async ({ wasmUrl, wasmBinary }) =>
+  createIkplayCore({ wasmBinary: wasmBinary ?? (await readWasm(wasmUrl)) }),
+);
+
 export default loadIkplay;
+
+/** Worker threads that split solveMany batches across cores (index.d.ts, SolvePool); terminate() when done. */
+export function createSolvePool({ workers = availableParallelism() } = {}) {
+  return createPool(() => {
+    const worker = new Worker(new URL('./solve-worker-node.mjs', import.meta.url));
+    return {
+      post: (message, transfer) => worker.postMessage(message, transfer),
+      listen(onMessage, onError) {
+        worker.on('message', onMessage);
+        worker.on('error', onError);
+      },
+      terminate: () => worker.terminate(),
+      idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
+    };
+  }, workers);
+}

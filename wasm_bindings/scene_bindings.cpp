@@ -3,6 +3,7 @@
 #include <emscripten/bind.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -149,6 +150,30 @@ val SceneModel::forwardKinematics(const val& pose) {
   });
 }
 
+unsigned SceneModel::scratch(int size) {
+  if (size > static_cast<int>(scratchArea.size())) scratchArea.resize(static_cast<size_t>(size));
+  return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratchArea.data()));
+}
+
+unsigned SceneModel::forwardKinematicsInto() {
+  return guarded("computing forward kinematics", [&] {
+    const size_t dof = static_cast<size_t>(model.dof());
+    const size_t frames = model.links.size() + model.effectors.size();
+    if (scratchArea.size() < dof + 7 * frames) scratchArea.resize(dof + 7 * frames);
+    scratchPose.assign(scratchArea.begin(), scratchArea.begin() + static_cast<std::ptrdiff_t>(dof));
+    model.checkPose(scratchPose);
+    ikplay::forwardKinematics(model, scratchPose, data);
+    double* out = scratchArea.data() + dof;
+    for (const std::vector<Transform>* list : {&data.links, &data.effectors}) {
+      for (const Transform& t : *list) {
+        const glm::dquat q = quaternionFromRotation(t.rotation);
+        for (double v : {t.translation.x, t.translation.y, t.translation.z, q.x, q.y, q.z, q.w}) *out++ = v;
+      }
+    }
+    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratchArea.data()));
+  });
+}
+
 val SceneModel::arcs(const val& pose) {
   return guarded([&] {
     arcTransforms(model, poseArgument(model, pose, "pose"), arcData);
@@ -285,6 +310,8 @@ EMSCRIPTEN_BINDINGS(ikplay_scene) {
       .function("describe", &SceneModel::describe)
       .function("defaultPose", &SceneModel::defaultPose)
       .function("forwardKinematics", &SceneModel::forwardKinematics)
+      .function("scratch", &SceneModel::scratch)
+      .function("forwardKinematicsInto", &SceneModel::forwardKinematicsInto)
       .function("interpolate", &SceneModel::interpolate)
       .function("arcs", &SceneModel::arcs)
       .function("traversalEvents", &SceneModel::traversalEvents)

@@ -28,6 +28,11 @@ struct SceneModel {
   emscripten::val describe() const;
   emscripten::val defaultPose() const;
   emscripten::val forwardKinematics(const emscripten::val& pose);
+  // The scratch area's address (bytes) with room for `size` doubles: JS writes a pose there for forwardKinematicsInto.
+  unsigned scratch(int size);
+  // Forward kinematics of the pose in the scratch area, its frames written after it (links, then effectors, 7 numbers
+  // each): one crossing, nothing allocated in JS. Returns the area's address.
+  unsigned forwardKinematicsInto();
   emscripten::val interpolate(const emscripten::val& from, const emscripten::val& to, double t) const;
   // { root, attachments, articulations, arcs, frames }: packMatrices of the model's root and of arcTransforms.
   emscripten::val arcs(const emscripten::val& pose);
@@ -46,6 +51,8 @@ struct SceneModel {
   Model model;
   KinematicsData data;
   ArcData arcData;
+  std::vector<double> scratchArea;
+  std::vector<double> scratchPose;  // forwardKinematicsInto's pose, kept to reuse its memory
 };
 
 }  // namespace ikplay::wasm

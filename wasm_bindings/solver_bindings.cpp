@@ -1,6 +1,8 @@
 // embind layer for IK: a solver over a loaded scene with the step-by-step API, its Jacobian, and benchmark sets.
 #include <emscripten/bind.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 #include "ikplay/goals_json.hpp"
 #include "ikplay/jacobian.hpp"
 #include "ikplay/manipulability_ellipsoid.hpp"
+#include "ikplay/solvers/batch_solve.hpp"
 #include "ikplay/solvers/ik_solver.hpp"
 #include "js_interop.hpp"
 #include "scene_model.hpp"
@@ -56,6 +59,32 @@ val goalErrorsToJs(const Model& model, const std::vector<Goal>& goals, const std
     e.set("orientation", errors[i].orientation);
     out.call<void>("push", e);
   }
+  return out;
+}
+
+// The packed layouts of the scratch area that JS writes targets into and reads results from (ikplay.mjs mirrors them):
+// a target is kGoalStride doubles [effector, flags, px, py, pz, qx, qy, qz, qw, weight].
+constexpr int kGoalStride = 10;
+enum GoalFlags { kHasPosition = 1, kHasQuaternion = 2, kEnabled = 4 };
+// A solve writes kResultHeader doubles [status, reason index, iterations, restarts, error, closestError, goals,
+// solutions, has nearestReachable], then pose and lastPose (dof each), per goal [effector, position error, orientation
+// error], the solutions (dof each) and nearestReachable (3).
+constexpr int kResultHeader = 9;
+// Distinct reason texts kept for JS to look up by index; past this a reason crosses as text (index -1).
+constexpr size_t kMaxReasons = 256;
+
+val batchResultsToJs(const BatchResults& r) {
+  std::vector<std::uint8_t> statuses;
+  statuses.reserve(r.statuses.size());
+  for (SolveStatus s : r.statuses) statuses.push_back(static_cast<std::uint8_t>(s));
+  val out = val::object();
+  out.set("count", r.count);
+  out.set("poses", toFloat64Array(r.poses));
+  out.set("statuses", toUint8Array(statuses));
+  out.set("errors", toFloat64Array(r.errors));
+  out.set("iterations", toInt32Array(r.iterations));
+  out.set("positionErrors", toFloat64Array(r.positionErrors));
+  out.set("orientationErrors", toFloat64Array(r.orientationErrors));
   return out;
 }
 
@@ -134,6 +163,91 @@ class SolverHandle {
     });
   }
 
+  // The scratch area's address in the heap (bytes), with room for at least `size` doubles. Only this call and
+  // solveInto move it; memory growth does not (JS reads it through the current HEAPF64).
+  unsigned scratch(int size) {
+    if (size > static_cast<int>(scratch_.size())) scratch_.resize(static_cast<size_t>(size));
+    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratch_.data()));
+  }
+
+  // setGoals from `count` packed targets in the scratch area (kGoalStride each).
+  void setGoalsPacked(int count, bool keepPose) {
+    guarded([&] {
+      if (count < 0 || static_cast<size_t>(count) * kGoalStride > scratch_.size()) {
+        throw InvalidInput("targets: " + std::to_string(count) + " packed targets do not fit the scratch area");
+      }
+      std::vector<Goal> goals(static_cast<size_t>(count));
+      for (int i = 0; i < count; ++i) {
+        const double* v = &scratch_[static_cast<size_t>(i) * kGoalStride];
+        Goal& goal = goals[static_cast<size_t>(i)];
+        goal.effector = static_cast<int>(v[0]);
+        const int flags = static_cast<int>(v[1]);
+        if (flags & kHasPosition) goal.position = glm::dvec3(v[2], v[3], v[4]);
+        if (flags & kHasQuaternion) goal.orientation = glm::dquat(v[8], v[5], v[6], v[7]);
+        goal.weight = v[9];
+        goal.enabled = (flags & kEnabled) != 0;
+      }
+      // setGoals checks them as the JSON reader does ("targets[1].position: ...") and normalises the quaternions.
+      if (keepPose) {
+        solver_.setGoals(std::move(goals), solver_.pose());
+      } else {
+        solver_.setGoals(std::move(goals));
+      }
+    });
+  }
+
+  // solve() with its result packed into the scratch area (layout above): one crossing, no JS objects made here.
+  // Returns the scratch area's address, which growing it for this result may have moved.
+  unsigned solveInto() {
+    return guarded([&] {
+      const SolveResult r = solver_.solve();
+      const size_t dof = r.pose.size();
+      const size_t goals = r.errors.size();
+      const size_t size = kResultHeader + 2 * dof + 3 * goals + r.solutions.size() * dof + r.nearestReachable.size();
+      if (size > scratch_.size()) scratch_.resize(size);
+      double* out = scratch_.data();
+      const std::vector<Goal>& goalList = solver_.goals();
+      *out++ = static_cast<double>(r.status);
+      *out++ = reasonIndex(r.reason);
+      *out++ = r.iterations;
+      *out++ = r.restarts;
+      *out++ = r.error;
+      *out++ = r.closestError;
+      *out++ = static_cast<double>(goals);
+      *out++ = static_cast<double>(r.solutions.size());
+      *out++ = r.nearestReachable.empty() ? 0.0 : 1.0;
+      out = std::copy(r.pose.begin(), r.pose.end(), out);
+      out = std::copy(r.lastPose.begin(), r.lastPose.end(), out);
+      for (size_t g = 0; g < goals; ++g) {
+        *out++ = g < goalList.size() ? goalList[g].effector : 0;
+        *out++ = r.errors[g].position;
+        *out++ = r.errors[g].orientation;
+      }
+      for (const std::vector<double>& s : r.solutions) out = std::copy(s.begin(), s.end(), out);
+      std::copy(r.nearestReachable.begin(), r.nearestReachable.end(), out);
+      return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratch_.data()));
+    });
+  }
+
+  // The text of a reason index that solveInto wrote; -1 (too many distinct reasons) reads the last solve's reason.
+  std::string reasonText(int index) const {
+    return index >= 0 && index < static_cast<int>(reasons_.size()) ? reasons_[static_cast<size_t>(index)]
+                                                                   : solver_.reason();
+  }
+
+  // scene.solveMany: every target of the batch with this solver's method and options (batch_solve.hpp).
+  val solveMany(const val& effectors, const val& positions, const val& quaternions, const val& starts, bool warmStart) {
+    return guarded([&] {
+      BatchTargets batch;
+      batch.effectors = emscripten::convertJSArrayToNumberVector<int>(effectors);
+      batch.positions = emscripten::convertJSArrayToNumberVector<double>(positions);
+      if (!quaternions.isUndefined()) batch.quaternions = emscripten::convertJSArrayToNumberVector<double>(quaternions);
+      if (!starts.isUndefined()) batch.starts = emscripten::convertJSArrayToNumberVector<double>(starts);
+      batch.warmStart = warmStart;
+      return batchResultsToJs(solveBatch(solver_, batch));
+    });
+  }
+
   val pose() const { return toFloat64Array(solver_.pose()); }
   std::string status() const { return statusName(solver_.status()); }
   int iteration() const { return solver_.iteration(); }
@@ -206,8 +320,19 @@ class SolverHandle {
     return val::null();
   }
 
+  double reasonIndex(const std::string& reason) {
+    for (size_t i = 0; i < reasons_.size(); ++i) {
+      if (reasons_[i] == reason) return static_cast<double>(i);
+    }
+    if (reasons_.size() >= kMaxReasons) return -1.0;
+    reasons_.push_back(reason);
+    return static_cast<double>(reasons_.size() - 1);
+  }
+
   LiveObject live_;
   IkSolver solver_;
+  std::vector<double> scratch_;
+  std::vector<std::string> reasons_;
   KinematicsData data_;
   Eigen::MatrixXd jacobian_;
 };
@@ -234,6 +359,11 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
       .function("solve", &SolverHandle::solve)
       .function("reset", &SolverHandle::reset)
       .function("setGoals", &SolverHandle::setGoals)
+      .function("scratch", &SolverHandle::scratch)
+      .function("setGoalsPacked", &SolverHandle::setGoalsPacked)
+      .function("solveInto", &SolverHandle::solveInto)
+      .function("reasonText", &SolverHandle::reasonText)
+      .function("solveMany", &SolverHandle::solveMany)
       .function("pose", &SolverHandle::pose)
       .function("status", &SolverHandle::status)
       .function("iteration", &SolverHandle::iteration)
@@ -241,6 +371,13 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
       .function("jacobian", &SolverHandle::jacobian)
       .function("trace", &SolverHandle::trace);
   emscripten::function("runBenchmark", &runBenchmark);
+  emscripten::function(
+      "statusNames", +[] {
+        // Indexed by the status' value: the codes solveInto and solveMany write.
+        std::vector<std::string> names(std::size(kSolveStatusNames));
+        for (const auto& [status, name] : kSolveStatusNames) names.at(static_cast<size_t>(status)) = name;
+        return toStringArray(names);
+      });
   emscripten::function(
       "solverMethods", +[] { return solverMethodsJson(); });
   emscripten::function(

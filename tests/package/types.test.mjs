@@ -2,7 +2,7 @@
 // say exactly what the runtime has: the method table's methods and parameters, and the statuses solvers report.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, relative } from 'node:path';
 import { test } from 'node:test';
@@ -153,3 +153,96 @@ const result: Same<keyof SolveResult, ${keys(results)}> = true;
 const jacobian: Same<keyof JacobianReport, ${keys([jacobian])}> = true;
 `);
 });
+
+/** A consumer project in a scratch folder with `ikplay` installed as a link to this package. */
+function consumerProject(packageJson, tsconfig, files) {
+  const dir = mkdtempSync(join(tmpdir(), 'ikplay-consumer-'));
+  mkdirSync(join(dir, 'node_modules'));
+  symlinkSync(fileURLToPath(new URL('../..', import.meta.url)), join(dir, 'node_modules', 'ikplay'), 'dir');
+  writeFileSync(join(dir, 'package.json'), JSON.stringify(packageJson));
+  writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify(tsconfig));
+  for (const [name, text] of Object.entries(files)) writeFileSync(join(dir, name), text);
+  return dir;
+}
+
+// What a TypeScript user writes: the loader with options, new ik.Scene(json), targets as three-style vectors, a batch,
+// forwardKinematics into a buffer; it prints what it computed.
+const CONSUMER = `import { loadIkplay, readVector, type BatchResults, type SceneJson, type Scene } from 'ikplay';
+const json: SceneJson = {
+  format: 'ikplay-scene',
+  version: 1,
+  links: [
+    { name: 'a', parent: null, joint: { type: 'revolute', axis: [0, 0, 1] } },
+    { name: 'b', parent: 'a', origin: { xyz: [1, 0, 0] }, joint: { type: 'revolute', axis: [0, 0, 1] } },
+  ],
+  effectors: [{ name: 'hand', link: 'b', offset: [1, 0, 0] }],
+};
+async function main(): Promise<void> {
+  const ik = await loadIkplay({});
+  const scene: Scene = new ik.Scene(json);
+  const solver = scene.createSolver({ targets: [{ effector: 'hand', position: { x: 1, y: 1, z: 0 } }] });
+  const method: string = solver.method;
+  const result = solver.solve();
+  const batch: BatchResults = scene.solveMany({ positions: new Float64Array([1, 1, 0]) }, { method: 'dls', warmStart: true });
+  const out = scene.forwardKinematics([0, 0], { links: new Float64Array(14), effectors: new Float64Array(7) });
+  const v = readVector({ x: 1, y: 2, z: 3 }, 3, 'v');
+  console.log(JSON.stringify({ method, status: result.status, batch: batch.statusNames[batch.statuses[0]], x: out.effectors[0], v: Array.from(v) }));
+  solver.dispose();
+  scene.dispose();
+}
+main();
+`;
+const EXPECTED = { method: 'dls', status: 'converged', batch: 'converged', x: 2, v: [1, 2, 3] };
+
+for (const [label, type, compilerOptions] of [
+  ['bundler', 'module', { module: 'esnext', moduleResolution: 'bundler' }],
+  ['node16', 'module', { module: 'node16', moduleResolution: 'node16' }],
+  ['CommonJS', 'commonjs', { module: 'node16', moduleResolution: 'node16' }],
+]) {
+  test(`a consumer compiles with tsc --strict (${label}) and runs`, () => {
+    const tsconfig = {
+      compilerOptions: { target: 'es2022', strict: true, outDir: 'out', types: [], ...compilerOptions },
+    };
+    const dir = consumerProject({ name: 'consumer', type }, tsconfig, { 'main.ts': CONSUMER });
+    try {
+      typeCheckIn(dir, CONSUMER, false);
+      const run = spawnSync(process.execPath, [join(dir, 'out', 'main.js')], { encoding: 'utf8' });
+      assert.equal(run.status, 0, run.stderr);
+      assert.deepEqual(JSON.parse(run.stdout), EXPECTED);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+}
+
+test('what does not exist at run time does not typecheck: a value import of Scene, new ik.Scene() without json', () => {
+  const files = {
+    'value.ts': `import { Scene } from 'ikplay';\nexport const s = new Scene({ format: 'ikplay-scene', version: 1 });\n`,
+    'noJson.ts': `import { loadIkplay } from 'ikplay';\nexport const s = loadIkplay().then((ik) => new ik.Scene());\n`,
+  };
+  const tsconfig = { compilerOptions: { target: 'es2022', strict: true, noEmit: true, types: [], module: 'nodenext' } };
+  const dir = consumerProject({ name: 'consumer', type: 'module' }, tsconfig, files);
+  try {
+    const r = spawnSync(process.execPath, [tsc, '-p', dir], { encoding: 'utf8' });
+    assert.match(r.stdout, /value\.ts\(2,\d+\): error TS2693/, r.stdout); // 'Scene' only refers to a type
+    assert.match(r.stdout, /noJson\.ts\(2,\d+\): error TS2554/, r.stdout); // expected 1 argument
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('the CommonJS declarations (index.d.cts) declare exactly the values the entry exports', async () => {
+  const runtime = Object.keys(await import('ikplay')).sort();
+  const text = readFileSync(new URL('../../wasm_bindings/index.d.cts', import.meta.url), 'utf8');
+  const declared = [...text.matchAll(/^export declare const (\w+)/gm)].map((m) => m[1]);
+  if (/^export default /m.test(text)) declared.push('default');
+  assert.deepEqual(declared.sort(), runtime);
+});
+
+/** Compiles the project in `dir` (emitting unless `noEmit`); a failure quotes tsc's output. */
+function typeCheckIn(dir, source, noEmit) {
+  const r = spawnSync(process.execPath, [tsc, '-p', dir, ...(noEmit ? ['--noEmit'] : [])], { encoding: 'utf8' });
+  const lines = source.split('\n');
+  const quoted = [...r.stdout.matchAll(/main\.ts\((\d+),\d+\)/g)].map((m) => lines[m[1] - 1]?.slice(0, 160));
+  assert.equal(r.status, 0, [r.stdout + r.stderr, ...new Set(quoted)].join('\n'));
+}

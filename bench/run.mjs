@@ -313,9 +313,10 @@ function machine() {
     .split('\n')[0]
     .replace(/\s*\(\)$/, '');
   const gxx = execFileSync('g++', ['--version'], { encoding: 'utf8' }).split('\n')[0];
+  const vm = /\bhypervisor\b/.test(field('Flags')) ? 'a virtual machine (the CPU flags say hypervisor), ' : '';
   const os = readFileSync('/etc/os-release', 'utf8').match(/^PRETTY_NAME="?([^"\n]*)/m)?.[1] ?? '?';
   return (
-    `${field('Model name')} (${field('Vendor ID')}), ${field('CPU\\(s\\)')} CPUs (lscpu), ${os}; Node ${process.versions.node}; ` +
+    `${field('Model name')} (${field('Vendor ID')}), ${field('CPU\\(s\\)')} CPUs (lscpu), ${vm}${os}; Node ${process.versions.node}; ` +
     `${browser ? `${browser.version}, headless; ` : ''}${emcc}; ${gxx}, Release build (-O3)`
   );
 }

@@ -3,6 +3,7 @@
 // live; the methods are window.ikplay's (automation.js); events: ik-step, ik-stop, ik-pose, ik-error.
 import katex from 'katex';
 import uplotCss from 'uplot/dist/uPlot.min.css?inline';
+import labelsCss from '../src/view-labels.css?inline';
 import figureCss from './figure.css?inline';
 import { App } from '../src/app.js';
 import { IkSession } from '../src/ik-session.js';
@@ -41,7 +42,7 @@ const THEME_COLORS = {
 };
 
 const sheet = new CSSStyleSheet();
-sheet.replaceSync(`${uplotCss}\n${figureCss}`);
+sheet.replaceSync(`${uplotCss}\n${labelsCss}\n${figureCss}`);
 
 /** Where an error came from, in words: an attribute, the inline scene, or a method call. */
 const where = (attribute) =>

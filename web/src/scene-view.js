@@ -6,6 +6,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DRenderer, CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { ChainFigure, measureScene } from './chain-figure.js';
+import './view-labels.css';
 
 export const OVERLAY_COLORS = {
   raceA: 0x4fa3ff,

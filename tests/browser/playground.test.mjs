@@ -33,6 +33,19 @@ test('every preset loads from the preset menu and renders a non-blank canvas', a
   assert.deepEqual(page.consoleErrors, []);
 });
 
+test('a scene that is no preset shows as a custom scene, not as the preset before it', async () => {
+  await page.selectOption('#preset', 'ur5');
+  assert.notEqual(await page.textContent('#scene-about'), '', 'a preset has its description');
+  const doc = await ikplay(() => window.ikplay.scene());
+  doc.name = 'my arm';
+  await ikplay((d) => window.ikplay.loadScene(d), doc);
+  assert.equal(await page.textContent('#scene-name'), 'my arm');
+  assert.equal(await page.textContent('#scene-about'), '', "the UR5's description is gone");
+  assert.equal(await page.$eval('#preset', (select) => select.selectedOptions[0].textContent), 'custom scene');
+  await page.selectOption('#preset', 'ur5');
+  assert.equal(await page.$eval('#preset', (select) => select.value), 'ur5', 'the presets stay selectable');
+});
+
 test('a three-link chain with an effector is built through the chain editor', async () => {
   await page.selectOption('#preset', 'blank');
   await page.click('[role=tab][data-tab=chain]');

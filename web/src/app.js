@@ -49,13 +49,23 @@ export class App extends EventTarget {
     doc.solver = { ...preset.solver };
     const pose = startPose(preset, probe);
     probe.dispose();
-    this.presetId = id;
-    return this.loadDocument(doc, { frame: true, pose });
+    return this.loadDocument(doc, { frame: true, pose, presetId: id });
   }
 
-  /** Replaces the whole document (a preset, a file, a URL, automation). Throws when it does not load. */
-  loadDocument(doc, { frame = true, pose = null, record = true } = {}) {
-    return this.document.replace(doc, { frame, pose, record });
+  /**
+   * Replaces the whole document (a preset, a file, a URL, automation). Throws when it does not load. `presetId`
+   * names the preset it came from; any other document is a custom scene, so the preset menu and caption stop
+   * describing the previous preset.
+   */
+  loadDocument(doc, { frame = true, pose = null, record = true, presetId = null } = {}) {
+    const previous = this.presetId;
+    this.presetId = presetId; // read by the scene listeners, which run inside replace()
+    try {
+      return this.document.replace(doc, { frame, pose, record });
+    } catch (error) {
+      this.presetId = previous;
+      throw error;
+    }
   }
 
   /**

@@ -8,7 +8,8 @@ file(GLOB IKPLAY_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_executable(ikplay_wasm ${IKPLAY_BINDING_SOURCES})
 target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
 # Link-time optimisation across the core and the bindings (calls between files inlined, e.g. the solvers' into forward
-# kinematics and the Jacobian): in Node on the 1,000-target sets, lm's median solve about 10-20 % faster, same size.
+# kinematics and the Jacobian): lm's median solve in Node 0-20 % faster on the 1,000-target sets (chain40 most), the
+# same size.
 target_compile_options(ikplay_core PRIVATE -flto)
 target_compile_options(ikplay_wasm PRIVATE -flto)
 target_link_options(ikplay_wasm PRIVATE -flto)

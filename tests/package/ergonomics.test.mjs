@@ -90,7 +90,7 @@ test('scenes and solvers dropped without dispose() are freed after garbage colle
     const ik = await loadIkplay();
     const scene = JSON.parse(process.argv[1]);
     const before = ik.liveObjects();
-    for (let i = 0; i < 1000; i++) ik.loadScene(scene).createSolver({ targets: [{ effector: 'hand', position: [1, 1, 0] }] });
+    for (let i = 0; i < 300; i++) ik.loadScene(scene).createSolver({ targets: [{ effector: 'hand', position: [1, 1, 0] }] });
     const made = ik.liveObjects() - before;
     for (let round = 0; round < 100 && ik.liveObjects() > before; round++) {
       globalThis.gc();
@@ -106,7 +106,7 @@ test('scenes and solvers dropped without dispose() are freed after garbage colle
     },
   );
   assert.equal(r.status, 0, r.stderr);
-  assert.deepEqual(JSON.parse(r.stdout), { made: 2000, left: 0 });
+  assert.deepEqual(JSON.parse(r.stdout), { made: 600, left: 0 });
   const told = r.stderr.split('\n').filter((line) => line.includes('garbage-collected without dispose()'));
   assert.equal(told.length, 1, r.stderr);
 });

@@ -40,6 +40,7 @@ if(EMSCRIPTEN)
     cpp/ikplay/scene.cpp cpp/ikplay/json_reader.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
     cpp/ikplay/model.cpp cpp/ikplay/dh.cpp cpp/ikplay/goals.cpp cpp/ikplay/pose.cpp cpp/ikplay/workspace.cpp
     cpp/ikplay/solvers/solver_methods.cpp cpp/ikplay/solvers/solver_problem.cpp cpp/ikplay/solvers/analytic_two_link.cpp
+    cpp/ikplay/solvers/batch_solve.cpp
     PROPERTIES COMPILE_OPTIONS -fexceptions)
 endif()
 

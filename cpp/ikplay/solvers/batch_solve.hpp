@@ -34,8 +34,8 @@ struct BatchResults {
 };
 
 // The number of targets; throws InvalidInput naming the field ("positions: 7 numbers is not 3 per effector for 2
-// effectors", "quaternions[9]: must be a finite number", "starts[1]: must have 6 values", "effectors[0]: ...") before
-// anything is solved. Allocates nothing before it throws (the numeric code is built without unwinding).
+// effectors", "quaternions[9]: must be a finite number", "starts: expected 12 numbers", "effectors[0]: ...") before
+// anything is solved.
 int checkBatch(const Model& model, const BatchTargets& targets);
 
 // Checks the batch (checkBatch), then solves every target with `solver`'s method and options. The solver ends with the

@@ -5,12 +5,19 @@ import { serveBatches } from './solve-pool.mjs';
 
 const early = [];
 self.onmessage = (event) => early.push(event.data);
-const ik = await loadIkplay();
-serveBatches(
-  ik,
-  (handler) => {
-    self.onmessage = (event) => handler(event.data);
-    early.splice(0).forEach(handler);
-  },
-  (message, transfer) => self.postMessage(message, transfer),
+// No top-level await: bundlers build workers as classic scripts by default (Vite's worker.format 'iife').
+loadIkplay().then(
+  (ik) =>
+    serveBatches(
+      ik,
+      (handler) => {
+        self.onmessage = (event) => handler(event.data);
+        early.splice(0).forEach(handler);
+      },
+      (message, transfer) => self.postMessage(message, transfer),
+    ),
+  (error) =>
+    setTimeout(() => {
+      throw error; // the worker's error event, as a failed top-level await raised it
+    }),
 );

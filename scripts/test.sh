@@ -20,6 +20,8 @@ node_tier() { # name, node --test arguments...
 }
 node_tier package tests/package/
 node_tier browser --test-concurrency=1 tests/browser/
+# The packed tier: the npm tarball installed into fresh projects, where examples/ run (tests/packed/).
+node_tier packed --test-concurrency=1 tests/packed/
 
 count() { # tap-file, pass|fail
   grep -E "^# $2 [0-9]+$" "$1" | awk '{print $3}'
@@ -28,4 +30,6 @@ native_total=$(grep -oE "out of [0-9]+" "$results/native.log" | awk '{print $3}'
 native_failed=$(grep -oE "[0-9]+ tests failed" "$results/native.log" | awk '{print $1}')
 passed=$((native_total - native_failed + $(count "$results/package.tap" pass) + $(count "$results/browser.tap" pass)))
 failed=$((native_failed + $(count "$results/package.tap" fail) + $(count "$results/browser.tap" fail)))
+passed=$((passed + $(count "$results/packed.tap" pass)))
+failed=$((failed + $(count "$results/packed.tap" fail)))
 echo "tests: $passed passed, $failed failed"

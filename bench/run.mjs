@@ -1,5 +1,5 @@
 // The benchmark of record (`npm run bench`): every method of the core's table with its DEFAULT options on every
-// target set, solved natively (ikplay and Orocos KDL), in WebAssembly under Node through `ikplay bench` and in
+// target set, solved natively (ikplay and Orocos KDL), in WebAssembly under Node (`ik.runBenchmark`, what `ikplay bench` runs) and in
 // WebAssembly in headless Chromium (bench/browser/), on the same targets; the JavaScript peers closed-chain-ik and
 // three.js's CCDIKSolver (bench/peers.mjs) on the sets they take, scored by the same forward-kinematics check; the
 // real-time scenes (bench/robots/realtime.json) per frame in Node and in Chromium. Tuned options
@@ -8,7 +8,7 @@
 // bench/results/ with the machine named. Figures are printed, never asserted.
 //   node bench/run.mjs [--n N] [--sets ur5,threelink-far,...] [--methods lm,dls,...] [--frames F] [--arms A]
 //                      [--no-browser] [--out FILE.md]
-import { execFileSync, spawnSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
@@ -19,7 +19,6 @@ import { runCrowd, runCrowdInPool, runHundred } from './realtime/scenes.mjs';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const at = (path) => `${root}${path}`;
 const nativeBench = at('build/native/bench/ikplay_bench');
-const cli = at('wasm_bindings/cli.mjs');
 const ARMS = ['ur5', 'puma560', 'iiwa14'];
 // The issue's bars: a within-5 % final distance on the unreachable sets.
 const DISTANCE_SLACK = 1.05;
@@ -56,14 +55,13 @@ function native(args) {
   execFileSync(nativeBench, args, { stdio: ['ignore', 'ignore', 'inherit'] });
 }
 
-/** `ikplay bench` in WebAssembly on one set with the method and options: the summary and every solution. */
-function wasmRun(set, setName, method, options) {
-  const file = `${workDir}/wasm-${setName}-${method}.json`;
-  const solutionsFile = `${workDir}/wasm-${setName}-${method}-solutions.json`;
-  writeFileSync(file, JSON.stringify({ ...set, scene: { ...set.scene, solver: { ...options, method } } }));
-  const r = spawnSync(process.execPath, [cli, 'bench', file, '--out', solutionsFile], { encoding: 'utf8' });
-  if (r.status !== 0) throw new Error(`ikplay bench ${setName} ${method}: ${r.stderr}`);
-  return { summary: JSON.parse(r.stdout), solutions: JSON.parse(readFileSync(solutionsFile, 'utf8')).solutions };
+/**
+ * One set in WebAssembly under Node with the method and options: `ik.runBenchmark`, what `ikplay bench` runs, in this
+ * process (as the Chromium page runs every row in one page): the summary and every solution.
+ */
+function wasmRun(set, method, options) {
+  const run = ik.runBenchmark({ ...set, scene: { ...set.scene, solver: { ...options, method } } });
+  return { summary: run.summary, solutions: run.solutions };
 }
 
 /** How many solutions ended with each status. */
@@ -463,7 +461,7 @@ for (const spec of sets) {
       continue;
     }
     console.error(`wasm: ${spec.name} ${label(n)}`);
-    const { summary, solutions } = wasmRun(set, spec.name, n.solver, n.options);
+    const { summary, solutions } = wasmRun(set, n.solver, n.options);
     const row = { ...summary, set: spec.name, options: n.options, applies: true, runtime: 'wasm', native: n };
     row.statuses = statusCounts(solutions);
     if (!spec.reachable) row.distances = finalDistances(ik, set, solutions);
@@ -560,8 +558,8 @@ Produced by \`npm run bench\` (bench/run.mjs, ${options.n} targets per set, ${fi
 of the core's table (\`ik.solverMethods\`) with its default options (\`defaultSolverOptions\`, what a scene without a
 \`solver\` section gets); the set fixes only the tolerances (1e-5 m and 1e-5 rad) and the time budget (5 ms per target).
 Rows labelled "tuned" run the options printed beside them (bench/solver_options.json) and are not the figures of
-record. ikplay rows are WebAssembly under Node (\`ikplay bench\`, a process per row, timed inside the module per
-target), with the same method built natively with g++ and the same WebAssembly module in headless Chromium
+record. ikplay rows are WebAssembly under Node (\`ik.runBenchmark\`, what \`ikplay bench\` runs, in one process,
+timed inside the module per target), with the same method built natively with g++ and the same WebAssembly module in headless Chromium
 (bench/browser/, the package's browser entry, \`ik.runBenchmark\` on the same set, one page for every row after one
 untimed set) on the same targets in the same run. KDL (ChainIkSolverPos_LMA and ChainIkSolverPos_NR_JL on the arms'
 full poses; on the position-only serial chains its LMA with the orientation rows weighted 0) is native. The

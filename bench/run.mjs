@@ -599,9 +599,9 @@ ${speedSummary(reachable)}
 
 ## Real-time scenes
 
-bench/robots/realtime.json, bench/realtime/. \`hundred\`: ${hundred.about}; ${hundred.frames} frames at ${hundred.fps}
+bench/robots/realtime.json, bench/realtime/. \`hundred\`: ${hundred.about}; ${frames('hundred')} frames at ${hundred.fps}
 frames per second of target motion, position tolerance ${hundred.solver.positionTolerance}, the method's defaults
-otherwise. \`crowd\`: ${crowd.about}; ${crowd.frames} frames, tolerances ${crowd.solver.positionTolerance} m and
+otherwise. \`crowd\`: ${crowd.about}; ${frames('crowd')} frames, tolerances ${crowd.solver.positionTolerance} m and
 ${crowd.solver.orientationTolerance} rad, lm's defaults otherwise. Each target is the forward kinematics of a hidden
 pose moving smoothly inside the limits (bench/realtime/motion.mjs), so every target is reachable. Timed per frame: the
 solve alone (hundred: \`setTargets\` + \`solve\`; crowd: every arm's \`setTargets\` + \`reset\` to its last pose +

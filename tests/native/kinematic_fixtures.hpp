@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "ikplay/forward_kinematics.hpp"
+#include "ikplay/goals.hpp"
 #include "ikplay/model.hpp"
 #include "ikplay/scene.hpp"
 
@@ -89,6 +91,21 @@ inline std::vector<double> randomPose(const Model& model, std::mt19937& rng, dou
     pose[i] = std::uniform_real_distribution<double>(low, high)(rng);
   }
   return pose;
+}
+
+// Goals at the effectors' frames in `pose`: reachable by construction.
+inline std::vector<Goal> goalsAt(const Model& model, const std::vector<double>& pose, bool orientation) {
+  KinematicsData data;
+  forwardKinematics(model, pose, data);
+  std::vector<Goal> goals;
+  for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
+    Goal goal;
+    goal.effector = e;
+    goal.position = data.effectors[e].translation;
+    if (orientation) goal.orientation = quaternionFromRotation(data.effectors[e].rotation);
+    goals.push_back(goal);
+  }
+  return goals;
 }
 
 }  // namespace ikplay::fixtures

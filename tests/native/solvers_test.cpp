@@ -13,20 +13,7 @@
 namespace ikplay {
 namespace {
 
-// Goals at the effectors' frames in `pose`: reachable by construction.
-std::vector<Goal> goalsAt(const Model& model, const std::vector<double>& pose, bool orientation) {
-  KinematicsData data;
-  forwardKinematics(model, pose, data);
-  std::vector<Goal> goals;
-  for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
-    Goal goal;
-    goal.effector = e;
-    goal.position = data.effectors[e].translation;
-    if (orientation) goal.orientation = quaternionFromRotation(data.effectors[e].rotation);
-    goals.push_back(goal);
-  }
-  return goals;
-}
+using fixtures::goalsAt;
 
 bool withinLimits(const Model& model, const std::vector<double>& pose) {
   for (int i = 0; i < model.dof(); ++i) {

@@ -171,25 +171,17 @@ std::vector<double> referenceFabrikIteration(const Model& model, const std::vect
   return pose;
 }
 
+// fixtures::goalsAt with unequal weights, so that the weighting is tested too.
 std::vector<Goal> goalsAt(const Model& model, const std::vector<double>& pose, bool orientation) {
-  KinematicsData data;
-  forwardKinematics(model, pose, data);
-  std::vector<Goal> goals;
-  for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
-    Goal goal;
-    goal.effector = e;
-    goal.position = data.effectors[e].translation;
-    if (orientation) goal.orientation = quaternionFromRotation(data.effectors[e].rotation);
-    goal.weight = 0.5 + e;
-    goals.push_back(goal);
-  }
+  std::vector<Goal> goals = fixtures::goalsAt(model, pose, orientation);
+  for (size_t e = 0; e < goals.size(); ++e) goals[e].weight = 0.5 + static_cast<double>(e);
   return goals;
 }
 
 bool withinLimits(const Model& model, const std::vector<double>& pose) {
+  const JointBounds limits = jointBounds(model, true);
   for (int i = 0; i < model.dof(); ++i) {
-    const auto& limits = model.links[model.poseLinks()[i]].joint.limits;
-    if (limits && (pose[i] < limits->min || pose[i] > limits->max)) return false;
+    if (!(pose[i] >= limits.lower[i] && pose[i] <= limits.upper[i])) return false;
   }
   return true;
 }

@@ -49,16 +49,23 @@ test('an arc edited in the chain editor is undone by undo and redone by redo, in
   assert.deepEqual(page.consoleErrors, []);
 });
 
+// Keystrokes typed in one go: each prefix an input event, all within one task, so the grouping of keystrokes that
+// come within a second of each other is tested without depending on how fast a loaded machine delivers key presses.
+const typeQuickly = (field, text) =>
+  field.evaluate((input, typed) => {
+    for (let n = 0; n <= typed.length; n++) {
+      input.value = typed.slice(0, n);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+  }, text);
+
 test('typing in one field is one undo step, and typing after an undo does not overwrite the restored state', async () => {
   const field = await twoLinkWithForeSelected();
-  await field.fill('');
-  await field.pressSequentially('0.65');
+  await typeQuickly(field, '0.65');
   assert.equal((await scene()).links[1].origin.xyz[0], 0.65);
   await undo();
   assert.equal((await scene()).links[1].origin.xyz[0], 1, 'one undo undoes the whole typing');
-  const again = page.locator('input[data-path="links[1].origin.xyz[0]"]');
-  await again.fill('');
-  await again.pressSequentially('0.5');
+  await typeQuickly(page.locator('input[data-path="links[1].origin.xyz[0]"]'), '0.5');
   assert.equal((await scene()).links[1].origin.xyz[0], 0.5);
   await undo();
   assert.equal((await scene()).links[1].origin.xyz[0], 1, 'the state undo restored is still in the history');

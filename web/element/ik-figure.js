@@ -4,6 +4,7 @@
 import katex from 'katex';
 import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 import labelsCss from '../src/view-labels.css?inline';
+import slidersCss from '../src/pose-sliders.css?inline';
 import figureCss from './figure.css?inline';
 import { App } from '../src/app.js';
 import { IkSession } from '../src/ik-session.js';
@@ -42,7 +43,7 @@ const THEME_COLORS = {
 };
 
 const sheet = new CSSStyleSheet();
-sheet.replaceSync(`${uplotCss}\n${labelsCss}\n${figureCss}`);
+sheet.replaceSync([uplotCss, labelsCss, slidersCss, figureCss].join('\n'));
 
 /** Where an error came from, in words: an attribute, the inline scene, or a method call. */
 const where = (attribute) =>

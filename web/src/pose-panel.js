@@ -2,6 +2,7 @@
 import { h, formatNumber } from './elements.js';
 import { complexJoints } from './kinematics.js';
 import { jointRange, jointType, valueUnit } from './joint-types.js';
+import './pose-sliders.css';
 
 export class PosePanel {
   constructor(container, app) {

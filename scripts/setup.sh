@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ emscripten libglm-dev libeigen3-dev nlohmann-json3-dev libgtest-dev
-  liborocos-kdl-dev chromium clang-format)
+  liborocos-kdl-dev chromium clang-format clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -11,6 +11,12 @@ bash scripts/format.sh --check
 echo "== native tests"
 ctest --test-dir build/native --output-on-failure -j2 | tee "$results/native.log" | grep -v "^ *Start \|Test *#"
 
+# The sanitizer tiers (scripts/sanitize.sh): the native suite under ASan + UBSan, then a bounded libFuzzer run.
+echo "== sanitized native tests (clang 14, -O1, ASan + UBSan)"
+bash scripts/sanitize.sh tests | tee "$results/sanitized.log" || true
+echo "== fuzz (libFuzzer over the readers and solve)"
+bash scripts/sanitize.sh fuzz 40 | tee "$results/fuzz.log" || true
+
 node_tier() { # name, node --test arguments...
   local name=$1
   shift
@@ -28,8 +34,16 @@ count() { # tap-file, pass|fail
 }
 native_total=$(grep -oE "out of [0-9]+" "$results/native.log" | awk '{print $3}')
 native_failed=$(grep -oE "[0-9]+ tests failed" "$results/native.log" | awk '{print $1}')
+# The sanitized suite's own line; the fuzz run counts as one test, failed on a crash (or no result line at all).
+sanitized_passed=$(grep -oE "^sanitized tests: [0-9]+ passed" "$results/sanitized.log" | grep -oE "[0-9]+" || echo 0)
+sanitized_failed=$(grep -oE "^sanitized tests: [0-9]+ passed, [0-9]+ failed" "$results/sanitized.log" |
+  grep -oE "[0-9]+ failed" | grep -oE "[0-9]+" || echo 1)
+fuzz_failed=1
+grep -qE "^fuzz: [0-9]+ inputs in [0-9]+ s, 0 crashes$" "$results/fuzz.log" && fuzz_failed=0
 passed=$((native_total - native_failed + $(count "$results/package.tap" pass) + $(count "$results/browser.tap" pass)))
+passed=$((passed + sanitized_passed + 1 - fuzz_failed))
 failed=$((native_failed + $(count "$results/package.tap" fail) + $(count "$results/browser.tap" fail)))
+failed=$((failed + sanitized_failed + fuzz_failed))
 passed=$((passed + $(count "$results/packed.tap" pass)))
 failed=$((failed + $(count "$results/packed.tap" fail)))
 echo "tests: $passed passed, $failed failed"

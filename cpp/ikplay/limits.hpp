@@ -8,10 +8,10 @@
 namespace ikplay {
 
 // A document's text (a scene, a targets or solver section, a benchmark set): far above any real robot (a
-// 10,000-link chain is about 1.5 MB), below what a parse tree of it could make of the heap.
+// 100,000-link chain is about 15 MB), below what a parse tree of it could make of the heap.
 constexpr std::size_t kMaxDocumentBytes = 32u << 20;
 // Entries of a scene's `links` or `dh.joints` (a declared spherical joint is built as three links).
-constexpr int kMaxLinks = 10000;
+constexpr int kMaxLinks = 100000;
 constexpr int kMaxEffectors = 1000;
 // Targets of one problem: the stacked Jacobian has at most 6 rows per target.
 constexpr int kMaxTargets = 100;

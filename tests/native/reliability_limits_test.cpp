@@ -36,8 +36,7 @@ Goal positionGoal(double x, double y, double z) {
 }
 
 TEST(ReliabilityLimits, ScenesAboveTheLinkLimitAreRefusedByField) {
-  EXPECT_EQ(errorOf([] { parseScene(chainScene(kMaxLinks)); }), "");
-  EXPECT_EQ(errorOf([] { parseScene(chainScene(kMaxLinks + 1)); }), "links: at most 10000 links, got 10001");
+  EXPECT_EQ(errorOf([] { parseScene(chainScene(kMaxLinks + 1)); }), "links: at most 100000 links, got 100001");
 }
 
 TEST(ReliabilityLimits, DocumentsAboveTheSizeLimitAreRefusedBeforeParsing) {

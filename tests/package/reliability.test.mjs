@@ -136,10 +136,10 @@ test('limits of one request are refused with the field named', () => {
     () => scene.createSolver({ maxIterations: 1e9 }),
     /^Error: solver\.maxIterations: must be a finite number >= 1 and <= 1000000$/,
   );
-  const links = Array.from({ length: 10001 }, (_, i) => ({ name: `l${i}`, parent: i ? `l${i - 1}` : null }));
+  const links = Array.from({ length: 100001 }, (_, i) => ({ name: `l${i}` }));
   assert.throws(
     () => ik.loadScene({ format: 'ikplay-scene', version: 1, links }),
-    /^Error: links: at most 10000 links, got 10001$/,
+    /^Error: links: at most 100000 links, got 100001$/,
   );
   scene.dispose();
 });

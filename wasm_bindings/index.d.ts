@@ -533,6 +533,8 @@ export interface Ikplay {
   loadScene(json: string | SceneJson): Scene;
   /** Core objects not yet disposed. */
   liveObjects(): number;
+  /** Bytes of the module's heap in use (malloc's count): flat over repeated calls when nothing leaks. */
+  heapBytes(): number;
 }
 
 export interface LoadOptions {

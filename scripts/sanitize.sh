@@ -37,9 +37,9 @@ case "${1:-}" in
     log=$dir/tests.log
     status=0
     "$dir/tests/native/ikplay_tests" --gtest_brief=1 >"$log" 2>&1 || status=$?
-    total=$(grep -oE "^\[==========\] [0-9]+ tests? from" "$log" | grep -oE "[0-9]+" | head -1)
-    failed=$(grep -oE "^\[  FAILED  \] [0-9]+ tests?," "$log" | grep -oE "[0-9]+" | head -1)
-    failed=${failed:-0}
+    total=$(grep -oE "^\[==========\] [0-9]+ tests? from" "$log" | grep -oE "[0-9]+" | head -1 || true)
+    # --gtest_brief prints one "[  FAILED  ] Suite.Name (N ms)" line per failed test.
+    failed=$(grep -cE "^\[  FAILED  \] [^ ]+ \([0-9]+ ms\)$" "$log" || true)
     # A sanitizer abort ends the run early: everything not reported passed counts as failed.
     if [ "$status" -ne 0 ] && [ "$failed" -eq 0 ]; then
       tail -30 "$log"

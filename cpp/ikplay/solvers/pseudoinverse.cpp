@@ -19,6 +19,11 @@ bool pseudoinverseStepLu(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd&
                          Eigen::VectorXd& step) {
   const Eigen::Index rows = jacobian.rows();
   const Eigen::Index cols = jacobian.cols();
+  // No joints or no goal rows: nothing to solve (Eigen's LU must not see an empty matrix), as in the SVD route.
+  if (jacobian.size() == 0) {
+    step = Eigen::VectorXd::Zero(cols);
+    return true;
+  }
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
   if (rows == cols) {
     lu.setThreshold(cutoff);

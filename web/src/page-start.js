@@ -4,7 +4,7 @@
 // scene loads), so a bad link never leaves a blank or broken page.
 import { h } from './elements.js';
 import { splitError } from './scene-document.js';
-import { readQuery, readHash, PANELS } from './url-state.js';
+import { readQuery, readHash, checkPageSize, PANELS } from './url-state.js';
 
 /** The embed layout (no top bar; the view takes the room) and the tabs `panels` lists (all when null). */
 export function applyLayout({ embed, panels }) {
@@ -71,6 +71,7 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset }) {
   let loaded = false;
   if (state) {
     try {
+      checkPageSize(state.scene);
       app.loadDocument(state.scene, { frame: true });
       loaded = true;
       if (params.preset || params.sceneUrl)
@@ -93,7 +94,9 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset }) {
   }
   if (!loaded && params.sceneUrl) {
     try {
-      app.loadDocument(await fetchScene(params.sceneUrl), { frame: true });
+      const fetched = await fetchScene(params.sceneUrl);
+      checkPageSize(fetched);
+      app.loadDocument(fetched, { frame: true });
       loaded = true;
     } catch (error) {
       problems.push(asProblem(error, 'scene'));

@@ -16,6 +16,24 @@ const MAX_MAGNITUDE = 1e9;
  */
 export const MAX_HASH_CHARS = 2_000_000;
 
+/**
+ * The most links a scene from a link (Share hash or `scene` URL) may have in the playground: the core takes 100,000,
+ * but the page builds a label and a slider per link and draws every one, and at 20,000 links it froze for half a
+ * minute. Bigger scenes load through the package.
+ */
+export const PAGE_MAX_LINKS = 10_000;
+
+/** Throws `links: at most ...` (or `dh.joints: ...`) for a scene too big for the page. */
+export function checkPageSize(scene) {
+  const [path, count] = Array.isArray(scene?.links)
+    ? ['links', scene.links.length]
+    : ['dh.joints', Array.isArray(scene?.dh?.joints) ? scene.dh.joints.length : 0];
+  if (count > PAGE_MAX_LINKS)
+    throw new Error(
+      `${path}: at most ${PAGE_MAX_LINKS} links in the playground, got ${count} (the package takes up to 100000)`,
+    );
+}
+
 /** The query parameters the page reads; the state ones are dropped from the URL once the hash carries the state. */
 const STATE_PARAMS = ['preset', 'scene', 'mode', 'solver', 'target'];
 const VIEW_PARAMS = ['panels', 'embed', 'allow-origin'];

@@ -303,6 +303,6 @@ extern const SolverMethodInfo kLevenbergMarquardtMethod{
     [](const SolverContext& c) -> std::unique_ptr<MethodStep> { return std::make_unique<LmStep>(c); },
     nullptr,
     2000,
-    "its normal equations hold 2 dof\u00b2 numbers: 64 MB at 2,000"};
+    "solved in joint space, its normal equations hold 2 dof\u00b2 numbers: 64 MB at 2,000"};
 
 }  // namespace ikplay

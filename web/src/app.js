@@ -88,7 +88,7 @@ export class App extends EventTarget {
   #sceneChanged(detail) {
     const { structural, replace, frame = false, pose = null } = detail;
     const scene = this.scene;
-    if (this.#syncTargets(detail)) return; // reloaded with targets for new effectors
+    this.#syncTargets();
     if (structural || replace || this.pose.length !== scene.dof) {
       this.pose = pose ? Float64Array.from(pose) : scene.defaultPose();
       if (this.selected >= scene.links.length) this.selected = -1;
@@ -103,10 +103,11 @@ export class App extends EventTarget {
   }
 
   /**
-   * Adds a target for each effector without one and drops targets of removed effectors; true if it reloaded. Part
-   * of the change being made (with its `detail`), so not an undo step of its own.
+   * Adds a target for each effector without one and drops targets of removed effectors. Part of the change being
+   * made, so not an undo step of its own; and only the targets section changes, which the solvers read directly, so
+   * the scene is not loaded into the core a second time (on a 10,000-link scene that doubled the wait).
    */
-  #syncTargets(detail) {
+  #syncTargets() {
     const current = this.targets;
     const names = new Set(this.scene.effectors.map((e) => e.name));
     const targets = structuredClone(current.filter((t) => names.has(t.effector)));
@@ -115,8 +116,7 @@ export class App extends EventTarget {
     const pose = this.pose.length === this.scene.dof ? this.pose : this.scene.defaultPose();
     const added = missing.map((e) => e.name);
     targets.push(...automaticTargets(this.ik, this.scene, pose, added));
-    this.document.edit((doc) => (doc.targets = targets), { ...detail, record: false });
-    return true;
+    this.document.setTargets(targets, { record: false });
   }
 
   /** Shows `pose` (a Float64Array of scene.dof values). */

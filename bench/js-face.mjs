@@ -2,14 +2,20 @@
 // through the package, against the same targets solved by the in-module loop (runBenchmark), per target and as
 // medians over three passes. Figures are printed, never asserted.
 //   node bench/js-face.mjs [SET.json] (default build/bench/sets/ur5.json, written by npm run bench) [--method lm]
-import { readFileSync } from 'node:fs';
 import { loadIkplay } from '../wasm_bindings/node.mjs';
+import { readStrictJson } from './strict-json.mjs';
 
 const args = process.argv.slice(2);
 const methodAt = args.indexOf('--method');
 const method = methodAt >= 0 ? args.splice(methodAt, 2)[1] : 'lm';
 const file = args[0] ?? new URL('../build/bench/sets/ur5.json', import.meta.url);
-const set = JSON.parse(readFileSync(file, 'utf8'));
+let set;
+try {
+  set = readStrictJson(file, args[0] ?? 'build/bench/sets/ur5.json');
+} catch (error) {
+  console.error(`bench/js-face.mjs: ${error.message}`);
+  process.exit(2);
+}
 const ik = await loadIkplay();
 const targets = set.targets.map((t) => [t].flat());
 const scene = ik.loadScene(set.scene);

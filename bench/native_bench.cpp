@@ -29,6 +29,7 @@
 #include "ikplay/benchmark_set.hpp"
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/goals_json.hpp"
+#include "ikplay/json_reader.hpp"
 #include "ikplay/solvers/joint_bounds.hpp"
 #include "ikplay/solvers/reach_evidence.hpp"
 #include "ikplay/solvers/solver_method.hpp"
@@ -78,7 +79,11 @@ std::string readFile(const std::string& path) {
 }
 
 // bench/solver_options.json: per method, the options of its "tuned" row (the WebAssembly runner reads the same file).
-Json tunedOptions() { return Json::parse(readFile(std::string(IKPLAY_BENCH_DIR) + "/solver_options.json")); }
+// Read by the core's reader, which refuses a repeated key (nlohmann's parse keeps the last one silently).
+Json tunedOptions() {
+  const std::string text = readFile(std::string(IKPLAY_BENCH_DIR) + "/solver_options.json");
+  return Json::parse(json::parseJson(text, "bench/solver_options.json").dump());
+}
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;

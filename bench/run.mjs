@@ -14,6 +14,7 @@ import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import * as entry from '../wasm_bindings/node.mjs';
 import { PEERS } from './peers.mjs';
+import { readStrictJson } from './strict-json.mjs';
 import { runCrowd, runCrowdInPool, runHundred } from './realtime/scenes.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -417,6 +418,15 @@ try {
   console.error(`bench/run.mjs: ${error.message}`);
   process.exit(2);
 }
+/** A JSON file of the run, read strictly (strict-json.mjs); a refused one ends the run in one line, exit status 2. */
+function readJson(path, name) {
+  try {
+    return readStrictJson(path, name);
+  } catch (error) {
+    console.error(`bench/run.mjs: ${error.message}`);
+    process.exit(2);
+  }
+}
 const ik = await entry.loadIkplay();
 // A run's files (sets, inputs and solutions) under build/bench/n<N>/: a smaller run (the smoke test) beside a full one
 // does not overwrite its sets.
@@ -427,8 +437,8 @@ const methods = ik.solverMethods.map((m) => m.name).filter((m) => !options.metho
 if (!methods.length)
   throw new Error(`--methods: none of ${options.methods} (methods: ${ik.solverMethods.map((m) => m.name)})`);
 const jacobianMethods = new Set(ik.solverMethods.filter((m) => m.supports.jacobian).map((m) => m.name));
-const tuned = JSON.parse(readFileSync(at('bench/solver_options.json'), 'utf8'));
-const realtimeSpec = JSON.parse(readFileSync(at('bench/robots/realtime.json'), 'utf8'));
+const tuned = readJson(at('bench/solver_options.json'), 'bench/solver_options.json');
+const realtimeSpec = readJson(at('bench/robots/realtime.json'), 'bench/robots/realtime.json');
 const robot = (file) => readFileSync(at(`bench/robots/${file}`), 'utf8');
 // The real-time scenes' methods: the spec's, and the two sweeps issue 11 asks to be real-time.
 const HUNDRED_METHODS = [realtimeSpec.hundred.solver.method, 'fabrik', 'ccd'].filter((m) => methods.includes(m));
@@ -438,7 +448,7 @@ if (options.arms) realtimeSpec.crowd.arms = options.arms;
 mkdirSync(setsDir, { recursive: true });
 console.error(`writing target sets (${options.n} targets each) to ${setsDir}`);
 native(['--n', String(options.n), '--write-sets', setsDir]);
-const index = JSON.parse(readFileSync(`${setsDir}/index.json`, 'utf8'));
+const index = readJson(`${setsDir}/index.json`, `${setsPath}/index.json`);
 const sets = index.filter((s) => !options.sets || options.sets.includes(s.name));
 if (!sets.length) throw new Error(`--sets: none of ${options.sets} (sets: ${index.map((s) => s.name)})`);
 
@@ -448,12 +458,12 @@ native([
   ...['--n', String(options.n), '--sets', sets.map((s) => s.name).join(','), '--solvers', methods.join(',')],
   ...['--tuned', '--json', nativeJson],
 ]);
-const nativeRows = JSON.parse(readFileSync(nativeJson, 'utf8'));
+const nativeRows = readJson(nativeJson, `build/bench/n${options.n}/native.json`);
 
 const rows = [];
 const setJson = new Map();
 for (const spec of sets) {
-  const set = JSON.parse(readFileSync(`${setsDir}/${spec.name}.json`, 'utf8'));
+  const set = readJson(`${setsDir}/${spec.name}.json`, `${setsPath}/${spec.name}.json`);
   setJson.set(spec.name, set);
   for (const n of nativeRows.filter((r) => r.set === spec.name)) {
     if (n.solver.startsWith('KDL') || !n.applies) {

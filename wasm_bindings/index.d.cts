@@ -15,4 +15,6 @@ export declare const sceneFromURDF: Esm['sceneFromURDF'];
 export declare const sceneFromURDFRobot: Esm['sceneFromURDFRobot'];
 export declare const applyToURDFRobot: Esm['applyToURDFRobot'];
 export declare const URDFScene: Esm['URDFScene'];
+// The class as a type too: this local export hides the type `export type *` would give the same name.
+export type URDFScene = import('./index.js', { with: { 'resolution-mode': 'import' } }).URDFScene;
 export declare const createSolvePool: Esm['createSolvePool'];

@@ -58,6 +58,8 @@ export type Object3DEffector = Object3D | string | { object: Object3D; name?: st
 
 /** What sceneFromObject3D returns: the scene (in the root's frame) and how its pose maps to the objects. */
 export declare class Object3DScene {
+  /** Made by sceneFromObject3D only. */
+  private constructor();
   readonly root: Object3D;
   readonly scene: SceneJson;
   readonly dof: number;
@@ -74,7 +76,7 @@ export declare class Object3DScene {
  */
 export declare function sceneFromObject3D(
   root: Object3D,
-  options: { joints?: Object3DJoint[]; effectors?: Object3DEffector[] },
+  options?: { joints?: Object3DJoint[]; effectors?: Object3DEffector[] },
 ): Object3DScene;
 /** Writes a pose of `scene` to the objects' rotations and updates root's world matrices. */
 export declare function applyPose(root: Object3D, scene: Object3DScene, pose: ArrayLike<number>): void;

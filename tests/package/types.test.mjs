@@ -154,11 +154,17 @@ const jacobian: Same<keyof JacobianReport, ${keys([jacobian])}> = true;
 `);
 });
 
-/** A consumer project in a scratch folder with `ikplay` installed as a link to this package. */
+/**
+ * A consumer project in a scratch folder with `ikplay` installed as a link to this package, and three with its types
+ * (@types/three) linked from the repository's node_modules.
+ */
 function consumerProject(packageJson, tsconfig, files) {
   const dir = mkdtempSync(join(tmpdir(), 'ikplay-consumer-'));
-  mkdirSync(join(dir, 'node_modules'));
+  mkdirSync(join(dir, 'node_modules', '@types'), { recursive: true });
   symlinkSync(fileURLToPath(new URL('../..', import.meta.url)), join(dir, 'node_modules', 'ikplay'), 'dir');
+  for (const name of ['three', '@types/three']) {
+    symlinkSync(fileURLToPath(new URL(`../../node_modules/${name}`, import.meta.url)), join(dir, 'node_modules', name));
+  }
   writeFileSync(join(dir, 'package.json'), JSON.stringify(packageJson));
   writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify(tsconfig));
   for (const [name, text] of Object.entries(files)) writeFileSync(join(dir, name), text);
@@ -167,7 +173,7 @@ function consumerProject(packageJson, tsconfig, files) {
 
 // What a TypeScript user writes: the loader with options, new ik.Scene(json), targets as three-style vectors, a batch,
 // forwardKinematics into a buffer; it prints what it computed.
-const CONSUMER = `import { loadIkplay, readVector, type BatchResults, type SceneJson, type Scene } from 'ikplay';
+const CONSUMER = `import { loadIkplay, readVector, type BatchResults, type SceneJson, type Scene, type URDFScene } from 'ikplay';
 const json: SceneJson = {
   format: 'ikplay-scene',
   version: 1,
@@ -186,6 +192,7 @@ async function main(): Promise<void> {
   const batch: BatchResults = scene.solveMany({ positions: new Float64Array([1, 1, 0]) }, { method: 'dls', warmStart: true });
   const out = scene.forwardKinematics([0, 0], { links: new Float64Array(14), effectors: new Float64Array(7) });
   const v = readVector({ x: 1, y: 2, z: 3 }, 3, 'v');
+  const urdf: URDFScene | null = null; // a class of the package, as a type
   console.log(JSON.stringify({ method, status: result.status, batch: batch.statusNames[batch.statuses[0]], x: out.effectors[0], v: Array.from(v) }));
   solver.dispose();
   scene.dispose();
@@ -194,18 +201,139 @@ main();
 `;
 const EXPECTED = { method: 'dls', status: 'converged', batch: 'converged', x: 2, v: [1, 2, 3] };
 
-for (const [label, type, compilerOptions] of [
+// ikplay/three as a three.js user writes it: three's CCDIKSolver data (typed with @types/three's IK) handed to IKSolver,
+// the helper, and sceneFromObject3D + applyPose; it prints how far the effector ended from the target and how far the
+// core's forward kinematics is from three's own world matrices.
+const THREE_CONSUMER = `import { loadIkplay } from 'ikplay';
+import { IKSolver, applyPose, sceneFromObject3D, type IKSolverOptions, type Object3DScene } from 'ikplay/three';
+import { Bone, BufferGeometry, MeshBasicMaterial, Skeleton, SkinnedMesh, Vector3 } from 'three';
+import type { CCDIKHelper, IK } from 'three/addons/animation/CCDIKSolver.js';
+async function main(): Promise<void> {
+  const ik = await loadIkplay();
+  // A root bone, a chain of three segments of 1 up the y axis ending in the effector bone, and a target bone.
+  const bones: Bone[] = [new Bone()];
+  for (let i = 0; i < 4; i++) {
+    const bone = new Bone();
+    bone.position.y = i === 0 ? 0 : 1;
+    bones[i].add(bone);
+    bones.push(bone);
+  }
+  const target = new Bone();
+  target.position.set(1, 1.5, 0.5);
+  bones[0].add(target);
+  bones.push(target);
+  const mesh = new SkinnedMesh(new BufferGeometry(), new MeshBasicMaterial());
+  mesh.add(bones[0]);
+  mesh.bind(new Skeleton(bones));
+  const iks: IK[] = [
+    {
+      target: 5,
+      effector: 4,
+      links: [
+        { index: 3, rotationMin: new Vector3(-2, -2, -2), rotationMax: new Vector3(2, 2, 2) },
+        { index: 2, limitation: new Vector3(0, 0, 1) },
+        { index: 1 },
+      ],
+      iteration: 200,
+    },
+  ];
+  const options: IKSolverOptions = { method: 'lm', solver: { positionTolerance: 1e-7 } };
+  const solver = new IKSolver(mesh, iks, options);
+  solver.update();
+  const helper: CCDIKHelper = solver.createHelper(0.05);
+  mesh.updateMatrixWorld(true);
+  const at = (i: number): Vector3 => new Vector3().setFromMatrixPosition(bones[i].matrixWorld);
+  const distance = at(4).distanceTo(at(5));
+  const hingeOff = Math.hypot(bones[2].quaternion.x, bones[2].quaternion.y); // a hinge about z keeps x = y = 0
+
+  const arm: Object3DScene = sceneFromObject3D(bones[0], {
+    joints: [bones[1], { object: bones[2], limitation: new Vector3(0, 0, 1) }, bones[3]],
+    effectors: [{ object: bones[4], name: 'tip' }],
+  });
+  const scene = ik.loadScene(arm.scene);
+  const pose = Float64Array.from({ length: arm.dof }, (_, i) => 0.2 * (i + 1) * (i % 2 ? -1 : 1));
+  applyPose(bones[0], arm, pose);
+  const [x, y, z] = scene.frames(pose).effectors[0].position;
+  const fkGap = new Vector3(x, y, z).distanceTo(at(4)); // the root bone is at the world's origin
+  console.log(JSON.stringify({ method: solver.method, distance, hingeOff, helper: helper.isObject3D, dof: arm.dof, fkGap }));
+  solver.dispose();
+  scene.dispose();
+}
+main();
+`;
+
+// <ik-figure> as a lesson page's script uses it: the tag name typed through HTMLElementTagNameMap, the events'
+// details, the methods' results (compiled only: the element needs a browser; its surface is checked against the
+// built element in tests/packed/examples.test.mjs).
+const ELEMENT_CONSUMER = `import 'ikplay/element';
+import type { IkFigure, IkFigureErrorDetail, IkFigureStepReport } from 'ikplay/element';
+import type { SolverStatus } from 'ikplay';
+export async function lesson(root: ParentNode): Promise<string> {
+  const figure = root.querySelector('ik-figure');
+  if (!figure) throw new Error('no figure');
+  const made: IkFigure = document.createElement('ik-figure');
+  made.setAttribute('preset', 'two-link');
+  const errors: number[] = [];
+  figure.addEventListener('ik-step', (event) => errors.push(event.detail.error));
+  figure.addEventListener('ik-error', (event) => {
+    const detail: IkFigureErrorDetail = event.detail;
+    console.log(detail.attribute, detail.path, detail.message);
+  });
+  figure.addEventListener('ik-stop', (event) => {
+    const status: SolverStatus = event.detail.status;
+    console.log(status, event.detail.iteration);
+  });
+  figure.addEventListener('ik-pose', (event) => console.log(event.detail.pose.join(', ')));
+  figure.addEventListener('ik-target', (event) => console.log(event.detail[0]?.position));
+  await figure.ready;
+  await figure.setSolver('dls', { damping: 0.1 });
+  const target = await figure.setTarget('hand', { position: [1.2, 0.6, 0] });
+  const report: IkFigureStepReport = await figure.step();
+  const result = await figure.solve();
+  const pose: number[] = result.pose;
+  await figure.setMode('fk');
+  const state = figure.state();
+  const hand = figure.frames()?.effectors[0];
+  const where = figure.screenOf('hand');
+  const plotted = figure.plotData()?.[0]?.length ?? 0;
+  const attributes = (customElements.get('ik-figure') as typeof IkFigure).observedAttributes;
+  return [report.iteration, result.status, result.iterations, pose.length, target.effector, state?.mode, hand?.name,
+    where?.x, plotted, attributes.length, errors.length].join(' ');
+}
+`;
+
+const SETTINGS = [
   ['bundler', 'module', { module: 'esnext', moduleResolution: 'bundler' }],
   ['node16', 'module', { module: 'node16', moduleResolution: 'node16' }],
   ['CommonJS', 'commonjs', { module: 'node16', moduleResolution: 'node16' }],
-]) {
+];
+
+/** Compiles `source` as main.ts of a fresh consumer project under one of SETTINGS (into out/); returns its folder. */
+function compileConsumer(type, compilerOptions, source, lib) {
+  const tsconfig = {
+    compilerOptions: {
+      target: 'es2022',
+      strict: true,
+      outDir: 'out',
+      types: [],
+      ...(lib && { lib }),
+      ...compilerOptions,
+    },
+  };
+  const dir = consumerProject({ name: 'consumer', type }, tsconfig, { 'main.ts': source });
+  try {
+    typeCheckIn(dir, source, false);
+  } catch (error) {
+    rmSync(dir, { recursive: true, force: true });
+    throw error;
+  }
+  return dir;
+}
+
+for (const [label, type, compilerOptions] of SETTINGS) {
   test(`a consumer compiles with tsc --strict (${label}) and runs`, () => {
-    const tsconfig = {
-      compilerOptions: { target: 'es2022', strict: true, outDir: 'out', types: [], ...compilerOptions },
-    };
-    const dir = consumerProject({ name: 'consumer', type }, tsconfig, { 'main.ts': CONSUMER });
+    const dir = compileConsumer(type, compilerOptions, CONSUMER);
     try {
-      typeCheckIn(dir, CONSUMER, false);
       const run = spawnSync(process.execPath, [join(dir, 'out', 'main.js')], { encoding: 'utf8' });
       assert.equal(run.status, 0, run.stderr);
       assert.deepEqual(JSON.parse(run.stdout), EXPECTED);
@@ -213,7 +341,66 @@ for (const [label, type, compilerOptions] of [
       rmSync(dir, { recursive: true, force: true });
     }
   });
+
+  test(`an ikplay/three consumer (@types/three, CCDIKSolver's data) compiles with tsc --strict (${label}) and runs`, () => {
+    // Under CommonJS settings @types/three 0.187 needs two things of its own: its addons are ES modules only, so a type
+    // import of one names its resolution mode, and its CommonJS entry (build/three.d.cts re-exports an ES module)
+    // fails TS1479 by itself, so the library check is skipped (the declarations are checked in the other settings).
+    const commonjs = type === 'commonjs';
+    const source = commonjs
+      ? THREE_CONSUMER.replace(/(from 'three\/addons\/[\w/.]+')/, "$1 with { 'resolution-mode': 'import' }")
+      : THREE_CONSUMER;
+    assert.ok(!commonjs || source !== THREE_CONSUMER);
+    const dir = compileConsumer(type, { ...compilerOptions, ...(commonjs && { skipLibCheck: true }) }, source);
+    try {
+      const run = spawnSync(process.execPath, [join(dir, 'out', 'main.js')], { encoding: 'utf8' });
+      assert.equal(run.status, 0, run.stderr);
+      const out = JSON.parse(run.stdout);
+      assert.equal(out.method, 'lm');
+      assert.equal(out.helper, true);
+      assert.equal(out.dof, 7); // two bones of three Euler joints and one hinge
+      assert.ok(out.distance < 1e-6, `the effector bone ends ${out.distance} from the target bone`);
+      assert.ok(out.hingeOff < 1e-12, `the hinge bone turned off its axis: ${out.hingeOff}`);
+      assert.ok(out.fkGap < 1e-12, `the core's FK is ${out.fkGap} from three's world matrix`);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+
+  test(`an ikplay/element consumer (HTMLElementTagNameMap, the events' details) compiles with tsc --strict (${label})`, () => {
+    rmSync(compileConsumer(type, compilerOptions, ELEMENT_CONSUMER, ['es2022', 'dom']), {
+      recursive: true,
+      force: true,
+    });
+  });
 }
+
+test('the element’s declarations refuse what the element does not have: an unknown mode, a detail field, a method', () => {
+  const files = {
+    'mode.ts': `import type {} from 'ikplay/element';\nexport const m = document.createElement('ik-figure').setMode('walk');\n`,
+    'detail.ts': `import type {} from 'ikplay/element';\ndocument.createElement('ik-figure').addEventListener('ik-stop', (e) => e.detail.pose);\n`,
+    'method.ts': `import type {} from 'ikplay/element';\nexport const j = document.createElement('ik-figure').jacobian();\n`,
+  };
+  const tsconfig = {
+    compilerOptions: {
+      target: 'es2022',
+      strict: true,
+      noEmit: true,
+      types: [],
+      lib: ['es2022', 'dom'],
+      module: 'nodenext',
+    },
+  };
+  const dir = consumerProject({ name: 'consumer', type: 'module' }, tsconfig, files);
+  try {
+    const r = spawnSync(process.execPath, [tsc, '-p', dir], { encoding: 'utf8' });
+    assert.match(r.stdout, /mode\.ts\(2,\d+\): error TS2345/, r.stdout); // not assignable to IkFigureMode
+    assert.match(r.stdout, /detail\.ts\(2,\d+\): error TS2339/, r.stdout); // no `pose` on IkFigureStopDetail
+    assert.match(r.stdout, /method\.ts\(2,\d+\): error TS2339/, r.stdout); // no such method
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
 
 test('what does not exist at run time does not typecheck: a value import of Scene, new ik.Scene() without json', () => {
   const files = {
@@ -231,13 +418,18 @@ test('what does not exist at run time does not typecheck: a value import of Scen
   }
 });
 
-test('the CommonJS declarations (index.d.cts) declare exactly the values the entry exports', async () => {
-  const runtime = Object.keys(await import('ikplay')).sort();
-  const text = readFileSync(new URL('../../wasm_bindings/index.d.cts', import.meta.url), 'utf8');
-  const declared = [...text.matchAll(/^export declare const (\w+)/gm)].map((m) => m[1]);
-  if (/^export default /m.test(text)) declared.push('default');
-  assert.deepEqual(declared.sort(), runtime);
-});
+for (const [entry, file] of [
+  ['ikplay', 'index.d.cts'],
+  ['ikplay/three', 'three.d.cts'],
+]) {
+  test(`the CommonJS declarations (${file}) declare exactly the values ${entry} exports`, async () => {
+    const runtime = Object.keys(await import(entry)).sort();
+    const text = readFileSync(new URL(`../../wasm_bindings/${file}`, import.meta.url), 'utf8');
+    const declared = [...text.matchAll(/^export declare const (\w+)/gm)].map((m) => m[1]);
+    if (/^export default /m.test(text)) declared.push('default');
+    assert.deepEqual(declared.sort(), runtime);
+  });
+}
 
 /** Compiles the project in `dir` (emitting unless `noEmit`); a failure quotes tsc's output. */
 function typeCheckIn(dir, source, noEmit) {

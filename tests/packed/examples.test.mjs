@@ -1,9 +1,11 @@
 // The package as users get it: `npm pack` once, the tarball installed into fresh projects, and every example of
-// examples/ run from there: the Node ones with node, the browser ones built by Vite and by esbuild and opened in
-// headless Chromium, the batch example type-checked with tsc --strict against the tarball's declarations, the bin run.
-// The npm cache holds the tarball's own dependencies (from the repository's `npm ci`) but no registry metadata for
-// three or vite, so an offline install cannot resolve those: three is linked from the repository's node_modules and
-// the repository's vite, esbuild and tsc run against the projects.
+// examples/ run from there: the Node ones with node (node-batch also as a webpack 5 bundle for Node), the browser
+// ones built by Vite, by webpack 5 and by esbuild and opened in headless Chromium, the batch example type-checked with
+// tsc --strict against the tarball's declarations, the bin run, and ikplay/element's declarations checked against the
+// built element's surface in Chromium. The tarball's one dependency (@xmldom/xmldom) comes from the npm cache where
+// the repository's `npm ci` left it (`--prefer-offline`: `npm ci` caches the package but not always its registry
+// metadata, which an `--offline` install needs). Nothing else is installed into the projects: three is linked from
+// the repository's node_modules and the repository's vite, webpack, esbuild and tsc run against the projects.
 import assert from 'node:assert/strict';
 import { execFile as execFileCallback, execFileSync, spawnSync } from 'node:child_process';
 import {
@@ -11,6 +13,7 @@ import {
   copyFileSync,
   mkdirSync,
   mkdtempSync,
+  readdirSync,
   readFileSync,
   rmSync,
   symlinkSync,
@@ -40,9 +43,35 @@ function project(name, exampleNames) {
   const dir = join(work, name);
   mkdirSync(dir);
   writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: `user-${name}`, private: true, type: 'module' }));
-  execFileSync('npm', ['install', tarball, '--offline', ...quiet], { cwd: dir });
+  execFileSync('npm', ['install', tarball, '--prefer-offline', ...quiet], { cwd: dir });
   for (const example of exampleNames) cpSync(join(examples, example), join(dir, example), { recursive: true });
   return dir;
+}
+
+/**
+ * webpack 5 with nothing but an entry and an output folder (`webpack/` in the example), as a user's first config: the
+ * package must need no loader, rule or copy step. A web build gets the example's index.html beside its bundle.
+ * Anything webpack warns about fails the build.
+ */
+async function webpack(dir, example, { target = 'web', entry = './main.js', filename = 'main.js' } = {}) {
+  const cwd = join(dir, example);
+  const config = {
+    mode: 'production',
+    target,
+    entry,
+    // A .cjs bundle for Node: the projects are `"type": "module"`, and webpack's Node output is CommonJS.
+    output: { path: join(cwd, 'webpack'), filename, chunkFilename: filename.replace(/^[^.]+/, '[id]') },
+    performance: { hints: false }, // three.js alone is past webpack's size hint
+    stats: 'errors-warnings',
+  };
+  writeFileSync(join(cwd, 'webpack.config.cjs'), `module.exports = ${JSON.stringify(config, null, 2)};\n`);
+  const { stdout, stderr } = await execFile(
+    process.execPath,
+    [bin('webpack-cli', 'bin/cli.js'), '--config', 'webpack.config.cjs'],
+    { cwd },
+  );
+  assert.doesNotMatch(stdout + stderr, /WARNING|ERROR/, `webpack ${example}: ${stdout}${stderr}`);
+  if (target === 'web') copyFileSync(join(cwd, 'index.html'), join(cwd, 'webpack', 'index.html'));
 }
 
 before(async () => {
@@ -64,7 +93,15 @@ before(async () => {
     ['main.js', 'solver.worker.js', '--bundle', '--format=esm', '--log-level=warning', `--outdir=${out}`],
     { cwd: join(web, 'web-worker') },
   );
-  await Promise.all([vite('three-arm'), vite('skinned-mesh'), vite('web-worker'), esbuild]);
+  await Promise.all([
+    vite('three-arm'),
+    vite('skinned-mesh'),
+    vite('web-worker'),
+    esbuild,
+    webpack(node, 'node-batch', { target: 'node', entry: './batch.mjs', filename: 'batch.cjs' }),
+    webpack(web, 'skinned-mesh'),
+    webpack(web, 'web-worker'),
+  ]);
   mkdirSync(join(out, 'dist'));
   copyFileSync(
     join(web, 'node_modules/ikplay/wasm_bindings/dist/ikplay_core.wasm'),
@@ -79,13 +116,12 @@ after(async () => {
   if (work) rmSync(work, { recursive: true, force: true });
 });
 
-test('node-batch: every reachable target converged (the printed pose puts the hand there), the far one unreachable', () => {
-  const out = execFileSync(process.execPath, ['node-batch/batch.mjs'], { cwd: node, encoding: 'utf8' });
+/** node-batch's output checked by planar forward kinematics of its 1, 0.8, 0.5 arm, by hand. */
+function checkBatch(out) {
   const rows = [...out.matchAll(/^target (\d) \[(.+?)\]: (\S+), distance (\S+), pose (.+)$/gm)];
   assert.equal(rows.length, 9, out);
   for (const [, i, target, status, , pose] of rows) {
     const [x, y] = target.split(',').map(Number);
-    // Planar forward kinematics of the 1, 0.8, 0.5 arm, by hand.
     let angle = 0;
     let hand = [0, 0];
     pose.split(',').forEach((q, j) => {
@@ -102,6 +138,17 @@ test('node-batch: every reachable target converged (the printed pose puts the ha
     }
   }
   assert.match(out, /^Error: effectors\[0\]: must name an effector of the scene, got "claw"$/m);
+}
+
+test('node-batch: every reachable target converged (the printed pose puts the hand there), the far one unreachable', () => {
+  checkBatch(execFileSync(process.execPath, ['node-batch/batch.mjs'], { cwd: node, encoding: 'utf8' }));
+});
+
+test('node-batch (webpack 5, target node): the bundle, run from another folder, loads the .wasm webpack emitted', () => {
+  const out = join(node, 'node-batch', 'webpack');
+  const emitted = readdirSync(out).filter((f) => f.endsWith('.wasm'));
+  assert.equal(emitted.length, 1, `one .wasm beside the bundle: ${readdirSync(out)}`);
+  checkBatch(execFileSync(process.execPath, [join(out, 'batch.cjs')], { cwd: work, encoding: 'utf8' }));
 });
 
 test('urdf-robot: the UR5 converges, its joints printed by URDF name in document order and the tool on target', () => {
@@ -195,31 +242,37 @@ test('three-arm (Vite): the hand follows the mouse onto the target', async () =>
   await page.close();
 });
 
-test('skinned-mesh (Vite): ikplay/three’s IKSolver, swapped in for CCDIKSolver, keeps the effector on the moving target', async () => {
-  const page = await open('skinned-mesh/dist/index.html');
-  // Twenty frames in a row with the effector within 0.05 (the chain is 24 long) of the target bone.
-  const distances = await page.evaluate(
-    () =>
-      new Promise((resolve) => {
-        const seen = [];
-        const read = () => {
-          const m = document.getElementById('status').textContent.match(/^dls: effector (\S+) from the target$/);
-          if (m) seen.push(Number(m[1]));
-          if (seen.length < 20) requestAnimationFrame(read);
-          else resolve(seen);
-        };
-        read();
-      }),
-  );
-  assert.ok(Math.max(...distances) < 0.05, JSON.stringify(distances));
-  await page.screenshot({ path: join(artifacts, 'packed-skinned-mesh.png') });
-  assert.deepEqual(page.errors, []);
-  await page.close();
-});
+for (const [bundler, folder] of [
+  ['Vite', 'dist'],
+  ['webpack 5', 'webpack'],
+]) {
+  test(`skinned-mesh (${bundler}): ikplay/three’s IKSolver, swapped in for CCDIKSolver, keeps the effector on the moving target`, async () => {
+    const page = await open(`skinned-mesh/${folder}/index.html`);
+    // Twenty frames in a row with the effector within 0.05 (the chain is 24 long) of the target bone.
+    const distances = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const seen = [];
+          const read = () => {
+            const m = document.getElementById('status').textContent.match(/^dls: effector (\S+) from the target$/);
+            if (m) seen.push(Number(m[1]));
+            if (seen.length < 20) requestAnimationFrame(read);
+            else resolve(seen);
+          };
+          read();
+        }),
+    );
+    assert.ok(Math.max(...distances) < 0.05, JSON.stringify(distances));
+    await page.screenshot({ path: join(artifacts, `packed-skinned-mesh${folder === 'dist' ? '' : '-webpack'}.png`) });
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  });
+}
 
 for (const [bundler, path] of [
   ['Vite', 'web-worker/dist/index.html'],
   ['esbuild', 'web-worker/esbuild/index.html'],
+  ['webpack 5', 'web-worker/webpack/index.html'],
 ]) {
   test(`web-worker (${bundler}): 2,000 targets solved in a module worker`, async () => {
     const page = await open(path);
@@ -233,3 +286,127 @@ for (const [bundler, path] of [
     await page.close();
   });
 }
+
+// ikplay/element's declarations (element.d.ts, element.d.cts) against the element the tarball ships, as Chromium sees
+// it: the module's exports, the class's own methods, getters and statics, observedAttributes, the values mode, view,
+// theme and controls take (read from the errors an unknown value gets: they list the allowed ones), the keys of what
+// step(), solve() and state() return and of each event's detail. tsc then checks that the declarations name exactly
+// these. The event names are the ones ik-figure.js emits (its one #emit helper dispatches every event).
+const SURFACE_PAGE = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>ik-figure surface</title><link rel="icon" href="data:,"></head>
+<body>
+<ik-figure id="figure" preset="two-link" mode="ik" solver="dls" target="1.2,0.6,0" controls="step play reset status sliders"></ik-figure>
+<script type="module">
+  const events = JSON.parse(document.body.dataset.events);
+  window.surface = (async () => {
+    const element = await import('./node_modules/ikplay/wasm_bindings/dist/ikplay-element.js');
+    const { IkFigure } = element;
+    const figure = document.getElementById('figure');
+    await figure.ready;
+    const details = {};
+    for (const type of events) figure.addEventListener(type, (e) => (details[type] ??= Object.keys(e.detail)));
+    const step = await figure.step();
+    const solved = await figure.solve();
+    const state = figure.state();
+    await figure.setMode('fk');
+    const slider = figure.shadowRoot.querySelector('input[type=range][data-joint]');
+    slider.value = '0.5';
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+    const allowed = {};
+    for (const name of ['mode', 'view', 'theme', 'controls']) {
+      const error = new Promise((resolve) => figure.addEventListener('ik-error', (e) => resolve(e.detail), { once: true }));
+      figure.setAttribute(name, 'nope');
+      const { path, message } = await error;
+      allowed[name] = { path, values: message.match(/is not one of (.+)$/)?.[1].split(', ') ?? message };
+      figure.removeAttribute(name);
+    }
+    const own = (o) => Object.getOwnPropertyNames(o).map((n) => [n, Object.getOwnPropertyDescriptor(o, n)]);
+    const members = own(IkFigure.prototype).filter(([n]) => n !== 'constructor');
+    return {
+      exports: Object.keys(element),
+      defined: customElements.get('ik-figure') === IkFigure,
+      methods: members.filter(([, d]) => typeof d.value === 'function').map(([n]) => n),
+      getters: members.filter(([, d]) => d.get).map(([n]) => n),
+      statics: own(IkFigure).map(([n]) => n).filter((n) => !['length', 'name', 'prototype'].includes(n)),
+      observed: IkFigure.observedAttributes,
+      allowed,
+      keys: { step: Object.keys(step), solved: Object.keys(solved), state: Object.keys(state) },
+      details,
+    };
+  })();
+</script>
+</body></html>`;
+
+test('ikplay/element’s declarations name exactly the built <ik-figure>’s surface (Chromium) and type-check it', async () => {
+  const source = readFileSync(join(repo, 'web/element/ik-figure.js'), 'utf8');
+  const events = [...new Set([...source.matchAll(/#emit\('([\w-]+)'/g)].map((m) => m[1]))];
+  assert.ok(events.length >= 5, `ik-figure.js emits ${events}`);
+  writeFileSync(
+    join(web, 'element-surface.html'),
+    SURFACE_PAGE.replace('<body>', `<body data-events='${JSON.stringify(events)}'>`),
+  );
+  const page = await open('element-surface.html');
+  const surface = await page.evaluate(() => window.surface);
+  await page.close();
+  assert.deepEqual(page.errors, []);
+  assert.deepEqual(surface.exports, ['IkFigure']);
+  assert.ok(surface.defined, 'importing ikplay/element defines <ik-figure> as its IkFigure');
+  for (const [name, { path, values }] of Object.entries(surface.allowed)) {
+    assert.equal(path, name);
+    assert.ok(Array.isArray(values) && values.length > 1, `${name}: the error lists the allowed values: ${values}`);
+  }
+  // The four events a figure fires here (ik-target needs a drag of the gizmo: its detail is checked by type only).
+  assert.deepEqual(Object.keys(surface.details).sort(), ['ik-error', 'ik-pose', 'ik-step', 'ik-stop']);
+
+  const union = (names) => (names.length ? names.map((n) => JSON.stringify(n)).join(' | ') : 'never');
+  const check = `import type * as E from 'ikplay/element';
+type Same<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
+type Own<T> = Exclude<keyof T, keyof HTMLElement>;
+type MethodsOf<T> = { [K in Own<T>]: T[K] extends (...args: never[]) => unknown ? K : never }[Own<T>];
+const methods: Same<MethodsOf<E.IkFigure>, ${union(surface.methods)}> = true;
+const getters: Same<Exclude<Own<E.IkFigure>, MethodsOf<E.IkFigure>>, ${union(surface.getters)}> = true;
+const statics: Same<Exclude<keyof typeof E.IkFigure, 'prototype'>, ${union(surface.statics)}> = true;
+const observed: Same<(typeof E.IkFigure)['observedAttributes'][number], ${union(surface.observed)}> = true;
+const observedType: Same<E.IkFigureObservedAttribute, ${union(surface.observed)}> = true;
+const modes: Same<E.IkFigureMode, ${union(surface.allowed.mode.values)}> = true;
+const views: Same<E.IkFigureView, ${union(surface.allowed.view.values)}> = true;
+const themes: Same<E.IkFigureTheme, ${union(surface.allowed.theme.values)}> = true;
+const controls: Same<E.IkFigureControl, ${union(surface.allowed.controls.values)}> = true;
+const events: Same<Exclude<keyof E.IkFigureEventMap, keyof HTMLElementEventMap>, ${union(events)}> = true;
+const step: Same<keyof E.IkFigureStepReport, ${union(surface.keys.step)}> = true;
+const solved: Same<keyof E.IkFigureSolveResult, ${union(surface.keys.solved)}> = true;
+const state: Same<keyof E.IkFigureState, ${union(surface.keys.state)}> = true;
+const stepEvent: Same<keyof E.IkFigureEventMap['ik-step']['detail'], ${union(surface.details['ik-step'])}> = true;
+const stop: Same<keyof E.IkFigureEventMap['ik-stop']['detail'], ${union(surface.details['ik-stop'])}> = true;
+const pose: Same<keyof E.IkFigureEventMap['ik-pose']['detail'], ${union(surface.details['ik-pose'])}> = true;
+const error: Same<keyof E.IkFigureEventMap['ik-error']['detail'], ${union(surface.details['ik-error'])}> = true;
+const tag: Same<HTMLElementTagNameMap['ik-figure'], E.IkFigure> = true;
+`;
+  writeFileSync(join(web, 'element-check.ts'), check);
+  writeFileSync(
+    join(web, 'tsconfig.json'),
+    JSON.stringify({
+      compilerOptions: {
+        target: 'es2022',
+        module: 'esnext',
+        moduleResolution: 'bundler',
+        lib: ['es2022', 'dom'],
+        strict: true,
+        noEmit: true,
+        types: [],
+      },
+      files: ['element-check.ts'],
+    }),
+  );
+  const tsc = spawnSync(process.execPath, [bin('typescript', 'bin/tsc'), '-p', web], { encoding: 'utf8' });
+  const lines = check.split('\n');
+  const quoted = [...tsc.stdout.matchAll(/element-check\.ts\((\d+),\d+\)/g)].map((m) => lines[m[1] - 1]);
+  assert.equal(tsc.status, 0, [tsc.stdout, ...quoted].join('\n'));
+
+  // The CommonJS declarations declare the same values.
+  const cts = readFileSync(join(web, 'node_modules/ikplay/wasm_bindings/element.d.cts'), 'utf8');
+  assert.deepEqual(
+    [...cts.matchAll(/^export declare const (\w+)/gm)].map((m) => m[1]),
+    surface.exports,
+  );
+});

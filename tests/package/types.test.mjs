@@ -375,6 +375,44 @@ for (const [label, type, compilerOptions] of SETTINGS) {
   });
 }
 
+test('three.d.ts declares exactly the members IKSolver and Object3DScene have at run time', async () => {
+  const THREE = await import('three');
+  const { IKSolver, Object3DScene, sceneFromObject3D } = await import('ikplay/three');
+  const bones = [new THREE.Bone(), new THREE.Bone(), new THREE.Bone()];
+  bones[0].add(bones[1]);
+  bones[1].add(bones[2]);
+  bones[2].position.y = 1;
+  const mesh = new THREE.SkinnedMesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial());
+  mesh.add(bones[0]);
+  mesh.bind(new THREE.Skeleton(bones));
+  const solver = new IKSolver(mesh, [{ target: 0, effector: 2, links: [{ index: 1 }] }]);
+  const euler = sceneFromObject3D(bones[0], { joints: [bones[1]], effectors: [bones[2]] });
+  const hinge = sceneFromObject3D(bones[0], { joints: [{ object: bones[1], limitation: new THREE.Vector3(0, 0, 1) }] });
+  solver.dispose();
+  // Fields named with a leading underscore are the class's own bookkeeping, not declared.
+  const fields = (o) => Object.keys(o).filter((k) => !k.startsWith('_'));
+  const methods = (C) => Object.getOwnPropertyNames(C.prototype).filter((k) => k !== 'constructor');
+  const source = `import type { IKSolver, Object3DScene } from 'ikplay/three';
+type Same<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
+type MethodsOf<T> = { [K in keyof T]: T[K] extends (...args: never[]) => unknown ? K : never }[keyof T];
+type FieldsOf<T> = Exclude<keyof T, MethodsOf<T>>;
+export const solverMethods: Same<MethodsOf<IKSolver>, ${union(methods(IKSolver))}> = true;
+export const solverFields: Same<FieldsOf<IKSolver>, ${union(fields(solver))}> = true;
+export const sceneMethods: Same<MethodsOf<Object3DScene>, ${union(methods(Object3DScene))}> = true;
+export const sceneFields: Same<FieldsOf<Object3DScene>, ${union(fields(euler))}> = true;
+export const joint: Same<keyof Object3DScene['joints'][number], ${union(new Set([...fields(euler.joints[0]), ...fields(hinge.joints[0])]))}> = true;
+`;
+  const tsconfig = {
+    compilerOptions: { target: 'es2022', strict: true, noEmit: true, types: [], module: 'nodenext' },
+  };
+  const dir = consumerProject({ name: 'consumer', type: 'module' }, tsconfig, { 'main.ts': source });
+  try {
+    typeCheckIn(dir, source, true);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
 test('the element’s declarations refuse what the element does not have: an unknown mode, a detail field, a method', () => {
   const files = {
     'mode.ts': `import type {} from 'ikplay/element';\nexport const m = document.createElement('ik-figure').setMode('walk');\n`,

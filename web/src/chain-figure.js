@@ -7,8 +7,11 @@ import { screwGeometry } from './screw-glyph.js';
 
 const Y = new THREE.Vector3(0, 1, 0);
 const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16, 1);
-const unitSphere = new THREE.SphereGeometry(1, 20, 12);
+const unitSphere = new THREE.SphereGeometry(1, 16, 10);
 const unitBox = new THREE.BoxGeometry(1, 1, 1);
+// Ghosts are thin and faint: coarser tubes and dots (software WebGL pays per triangle and per shaded pixel).
+const ghostCylinder = new THREE.CylinderGeometry(1, 1, 1, 8, 1);
+const ghostSphere = new THREE.SphereGeometry(1, 10, 6);
 
 export const COLORS = {
   bone: 0x9aa9bb,
@@ -94,115 +97,163 @@ export function measureScene(scene, fk) {
 /** One material per role; a ghost draws its bones and effectors in `color`, everything at `opacity`. */
 function figureMaterials(ghost, color, opacity) {
   const transparent = opacity < 1;
-  const mat = (c) => standard(c, { transparent, opacity, depthWrite: !transparent });
+  const extra = { transparent, opacity, depthWrite: !transparent };
+  // A ghost's faint shading needs no specular term: Lambert costs less per pixel.
+  const mat = (c) => (ghost ? new THREE.MeshLambertMaterial({ color: c, ...extra }) : standard(c, extra));
   return {
-    bone: mat(ghost ? color : COLORS.bone),
-    selected: mat(COLORS.selected),
-    revolute: mat(COLORS.revolute),
-    prismatic: mat(COLORS.prismatic),
+    // White: the instanced parts take their colours from their instances (COLORS, or the ghost's colour).
+    instanced: mat(0xffffff),
     helical: mat(COLORS.helical),
-    fixed: mat(COLORS.fixed),
     limit: mat(COLORS.limit),
-    effector: mat(ghost ? color : COLORS.effector),
-    path: mat(COLORS.path),
-    current: mat(COLORS.current),
   };
 }
+
+/**
+ * `count` copies of `geometry` in one draw call, each picking its link (`links[instance]`) and coloured per instance.
+ * Never frustum-culled: its bounds move with every pose (and a raycast recomputes them when they are reset to null).
+ */
+function instanced(geometry, material, links) {
+  const mesh = new THREE.InstancedMesh(geometry, material, Math.max(1, links.length));
+  mesh.count = links.length;
+  mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+  mesh.frustumCulled = false;
+  mesh.userData.links = links;
+  return mesh;
+}
+
+const HIDDEN = new THREE.Matrix4().makeScale(0, 0, 0);
+const color = new THREE.Color();
+
+/** The 6 points and colours of one frame's axes (three's AxesHelper: x red, y green, z blue), as line segments. */
+const AXES = new THREE.AxesHelper(1);
+const AXES_POINTS = AXES.geometry.getAttribute('position');
+const AXES_COLORS = AXES.geometry.getAttribute('color').array;
 
 export class ChainFigure extends THREE.Group {
   /**
    * `ghost`: thin bones and effector dots only, in `color` at `opacity` (for ghost poses, race and solutions).
+   *
+   * Drawn in a few draw calls whatever the chain's length (software WebGL pays per call): the bones, the joint spheres,
+   * the revolute discs, the prismatic rails and the effector marks are one InstancedMesh each, the frames' axes one
+   * set of line segments; only helical glyphs (a geometry each) are meshes of their own. The frame and effector labels
+   * hang on empty anchors moved with their frames.
    */
-  constructor(scene, size, { ghost = false, color = COLORS.bone, opacity = 1 } = {}) {
+  constructor(scene, size, { ghost = false, color: tint = COLORS.bone, opacity = 1 } = {}) {
     super();
     this.scene = scene;
     this.ghost = ghost;
+    this.tint = ghost ? tint : COLORS.bone;
     this.radius = ghost ? size.radius * 0.6 : size.radius;
-    this.materials = figureMaterials(ghost, color, opacity);
+    this.reach = size.reach;
+    this.materials = figureMaterials(ghost, tint, opacity);
     this.emphasis = { path: new Set(), current: -1 };
-    this.bones = []; // { mesh, from: link index or -1 (root), to: link index, toEffector: effector index, owner }
-    this.joints = []; // per link: { sphere, glyph, axis, type, pitch }
+    this.atLimit = new Set();
     this.pitches = ghost ? new Map() : helicalPitches(scene);
-    this.effectorMarks = [];
-    this.frameAxes = [];
     this.labels = [];
-    this.pickables = [];
     this.selected = -1;
+    this.frameAxes = []; // per link: the anchor its K label hangs on (at the link's frame)
+    this.effectorMarks = []; // per effector: the anchor its name label hangs on
 
-    scene.links.forEach((link, i) => {
-      this.#addBone(link.parent, i, -1, link.parent);
-      this.#addJoint(link, i, size.reach);
-    });
-    scene.effectors.forEach((effector, e) => {
-      this.#addBone(effector.link, -1, e, effector.link);
-      this.#addEffectorMark(effector);
-    });
-    if (!ghost) this.#addFrames(size.reach);
-  }
+    // Bones: from link `from` (-1: the root) to link `to` or effector `toEffector`; picking one selects `owner`.
+    this.bones = [
+      ...scene.links.map((link, i) => ({ from: link.parent, to: i, toEffector: -1, owner: link.parent })),
+      ...scene.effectors.map((e, k) => ({ from: e.link, to: -1, toEffector: k, owner: e.link })),
+    ];
+    this.boneMesh = instanced(
+      ghost ? ghostCylinder : unitCylinder,
+      this.materials.instanced,
+      this.bones.map((b) => b.owner),
+    );
+    this.add(this.boneMesh);
+    this.pickables = [this.boneMesh];
 
-  /** A bone from link `from` (-1: the root) to link `to` or effector `toEffector`; picking it selects `owner`. */
-  #addBone(from, to, toEffector, owner) {
-    const mesh = new THREE.Mesh(unitCylinder, this.materials.bone);
-    mesh.userData.link = owner;
-    this.add(mesh);
-    this.bones.push({ mesh, from, to, toEffector, owner });
-    if (owner >= 0) this.pickables.push(mesh);
-  }
-
-  /** Link `i`'s joint: a sphere at its frame and, unless fixed, its type's glyph (GLYPHS). */
-  #addJoint(link, i, reach) {
-    const r = this.radius;
-    // Ghosts draw bones only: many of them play at once on long chains.
-    const sphere = new THREE.Mesh(unitSphere, this.materials.bone);
-    sphere.scale.setScalar(r * 1.15);
-    sphere.userData.link = i;
-    sphere.visible = !this.ghost;
-    this.add(sphere);
-    if (!this.ghost) this.pickables.push(sphere);
-    const joint = {
-      sphere,
-      glyph: null,
+    // Joints: a sphere at each frame (not on ghosts: many of them play at once on long chains) and its type's glyph.
+    this.joints = scene.links.map((link) => ({
       axis: new THREE.Vector3(...link.joint.axis).normalize(),
       type: link.joint.type,
       pitch: this.pitches.get(link.name) ?? 0,
-    };
-    const style = GLYPHS[link.joint.type];
-    if (!this.ghost && style) {
-      const glyph = new THREE.Mesh(style.geometry(r, reach, joint.pitch), this.materials[link.joint.type]);
-      glyph.scale.set(...style.scale(r, reach));
-      glyph.userData.link = i;
-      glyph.userData.ownGeometry = Boolean(style.own);
-      this.add(glyph);
-      this.pickables.push(glyph);
-      joint.glyph = glyph;
+      position: new THREE.Vector3(),
+      glyph: null, // { mesh, instance } of an instanced glyph, or { mesh } of a helical one
+    }));
+    if (!ghost) {
+      this.sphereMesh = instanced(
+        unitSphere,
+        this.materials.instanced,
+        scene.links.map((_, i) => i),
+      );
+      this.add(this.sphereMesh);
+      this.pickables.push(this.sphereMesh);
+      this.glyphMeshes = {};
+      for (const type of ['revolute', 'prismatic']) {
+        const links = scene.links.flatMap((l, i) => (l.joint.type === type ? [i] : []));
+        if (!links.length) continue;
+        const mesh = instanced(GLYPHS[type].geometry(), this.materials.instanced, links);
+        links.forEach((i, instance) => (this.joints[i].glyph = { mesh, instance }));
+        this.glyphMeshes[type] = mesh;
+        this.add(mesh);
+        this.pickables.push(mesh);
+      }
+      this.joints.forEach((joint, i) => {
+        if (joint.type !== 'helical') return;
+        const mesh = new THREE.Mesh(
+          GLYPHS.helical.geometry(this.radius, size.reach, joint.pitch),
+          this.materials.helical,
+        );
+        mesh.userData.link = i;
+        this.add(mesh);
+        this.pickables.push(mesh);
+        joint.glyph = { mesh };
+      });
     }
-    this.joints.push(joint);
+
+    this.markMesh = instanced(
+      ghost ? ghostSphere : unitSphere,
+      this.materials.instanced,
+      scene.effectors.map((e) => e.link),
+    );
+    this.add(this.markMesh);
+    scene.effectors.forEach(() => {
+      const anchor = new THREE.Object3D();
+      this.add(anchor);
+      this.effectorMarks.push(anchor);
+    });
+    if (!ghost) this.#addFrames(size.reach);
+    this.#paint();
   }
 
-  #addEffectorMark(effector) {
-    const mark = new THREE.Mesh(unitSphere, this.materials.effector);
-    mark.scale.setScalar(this.radius * (this.ghost ? 1.6 : 1.8));
-    mark.userData.link = effector.link;
-    this.add(mark);
-    this.effectorMarks.push(mark);
+  /** The link a raycast hit on one of `pickables` picks. */
+  linkOf(hit) {
+    const { links } = hit.object.userData;
+    return links ? (links[hit.instanceId] ?? -1) : (hit.object.userData.link ?? -1);
   }
 
   /** The frames K0 (root), K1, ... as axes with their labels, and the effectors' name labels. */
   #addFrames(reach) {
     const { scene } = this;
     const axesSize = Math.max(reach * 0.07, this.radius * 4);
+    this.axesSizes = [axesSize * 1.6, ...scene.links.map(() => axesSize)];
+    const vertices = this.axesSizes.length * 6;
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(vertices * 3), 3));
+    const colors = new Float32Array(vertices * 3);
+    for (let f = 0; f < this.axesSizes.length; f++) colors.set(AXES_COLORS, f * 18);
+    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+    geometry.getAttribute('position').setUsage(THREE.DynamicDrawUsage);
+    this.axesLines = new THREE.LineSegments(geometry, AXES.material);
+    this.axesLines.frustumCulled = false;
+    this.add(this.axesLines);
     const root = new THREE.Group();
     root.position.set(...scene.root.position);
     root.quaternion.set(...scene.root.quaternion);
-    root.add(new THREE.AxesHelper(axesSize * 1.6));
     root.add(this.#label('K0', 'frame root', 0, undefined, { frame: 0, keep: true }));
     this.add(root);
     this.rootFrame = root;
+    this.#placeAxes(0, root.position, root.quaternion);
     // Frames that always coincide with their parent's (no translation, a joint that never carries its frame along
     // its axis) share one label.
     const labelOf = [];
     scene.links.forEach((link, i) => {
-      const axes = new THREE.AxesHelper(axesSize);
+      const anchor = new THREE.Group();
       const travels = GLYPHS[link.joint.type]?.travel(1, this.joints[i].pitch);
       const coincident = link.parent >= 0 && !travels && Math.hypot(...link.origin.position) < 1e-9;
       if (coincident) {
@@ -211,14 +262,27 @@ export class ChainFigure extends THREE.Group {
         labelOf[i].element.title += `, ${link.name}`;
       } else {
         labelOf[i] = this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name, { frame: i + 1, link: i });
-        axes.add(labelOf[i]);
+        anchor.add(labelOf[i]);
       }
-      this.add(axes);
-      this.frameAxes.push(axes);
+      this.add(anchor);
+      this.frameAxes.push(anchor);
     });
     scene.effectors.forEach((effector, e) => {
       this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0, undefined, { keep: true }));
     });
+  }
+
+  /** Writes frame `f`'s axes (0: the root, i + 1: link i) at `position`, turned by `quaternion`. */
+  #placeAxes(f, position, quaternion) {
+    const attribute = this.axesLines.geometry.getAttribute('position');
+    const out = attribute.array;
+    const size = this.axesSizes[f];
+    const v = new THREE.Vector3();
+    for (let k = 0; k < 6; k++) {
+      v.fromBufferAttribute(AXES_POINTS, k).multiplyScalar(size).applyQuaternion(quaternion).add(position);
+      v.toArray(out, (f * 6 + k) * 3);
+    }
+    attribute.needsUpdate = true;
   }
 
   /** `data.frame`: the K number; `data.link`: the link it names; `data.keep`: never thinned out. */
@@ -236,36 +300,68 @@ export class ChainFigure extends THREE.Group {
     const a = new THREE.Vector3();
     const b = new THREE.Vector3();
     const q = new THREE.Quaternion();
+    const turn = new THREE.Quaternion();
+    const at = new THREE.Vector3();
+    const s = new THREE.Vector3();
+    const m = new THREE.Matrix4();
     const root = new THREE.Vector3(...this.scene.root.position);
-    for (const { mesh, from, to, toEffector } of this.bones) {
+    this.bones.forEach(({ from, to, toEffector }, k) => {
       if (from < 0) a.copy(root);
       else frameAt(fk.links, from, a);
       if (toEffector >= 0) frameAt(fk.effectors, toEffector, b);
       else frameAt(fk.links, to, b);
       const length = a.distanceTo(b);
-      mesh.visible = length > 1e-9;
-      if (!mesh.visible) continue;
-      mesh.position.addVectors(a, b).multiplyScalar(0.5);
-      mesh.quaternion.setFromUnitVectors(Y, b.sub(a).divideScalar(length));
-      mesh.scale.set(this.radius, length, this.radius);
-    }
+      if (length <= 1e-9) return this.boneMesh.setMatrixAt(k, HIDDEN);
+      q.setFromUnitVectors(Y, b.sub(a).divideScalar(length));
+      a.addScaledVector(b, length / 2);
+      this.boneMesh.setMatrixAt(k, m.compose(a, q, s.set(this.radius, length, this.radius)));
+    });
     this.joints.forEach((joint, i) => {
       frameAt(fk.links, i, a, q);
-      joint.sphere.position.copy(a);
-      const axis = b.copy(joint.axis).applyQuaternion(q);
+      joint.position.copy(a);
       if (joint.glyph) {
-        joint.glyph.quaternion.setFromUnitVectors(Y, axis);
-        joint.glyph.position.copy(a);
+        const axis = b.copy(joint.axis).applyQuaternion(q);
+        turn.setFromUnitVectors(Y, axis);
         // A rail or a thread stays with the parent: centred where the joint value is zero.
         const value = pose ? pose[this.scene.links[i].joint.poseIndex] : 0;
-        joint.glyph.position.addScaledVector(axis, -GLYPHS[joint.type].travel(value, joint.pitch));
+        at.copy(a).addScaledVector(axis, -GLYPHS[joint.type].travel(value, joint.pitch));
+        const { mesh, instance } = joint.glyph;
+        if (instance === undefined) (mesh.position.copy(at), mesh.quaternion.copy(turn));
+        else
+          mesh.setMatrixAt(instance, m.compose(at, turn, s.set(...GLYPHS[joint.type].scale(this.radius, this.reach))));
       }
       if (this.frameAxes[i]) {
         this.frameAxes[i].position.copy(a);
         this.frameAxes[i].quaternion.copy(q);
+        this.#placeAxes(i + 1, a, q);
       }
     });
-    this.effectorMarks.forEach((mark, e) => frameAt(fk.effectors, e, mark.position));
+    this.#placeSpheres();
+    this.effectorMarks.forEach((anchor, e) => {
+      frameAt(fk.effectors, e, anchor.position);
+      const r = this.radius * (this.ghost ? 1.6 : 1.8);
+      this.markMesh.setMatrixAt(e, m.makeScale(r, r, r).setPosition(anchor.position));
+    });
+    this.#changed();
+  }
+
+  /** The joint spheres at their frames, sized by the teaching emphasis. */
+  #placeSpheres() {
+    if (!this.sphereMesh) return;
+    const { path, current } = this.emphasis;
+    const m = new THREE.Matrix4();
+    this.joints.forEach((joint, i) => {
+      const r = this.radius * (i === current ? 1.9 : path.has(i) ? 1.45 : 1.15);
+      this.sphereMesh.setMatrixAt(i, m.makeScale(r, r, r).setPosition(joint.position));
+    });
+  }
+
+  #changed() {
+    for (const mesh of [this.boneMesh, this.sphereMesh, this.markMesh, ...Object.values(this.glyphMeshes ?? {})]) {
+      if (!mesh) continue;
+      mesh.instanceMatrix.needsUpdate = true;
+      mesh.boundingSphere = null; // recomputed by the next raycast
+    }
   }
 
   /** Colours the bones of link `index` (its body: the bones to its children and effectors) as selected. */
@@ -281,29 +377,44 @@ export class ChainFigure extends THREE.Group {
   setEmphasis(path, current = -1) {
     this.emphasis = { path: new Set(path), current };
     this.#paint();
+    this.#placeSpheres();
+    this.#changed();
   }
 
+  /** Every instance's colour: selection, emphasis, joints at a limit. */
   #paint() {
     const { path, current } = this.emphasis;
     const index = this.selected;
-    for (const { mesh, owner } of this.bones)
-      mesh.material = owner === index && index >= 0 ? this.materials.selected : this.materials.bone;
+    const paint = (mesh, i, hex) => mesh.setColorAt(i, color.setHex(hex));
+    this.bones.forEach(({ owner }, k) =>
+      paint(this.boneMesh, k, owner === index && index >= 0 ? COLORS.selected : this.tint),
+    );
+    this.scene.effectors.forEach((_, e) => paint(this.markMesh, e, this.ghost ? this.tint : COLORS.effector));
+    if (this.sphereMesh)
+      this.joints.forEach((_, i) => {
+        let hex = COLORS.bone;
+        if (i === current) hex = COLORS.current;
+        else if (path.has(i)) hex = COLORS.path;
+        else if (i === index) hex = COLORS.selected;
+        paint(this.sphereMesh, i, hex);
+      });
     this.joints.forEach((joint, i) => {
-      let m = this.materials.bone;
-      if (i === current) m = this.materials.current;
-      else if (path.has(i)) m = this.materials.path;
-      else if (i === index) m = this.materials.selected;
-      joint.sphere.material = m;
-      joint.sphere.scale.setScalar(this.radius * (i === current ? 1.9 : path.has(i) ? 1.45 : 1.15));
+      if (!joint.glyph) return;
+      const limit = this.atLimit.has(i);
+      if (joint.glyph.instance === undefined)
+        joint.glyph.mesh.material = limit ? this.materials.limit : this.materials.helical;
+      else paint(joint.glyph.mesh, joint.glyph.instance, limit ? COLORS.limit : COLORS[joint.type]);
     });
+    for (const mesh of [this.boneMesh, this.sphereMesh, this.markMesh, ...Object.values(this.glyphMeshes ?? {})])
+      if (mesh?.instanceColor) mesh.instanceColor.needsUpdate = true;
   }
 
   /** Highlights the joints (link indices) that sit at a limit. */
   setAtLimit(links) {
     const set = new Set(links);
-    this.joints.forEach((joint, i) => {
-      if (joint.glyph) joint.glyph.material = set.has(i) ? this.materials.limit : this.materials[joint.type];
-    });
+    if (set.size === this.atLimit.size && [...set].every((i) => this.atLimit.has(i))) return;
+    this.atLimit = set;
+    this.#paint();
   }
 
   /** Links whose frame label is always shown: the selected one and those carrying an effector. */
@@ -314,8 +425,9 @@ export class ChainFigure extends THREE.Group {
   }
 
   showFrames(visible) {
-    for (const axes of this.frameAxes) axes.visible = visible;
+    for (const anchor of this.frameAxes) anchor.visible = visible;
     if (this.rootFrame) this.rootFrame.visible = visible;
+    if (this.axesLines) this.axesLines.visible = visible;
   }
 
   showLabels(visible) {
@@ -325,7 +437,10 @@ export class ChainFigure extends THREE.Group {
   dispose() {
     for (const l of this.labels) l.element.remove();
     for (const m of Object.values(this.materials)) m.dispose();
-    for (const { glyph } of this.joints) if (glyph?.userData.ownGeometry) glyph.geometry.dispose();
+    for (const { glyph } of this.joints) if (glyph && glyph.instance === undefined) glyph.mesh.geometry.dispose();
+    for (const mesh of [this.boneMesh, this.sphereMesh, this.markMesh, ...Object.values(this.glyphMeshes ?? {})])
+      mesh?.dispose();
+    this.axesLines?.geometry.dispose();
     this.removeFromParent();
   }
 }

@@ -29,13 +29,29 @@ export class ConvergencePlot {
     if (this.plot && this.container.clientWidth) this.plot.setSize(this.#size());
   }
 
-  /** `series` = [{ label, color, errors: [error per recorded iteration] }]. */
+  /**
+   * `series` = [{ label, color, errors: [error per recorded iteration] }]. A run that only went on (its earlier
+   * errors as plotted) has its new points appended to the plotted arrays; uPlot then draws them once.
+   */
   update(series) {
     const labels = series.map((s) => `${s.label}|${s.color}`);
     const length = Math.max(1, ...series.map((s) => s.errors.length));
-    const x = Array.from({ length }, (_, i) => i);
-    this.data = [x, ...series.map((s) => x.map((i) => (i < s.errors.length ? Math.max(s.errors[i], FLOOR) : null)))];
-    if (!this.plot || labels.join() !== this.labels.join()) {
+    const point = (s, i) => (i < s.errors.length ? Math.max(s.errors[i], FLOOR) : null);
+    const fresh = !this.plot || labels.join() !== this.labels.join();
+    const [x, ...ys] = this.data;
+    const appended =
+      !fresh && length >= x.length && series.every((s, k) => [0, x.length - 1].every((i) => ys[k][i] === point(s, i)));
+    if (appended && length === x.length) return; // nothing new
+    if (appended) {
+      for (let i = x.length; i < length; i++) {
+        x.push(i);
+        series.forEach((s, k) => ys[k].push(point(s, i)));
+      }
+    } else {
+      const xs = Array.from({ length }, (_, i) => i);
+      this.data = [xs, ...series.map((s) => xs.map((i) => point(s, i)))];
+    }
+    if (fresh) {
       this.labels = labels;
       this.plot?.destroy();
       this.plot = new uPlot(this.#options(series), this.data, this.container);

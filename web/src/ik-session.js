@@ -56,6 +56,7 @@ export class IkSession {
   #jacobianTime;
   #raceTimings = new WeakMap(); // per run: its timed fresh solve (race-verdict.js)
   #ghosts = []; // the trace entries the ghosts show
+  #shown = { entry: null, pose: null }; // the trace entry the figure shows, and the pose array it set
   #raceEntry = null; // the trace entry the race competitor shows
 
   #lastIndex() {
@@ -141,10 +142,14 @@ export class IkSession {
     this.follow = true;
   }
 
-  /** Called per animation frame: runs the solvers' slice and redraws what changed. */
+  /**
+   * Called per animation frame: runs the solvers' slice and redraws what changed. A frame without a new step does
+   * nothing but, when due, the Jacobian tables that the last step's display left for later (at most ten a second).
+   */
   tick(now) {
     this.runner.tick(now);
     if (this.dirty) this.display(now);
+    else if (this.#analysisDue && (now - this.#jacobianTime > 100 || !this.runner.playing)) this.#analyze(now);
   }
 
   scrubTo(index) {
@@ -165,14 +170,20 @@ export class IkSession {
     }
     const k = Math.min(this.scrub, a.trace.length - 1);
     const entry = a.trace[k];
-    const fk = app.setPose(entry.pose, 'solver');
-    // Ghost poses: earlier iterations, evenly spread over the ones before the scrubbed one. A recorded iteration's
-    // pose never changes, so its FK is computed once (kept on the entry) and unchanged ghosts are not redrawn.
+    // The pose is shown again only when the iteration shown changed (or something else showed another pose).
+    if (entry !== this.#shown.entry || app.pose !== this.#shown.pose) {
+      app.setPose(entry.pose, 'solver');
+      this.#shown = { entry, pose: app.pose };
+    }
+    // Ghost poses: earlier iterations, evenly spread over the ones before the scrubbed one: 0, s, 2s, ... below k
+    // with s = ceil(k / GHOSTS), so that a step adds one ghost or none and the others move only when s grows. A
+    // recorded iteration's pose never changes, so its FK is computed once (kept on the entry) and the view redraws
+    // only the ghosts whose entry changed.
     const fkOf = (e) => (e.fk ??= app.scene.forwardKinematics(e.pose));
     const picks = [];
     if (this.options.ghosts && k > 0) {
-      const stride = Math.max(1, Math.ceil(k / GHOSTS));
-      for (let i = k - stride; i >= 0 && picks.length < GHOSTS; i -= stride) picks.unshift(a.trace[i]);
+      const stride = Math.ceil(k / GHOSTS);
+      for (let i = 0; i < k; i += stride) picks.push(a.trace[i]);
     }
     const shown = view.ghosts.length === this.#ghosts.length; // the view drops its ghosts with a new scene or mode
     if (!shown || picks.length !== this.#ghosts.length || picks.some((e, i) => e !== this.#ghosts[i])) {
@@ -223,14 +234,24 @@ export class IkSession {
     // error without an iteration (the runner's last report is then the core's report()).
     const error = k === a.trace.length - 1 ? (a.last?.error ?? entry.error) : entry.error;
     this.hud.set({ status: a.status, word, iteration: entry.iteration, error, ms: runner.msPerFrame });
-    // The Jacobian tables at most ten times a second while iterating.
-    if (now - this.#jacobianTime > 100 || !runner.playing) {
-      this.#jacobianTime = now;
-      this.#analysis(a, fk, k === a.trace.length - 1);
-    } else this.dirty = true;
+    // The Jacobian tables at most ten times a second while iterating (the pose, plot and HUD above are not redone
+    // for them: a frame without a step redraws nothing).
+    this.#analysisDue = true;
+    if (now - this.#jacobianTime > 100 || !runner.playing) this.#analyze(now);
   }
 
-  #analysis(run, fk, current) {
+  #analysisDue = false;
+
+  /** The Jacobian tables and the ellipsoid for the iteration shown. */
+  #analyze(now) {
+    this.#analysisDue = false;
+    this.#jacobianTime = now;
+    const a = this.runner.primary;
+    if (this.app.mode !== 'ik' || !a) return;
+    this.#analysis(a, Math.min(this.scrub, a.trace.length - 1) === a.trace.length - 1);
+  }
+
+  #analysis(run, current) {
     if (!current) return;
     let report;
     try {

@@ -20,6 +20,12 @@ const TARGET_COLOR = 0xff4f8b;
 export const LABEL_SPACING = 30;
 /** Label strides tried in turn: every frame, every 2nd, 5th, ... (K numbers that are multiples of the stride). */
 const STRIDES = [1, 2, 5, 10, 20, 50];
+/**
+ * The most frame labels a figure keeps: a label is a DOM element the labels layer moves on every render, so a 10,000-
+ * link chain's would cost seconds a frame. Beyond it only every k-th frame keeps its label (k = 1, 2, 5, 10, 20, ...,
+ * the smallest that fits), and the view says so.
+ */
+export const FRAME_LABEL_CAP = 300;
 const EDGE = 4; // px kept between a label and the view's edge
 
 function niceCeil(x) {
@@ -46,6 +52,11 @@ export class SceneView extends EventTarget {
     this.labels = new CSS2DRenderer();
     this.labels.domElement.className = 'labels-layer';
     container.appendChild(this.labels.domElement);
+    // What the frame labels show when a long chain keeps only some (#capLabels).
+    this.#labelNote = document.createElement('div');
+    this.#labelNote.className = 'label-note';
+    this.#labelNote.hidden = true;
+    container.appendChild(this.#labelNote);
 
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 500);
     this.camera.up.set(0, 0, 1);
@@ -119,6 +130,7 @@ export class SceneView extends EventTarget {
    */
   #declutter() {
     const { clientWidth: w, clientHeight: h } = this.container;
+    this.#reattachSelectedLabel();
     const keyLinks = this.figure?.keyLinks ?? new Set();
     const kept = [];
     const frames = [];
@@ -147,26 +159,81 @@ export class SceneView extends EventTarget {
       if (dropped <= Math.max(1, candidates.length * 0.15)) break;
     }
     for (const f of frames) f.o.element.classList.toggle('thinned', !chosen.has(f.o));
-    for (const { o } of kept) {
-      o.element.classList.remove('thinned');
-      if (o.userData.frame === undefined) this.#keepInside(o.element, w);
+    for (const { o } of kept) o.element.classList.remove('thinned');
+    this.#keepInside(
+      kept.filter(({ o }) => o.userData.frame === undefined).map(({ o }) => o.element),
+      w,
+    );
+  }
+
+  /**
+   * Shifts labels that stick out of the view back inside (CSS2DRenderer rewrites the transform each render). All are
+   * measured first, then all moved: measuring after each move would lay the page out once per label.
+   */
+  #keepInside(elements, width) {
+    if (!elements.length) return;
+    const box = this.container.getBoundingClientRect();
+    const shifts = elements.map((el) => {
+      const r = el.getBoundingClientRect();
+      let dx = 0;
+      if (r.right > box.left + width - EDGE) {
+        // Mirror a label that sits to the right of its point (an effector name) to its left, then clamp.
+        const margin = parseFloat(getComputedStyle(el).marginLeft) || 0;
+        dx = margin > 0 ? -2 * margin : 0;
+        dx = Math.min(dx, box.left + width - EDGE - r.right);
+      }
+      if (r.left + dx < box.left + EDGE) dx = box.left + EDGE - r.left;
+      return dx;
+    });
+    elements.forEach((el, i) => {
+      if (shifts[i]) el.style.transform += ` translateX(${shifts[i].toFixed(1)}px)`;
+    });
+  }
+
+  /**
+   * Keeps at most FRAME_LABEL_CAP frame labels of `figure` (K0 and the effectors' names always): the others leave
+   * the scene graph and the page, held in #spareLabels so that the selected link's comes back while it is selected.
+   * Says what is labelled in the view's note.
+   */
+  #capLabels(figure) {
+    this.#spareLabels = new Map();
+    const frameLabels = figure.labels.filter((l) => l.userData.link !== undefined);
+    const stride = frameLabels.length > FRAME_LABEL_CAP ? niceCeil(frameLabels.length / FRAME_LABEL_CAP) : 1;
+    const keyLinks = figure.keyLinks;
+    if (stride > 1) {
+      for (const l of frameLabels) {
+        if (l.userData.frame % stride === 0 || keyLinks.has(l.userData.link)) continue;
+        this.#spareLabels.set(l.userData.link, { label: l, parent: l.parent });
+        l.removeFromParent();
+        l.element.remove();
+      }
+    }
+    this.labelStride = stride;
+    this.#labelNote.hidden = stride === 1 || !this.options.labels;
+    this.#labelNote.textContent =
+      stride === 1
+        ? ''
+        : `Frame labels: every ${stride === 2 ? '2nd' : `${stride}th`} of ${frameLabels.length.toLocaleString('en')} frames (K${stride}, K${2 * stride}, \u2026), K0, the selected link\u2019s and the effectors\u2019`;
+  }
+
+  /** The selected link's label, when it is a spare (see #capLabels), hangs in the view while it is selected. */
+  #reattachSelectedLabel() {
+    const selected = this.figure?.selected ?? -1;
+    if (this.#shownSpare && this.#shownSpare.link !== selected) {
+      this.#shownSpare.label.removeFromParent();
+      this.#shownSpare.label.element.remove();
+      this.#shownSpare = null;
+    }
+    const spare = this.#spareLabels.get(selected);
+    if (spare && !this.#shownSpare) {
+      spare.parent.add(spare.label);
+      this.#shownSpare = { link: selected, label: spare.label };
     }
   }
 
-  /** Shifts a label that sticks out of the view back inside (CSS2DRenderer rewrites the transform each render). */
-  #keepInside(el, width) {
-    const box = this.container.getBoundingClientRect();
-    const r = el.getBoundingClientRect();
-    let dx = 0;
-    if (r.right > box.left + width - EDGE) {
-      // Mirror a label that sits to the right of its point (an effector name) to its left, then clamp.
-      const margin = parseFloat(getComputedStyle(el).marginLeft) || 0;
-      dx = margin > 0 ? -2 * margin : 0;
-      dx = Math.min(dx, box.left + width - EDGE - r.right);
-    }
-    if (r.left + dx < box.left + EDGE) dx = box.left + EDGE - r.left;
-    if (dx) el.style.transform += ` translateX(${dx.toFixed(1)}px)`;
-  }
+  #spareLabels = new Map();
+  #shownSpare = null;
+  #labelNote;
 
   /** Rebuilds the figure for a newly loaded scene; `frame` points the camera at it. */
   setScene(scene, fk, { frame = false } = {}) {
@@ -179,6 +246,8 @@ export class SceneView extends EventTarget {
     this.world.add(this.figure);
     this.figure.showFrames(this.options.frames);
     this.figure.showLabels(this.options.labels);
+    this.#shownSpare = null;
+    this.#capLabels(this.figure);
     this.#grid();
     if (frame) this.frameAll(fk);
     this.requestRender();
@@ -235,12 +304,16 @@ export class SceneView extends EventTarget {
     Object.assign(this.options, options);
     this.figure?.showFrames(this.options.frames);
     this.figure?.showLabels(this.options.labels);
+    this.#labelNote.hidden = (this.labelStride ?? 1) === 1 || !this.options.labels;
     this.requestRender();
   }
 
   // ---- ghosts and secondary figures
 
-  /** Faded figures at earlier poses: `fks` is a list of packed FK results, oldest first. */
+  /**
+   * Faded figures at earlier poses: `fks` is a list of packed FK results, oldest first. A ghost handed the same FK
+   * object as before is left as it is.
+   */
   setGhosts(fks) {
     while (this.ghosts.length > fks.length) this.ghosts.pop().dispose();
     while (this.ghosts.length < fks.length) {
@@ -248,7 +321,11 @@ export class SceneView extends EventTarget {
       this.overlays.add(ghost);
       this.ghosts.push(ghost);
     }
-    fks.forEach((fk, i) => this.ghosts[i].update(fk));
+    fks.forEach((fk, i) => {
+      if (this.ghosts[i].shows === fk) return;
+      this.ghosts[i].update(fk);
+      this.ghosts[i].shows = fk;
+    });
     this.requestRender();
   }
 
@@ -404,8 +481,10 @@ export class SceneView extends EventTarget {
         this.requestRender();
         return;
       }
-      const hit = this.figure ? ray.intersectObjects(this.figure.pickables)[0] : null;
-      this.dispatchEvent(new CustomEvent('pick', { detail: hit ? hit.object.userData.link : -1 }));
+      // The nearest part that belongs to a link (the bones from the root belong to none).
+      const hits = this.figure ? ray.intersectObjects(this.figure.pickables) : [];
+      const link = hits.map((hit) => this.figure.linkOf(hit)).find((i) => i >= 0) ?? -1;
+      this.dispatchEvent(new CustomEvent('pick', { detail: link }));
     });
   }
 

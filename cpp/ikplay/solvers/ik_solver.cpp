@@ -97,9 +97,10 @@ struct IkSolver::State {
       c.point.pose.assign(c.model.dof(), 0.0);
       c.refresh();  // sizes the Jacobian and error for the method's workspace
       step = method->create(c);
+      // The task directions depend on which effectors have which parts, not on where the targets are.
+      c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
     }
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
-    c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
   }
 
   // Singular values of the Jacobian over the task directions (a planar arm's zero rows left out).

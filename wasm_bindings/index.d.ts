@@ -471,6 +471,12 @@ export interface BatchResults {
 export interface ParallelOptions extends SolveManyOptions {
   /** Workers to split the batch across (default: the machine's cores, at most the pool's size). */
   workers?: number;
+  /**
+   * Each target starts from its result in this pool's previous fromLast call of the same scene with the same count
+   * and workers, kept in the workers (a crowd followed frame by frame sends only its targets); the first such call
+   * starts from targets.starts or options.pose. Not with warmStart. Default false.
+   */
+  fromLast?: boolean;
 }
 
 /** An IK problem over a scene (`scene.createSolver(options)`); dispose() frees it, as for scenes. */

@@ -1,14 +1,30 @@
 // A pool of workers, each with its own module, that splits a solveMany batch across cores: contiguous slices of the
-// targets go to the workers and their packed results are joined in order. The entries supply how a worker is started
-// (worker_threads in Node, Web Workers in browsers); the workers run solve-worker.mjs's loop.
+// targets go to the workers (one message each, its typed arrays transferred) and their packed results are joined in
+// order. The entries supply how a worker is started (worker_threads in Node, Web Workers in browsers); the workers
+// run serveBatches's loop. With `fromLast` each worker keeps its slice's result poses, so a crowd followed frame by
+// frame sends only its targets.
 
 const SLICED = { positions: 3, quaternions: 4 }; // numbers per effector per target
 
+// A Scene's text, made once per Scene object (a scene does not change once loaded): stringifying it per call cost
+// more than a small batch's solve.
+const sceneTexts = new WeakMap();
+
 function sceneTextOf(scene) {
   if (typeof scene === 'string') return scene;
-  if (scene && typeof scene.toJSON === 'function') return JSON.stringify(scene.toJSON());
+  if (scene && typeof scene.toJSON === 'function') {
+    let text = sceneTexts.get(scene);
+    if (text === undefined) sceneTexts.set(scene, (text = JSON.stringify(scene.toJSON())));
+    return text;
+  }
   if (scene && typeof scene === 'object') return JSON.stringify(scene);
   throw new Error('scene: must be a Scene, a scene JSON object or its text');
+}
+
+/** Numbers [from, to) of `values` as a Float64Array of their own (one copy, so its buffer can be transferred). */
+function sliceOf(values, from, to) {
+  if (values instanceof Float64Array) return values.slice(from, to);
+  return Float64Array.from(Array.prototype.slice.call(values, from, to));
 }
 
 /**
@@ -58,11 +74,13 @@ export function createPool(spawn, workers) {
     size: workers,
     /**
      * scene.solveMany(targets, options) across the workers (options.workers of them, default all): each solves a
-     * contiguous slice, so with warmStart each slice starts from options.pose. Resolves to solveMany's results.
+     * contiguous slice, so with warmStart each slice starts from options.pose. With options.fromLast each target
+     * starts from its result in the previous fromLast call of this scene with the same count and workers (kept in
+     * the workers; the first such call starts from targets.starts or options.pose). Resolves to solveMany's results.
      */
     async solveMany(scene, targets, options = {}) {
       if (closed) throw new Error('pool: used after terminate()');
-      const { workers: wanted = workers, ...solveOptions } = options ?? {};
+      const { workers: wanted = workers, fromLast = false, ...solveOptions } = options ?? {};
       if (!Number.isInteger(wanted) || wanted < 1) throw new Error('workers: must be a positive integer');
       const sceneText = sceneTextOf(scene);
       const k = targets?.effectors?.length;
@@ -74,27 +92,31 @@ export function createPool(spawn, workers) {
       // (a Denavit-Hartenberg scene without an effectors section has one, its tool).
       const effectors = k ?? scene.effectors?.length ?? effectorCount(JSON.parse(sceneText));
       const count = effectors ? Math.floor(positions.length / (3 * effectors)) : 0;
+      if (typeof fromLast !== 'boolean') throw new Error('fromLast: must be true or false');
+      if (fromLast && solveOptions.warmStart) throw new Error('fromLast: cannot be combined with warmStart');
       const parts = Math.max(1, Math.min(wanted, workers, count));
-      const per = Math.ceil(count / parts);
       const slices = [];
       for (let p = 0; p < parts; p++) {
-        const from = p * per;
-        const to = p === parts - 1 ? count : Math.min(count, from + per);
+        // An even split: the first count % parts slices take one target more.
+        const from = p * Math.floor(count / parts) + Math.min(p, count % parts);
+        const to = from + Math.floor(count / parts) + (p < count % parts ? 1 : 0);
         const part = { ...targets };
         for (const [key, width] of Object.entries(SLICED)) {
           if (targets[key] !== undefined)
-            part[key] = Float64Array.from(targets[key]).slice(from * width * effectors, to * width * effectors);
+            part[key] = sliceOf(targets[key], from * width * effectors, to * width * effectors);
         }
         if (targets.starts !== undefined) {
           const dof = targets.starts.length / Math.max(count, 1);
-          part.starts = Float64Array.from(targets.starts).slice(from * dof, to * dof);
+          part.starts = sliceOf(targets.starts, from * dof, to * dof);
         }
         if (p === parts - 1 && count * 3 * effectors !== positions.length)
           part.positions = Float64Array.from(positions); // let the worker name the bad length
         const transfer = ['positions', 'quaternions', 'starts']
           .filter((key) => part[key]?.buffer)
           .map((key) => part[key].buffer);
-        slices.push(call(pool[p], { sceneText, targets: part, options: solveOptions }, transfer));
+        // The slice's place keys the poses the worker keeps: a different split starts afresh.
+        const keep = fromLast ? `${parts}:${p}:${from}:${to}` : undefined;
+        slices.push(call(pool[p], { sceneText, targets: part, options: solveOptions, keep }, transfer));
       }
       const results = await Promise.all(slices);
       return joinResults(results);
@@ -140,25 +162,31 @@ function joinResults(results) {
 }
 
 /**
- * A worker's loop: solves each batch it is sent with `ik` (scenes kept by their text, the last few) and posts the
- * packed results back, their buffers transferred. `listen(handler)` and `post(message, transfer)` are the
- * environment's.
+ * A worker's loop: solves each batch it is sent with `ik` (scenes kept by their text, the last few, each with the
+ * result poses of its `keep` slices) and posts the packed results back, their buffers transferred. `listen(handler)`
+ * and `post(message, transfer)` are the environment's.
  */
 export function serveBatches(ik, listen, post) {
-  const scenes = new Map();
-  listen(({ id, sceneText, targets, options }) => {
+  const scenes = new Map(); // text -> { scene, kept: Map(keep -> poses) }
+  listen(({ id, sceneText, targets, options, keep }) => {
     try {
-      let scene = scenes.get(sceneText);
-      if (!scene) {
-        scene = ik.loadScene(sceneText);
-        scenes.set(sceneText, scene);
+      let entry = scenes.get(sceneText);
+      if (!entry) {
+        entry = { scene: ik.loadScene(sceneText), kept: new Map() };
+        scenes.set(sceneText, entry);
         if (scenes.size > 8) {
           const [oldest] = scenes.keys();
-          scenes.get(oldest).dispose();
+          scenes.get(oldest).scene.dispose();
           scenes.delete(oldest);
         }
       }
-      const result = scene.solveMany(targets, options);
+      const { scene, kept } = entry;
+      const last = keep === undefined ? undefined : kept.get(keep);
+      const count = targets.positions.length / (3 * (targets.effectors?.length ?? scene.effectors.length));
+      const from = last !== undefined && last.length === count * scene.dof ? { ...targets, starts: last } : targets;
+      const result = scene.solveMany(from, options);
+      // The kept poses are a copy: the result's buffers go back to the pool.
+      if (keep !== undefined) kept.set(keep, result.poses.slice());
       const buffers = ['poses', 'statuses', 'errors', 'iterations', 'positionErrors', 'orientationErrors'].map(
         (key) => result[key].buffer,
       );

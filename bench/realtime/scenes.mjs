@@ -153,23 +153,31 @@ export function runCrowd(ik, spec, sceneJson, { arms = spec.arms, frames = spec.
 }
 
 /**
- * `crowd` across the package's worker pool (`createSolvePool`): per frame, one `pool.solveMany` of every arm from its
- * last pose, timed from the call to its result.
+ * `crowd` across the package's worker pool (`createSolvePool`): per frame, one `pool.solveMany` of every arm, timed
+ * from the call to its result. The workers keep each arm's last pose (`fromLast`), so a frame sends only its targets;
+ * one untimed batch first loads the workers' modules and scene, as the page's thread had its module loaded.
  */
 export async function runCrowdInPool(ik, pool, spec, sceneJson, { arms = spec.arms, frames = spec.frames } = {}) {
   const slice = new CrowdSlice(ik, spec, sceneJson, 0, arms);
   const times = [];
   let reached = 0;
   try {
+    await pool.solveMany(
+      sceneJson,
+      { ...splitTargets(crowdTargets(slice.scene, spec, 0, 0, arms), spec) },
+      spec.solver,
+    );
     for (let f = 0; f < frames; f++) {
       const packed = crowdTargets(slice.scene, spec, f, 0, arms);
       const started = performance.now();
-      const targets = { ...splitTargets(packed, spec), starts: slice.poses };
-      slice.poses.set((await pool.solveMany(sceneJson, targets, spec.solver)).poses);
+      // The first frame starts every arm from the spec's pose; later ones from the poses the workers kept.
+      const targets = { ...splitTargets(packed, spec), ...(f === 0 ? { starts: slice.poses } : {}) };
+      const result = await pool.solveMany(sceneJson, targets, { ...spec.solver, fromLast: true });
       times.push(performance.now() - started);
+      slice.poses.set(result.poses);
       reached += slice.reached(packed);
     }
-    const way = `the package's worker pool (createSolvePool, pool.solveMany)`;
+    const way = `the package's worker pool (createSolvePool, pool.solveMany with fromLast)`;
     return { arms, frames, times, reached, solves: arms * frames, way, workers: pool.size };
   } finally {
     slice.dispose();

@@ -157,3 +157,75 @@ test('a pool of workers solves a batch to the same results as solveMany in one t
     scene.dispose();
   }
 });
+
+/** Arms' targets at frame `f`: the effector frames of poses that move a little per frame from `centre` (packed). */
+function movingTargets(scene, arms, f) {
+  const positions = new Float64Array(3 * arms);
+  const quaternions = new Float64Array(4 * arms);
+  const pose = new Float64Array(scene.dof);
+  for (let k = 0; k < arms; k++) {
+    for (let i = 0; i < scene.dof; i++) pose[i] = 0.3 + 0.4 * Math.sin(0.05 * f + 0.7 * k + 1.3 * i);
+    const fk = scene.forwardKinematics(pose).effectors;
+    positions.set(fk.subarray(0, 3), 3 * k);
+    quaternions.set(fk.subarray(3, 7), 4 * k);
+  }
+  return { positions, quaternions };
+}
+
+test('a pool followed frame by frame with fromLast solves as solveMany from the last poses; FK reaches', async () => {
+  const scene = ik.loadScene(ur5);
+  const arms = 41; // odd: the two workers' slices differ by one arm
+  const options = { ...OPTIONS, positionTolerance: 1e-4, orientationTolerance: 1e-4 };
+  let last = new Float64Array(arms * scene.dof).fill(0.3);
+  const pool = createSolvePool({ workers: 2 });
+  try {
+    for (let f = 0; f < 4; f++) {
+      const targets = movingTargets(scene, arms, f);
+      const here = scene.solveMany({ ...targets, starts: last }, options);
+      // Only the first frame sends start poses; after it the workers start each arm from the pose they kept.
+      const split = await pool.solveMany(scene, f === 0 ? { ...targets, starts: last } : targets, {
+        ...options,
+        fromLast: true,
+      });
+      assert.equal(split.count, arms);
+      for (const key of ['poses', 'statuses', 'errors', 'iterations', 'positionErrors', 'orientationErrors']) {
+        assert.deepEqual(Array.from(split[key]), Array.from(here[key]), `frame ${f}: ${key}`);
+      }
+      for (let k = 0; k < arms; k++) {
+        assert.equal(split.statusNames[split.statuses[k]], 'converged', `frame ${f}, arm ${k}`);
+        const at = scene.forwardKinematics(split.poses.subarray(k * scene.dof, (k + 1) * scene.dof)).effectors;
+        assert.ok(distance(at, targets.positions.subarray(3 * k, 3 * k + 3)) <= 1e-4, `frame ${f}, arm ${k}`);
+        const q = targets.quaternions.subarray(4 * k, 4 * k + 4);
+        const dot = Math.abs(at[3] * q[0] + at[4] * q[1] + at[5] * q[2] + at[6] * q[3]);
+        assert.ok(2 * Math.acos(Math.min(1, dot)) <= 1e-4, `frame ${f}, arm ${k}: orientation`);
+      }
+      last = here.poses;
+    }
+    // Another split of the same scene keeps poses of its own: it starts from options.pose, as solveMany does.
+    const targets = movingTargets(scene, arms, 4);
+    const alone = await pool.solveMany(scene, targets, { ...options, fromLast: true, workers: 1 });
+    assert.deepEqual(Array.from(alone.poses), Array.from(scene.solveMany(targets, options).poses));
+    await assert.rejects(pool.solveMany(scene, targets, { fromLast: 1 }), /^Error: fromLast: must be true or false/);
+    await assert.rejects(
+      pool.solveMany(scene, targets, { fromLast: true, warmStart: true }),
+      /^Error: fromLast: cannot be combined with warmStart/,
+    );
+  } finally {
+    pool.terminate();
+    scene.dispose();
+  }
+});
+
+test('terminate() ends the workers: a batch in flight and later calls reject, no worker port stays open', async () => {
+  const pool = createSolvePool({ workers: 2 });
+  const scene = ik.loadScene(ur5);
+  const targets = movingTargets(scene, 10, 0);
+  await pool.solveMany(scene, targets, OPTIONS); // the workers are up
+  const inFlight = pool.solveMany(scene, targets, OPTIONS);
+  pool.terminate();
+  await assert.rejects(inFlight, /^Error: pool: terminated/);
+  await assert.rejects(pool.solveMany(scene, targets, OPTIONS), /^Error: pool: used after terminate/);
+  await new Promise((resolve) => setTimeout(resolve, 100));
+  assert.ok(!process.getActiveResourcesInfo().includes('MessagePort'), String(process.getActiveResourcesInfo()));
+  scene.dispose();
+});

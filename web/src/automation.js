@@ -90,6 +90,8 @@ export function automationApi({ app, session, panel, plot, presets }) {
       return api.scene();
     },
     plotData: () => plot.plotted(),
+    /** How many scene documents the page has handed to the core's loadScene (each change of the scene once). */
+    sceneLoads: () => app.document.loads,
     /** World frames of every link and effector at the pose shown (the core's forward kinematics). */
     frames: () => app.scene.frames(app.pose),
     /** Page position (CSS px) of a world point, or of an effector's target when given its name: for tests. */

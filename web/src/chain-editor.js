@@ -5,9 +5,13 @@ import { sphericalJointLinks, universalJointLinks } from 'ikplay';
 import { h, numberField, setPath, markErrors, formatNumber } from './elements.js';
 import { complexJoints, childrenOf, axisName } from './kinematics.js';
 import { defaultJointRange } from './default-joint-range.js';
+import { VirtualList } from './virtual-list.js';
 import { declarableJointType, declarableJointTypes, jointType } from './joint-types.js';
 
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+/** Above this many rows the link tree is a virtual list (virtual-list.js); rows are TREE_ROW_HEIGHT CSS px. */
+const VIRTUAL_TREE_FROM = 300;
+const TREE_ROW_HEIGHT = 28;
 /** A universal joint's second axis after the first (x → y → z → x). */
 const NEXT_AXIS = { x: 'y', y: 'z', z: 'x' };
 /** What a new joint's parameter starts at (helical: a 0.05 rise per radian, about a third of a unit per turn). */
@@ -53,7 +57,10 @@ export class ChainEditor {
     app.addEventListener('scene', (e) => {
       const typing = this.container.contains(document.activeElement) && document.activeElement.matches('input.num');
       if (typing && !e.detail.structural) markErrors(this.container, null);
-      else this.render();
+      else {
+        if (e.detail.structural) this.#treeScroll = 0; // another tree: from its top
+        this.render();
+      }
     });
     app.addEventListener('select', () => this.render());
     app.addEventListener('error', (e) => this.#revealLink(e.detail) || this.showError(e.detail));
@@ -95,11 +102,16 @@ export class ChainEditor {
     const { scene } = this.app;
     if (!scene) return;
     const isDh = Boolean(this.app.document.draft?.dh);
+    this.#tree = null;
     this.container.replaceChildren(
       this.#outline(scene),
       isDh ? this.#dhNote() : this.#linkForm(scene),
       isDh ? '' : this.#effectorList(),
     );
+    if (this.#tree) {
+      this.#tree.element.scrollTop = this.#treeScroll;
+      this.#tree.update();
+    }
     this.showError(this.app.document.error);
   }
 
@@ -131,16 +143,22 @@ export class ChainEditor {
         { class: 'hint' },
         'A tree of nodes joined by arcs; each link hangs from its parent by an arc: the attachment transform, then the joint articulation. Click a link here or in the view.',
       ),
-      h('ul', { class: 'tree' }, this.#treeItems(scene, groupOf, children)),
+      this.#treeList(scene, groupOf, children),
       this.#legend(),
     );
   }
 
-  /** The root node's row, then a button per link indented by its depth (a complex joint's links count once). */
-  #treeItems(scene, groupOf, children) {
+  /**
+   * The tree as a list: the root node's row, then a button per link indented by its depth (a complex joint's links
+   * count once). A long tree is a virtual list (only the rows in view exist) that keeps its scroll position across
+   * renders (a click re-renders the editor).
+   */
+  #treeList(scene, groupOf, children) {
     const depth = [];
     const selectedGroup = groupOf[this.app.selected];
-    const items = [
+    const effectorsOf = new Map();
+    for (const e of scene.effectors) effectorsOf.set(e.link, [...(effectorsOf.get(e.link) ?? []), e]);
+    const root = () =>
       h(
         'li',
         { class: 'tree-root', title: 'the root node: the only node placed in world coordinates' },
@@ -148,8 +166,8 @@ export class ChainEditor {
         h('span', { class: 'frame-name' }, 'K0'),
         h('span', { class: 'link-name' }, 'root node'),
         h('span', { class: 'node-tag' }, 'world'),
-      ),
-    ];
+      );
+    const rows = []; // link indices, one per row
     scene.links.forEach((link, i) => {
       depth[i] =
         link.parent < 0
@@ -157,22 +175,40 @@ export class ChainEditor {
           : depth[link.parent] + (groupOf[link.parent] && groupOf[link.parent] === groupOf[i] ? 0 : 1);
       const group = groupOf[i];
       if (group && group.tail !== i) return; // a complex joint is one row, at its last link (which carries the body)
-      const selected = group ? group === selectedGroup : i === this.app.selected;
-      items.push(h('li', {}, this.#treeItem(scene, i, group, depth[i], selected, children[i].length === 0)));
+      rows.push(i);
     });
-    return items;
+    const item = (i) => {
+      const group = groupOf[i];
+      const selected = group ? group === selectedGroup : i === this.app.selected;
+      const leaf = children[i].length === 0;
+      return h('li', {}, this.#treeItem(scene, i, group, depth[i], selected, leaf, effectorsOf.get(i) ?? []));
+    };
+    if (rows.length <= VIRTUAL_TREE_FROM) return h('ul', { class: 'tree' }, root(), rows.map(item));
+    const list = new VirtualList({
+      count: rows.length + 1,
+      rowHeight: TREE_ROW_HEIGHT,
+      className: 'tree',
+      label: `the tree's ${rows.length} links`,
+      render: (k) => (k === 0 ? root() : item(rows[k - 1])),
+    });
+    list.element.addEventListener('scroll', () => (this.#treeScroll = list.element.scrollTop));
+    this.#tree = list; // render() restores its scroll position once it is in the page
+    return list.element;
   }
 
+  #treeScroll = 0;
+  #tree = null;
+
   /** The row of link `i` (or of the complex joint `group` ending there): badge, frame, name, tags, effectors, DOF. */
-  #treeItem(scene, i, group, depth, selected, leaf) {
+  #treeItem(scene, i, group, depth, selected, leaf, linkEffectors) {
     const link = scene.links[i];
     const type = group ? 'complex' : link.joint.type;
     const kind = group ? null : declarableJointType(this.app.ik, link.joint.type);
     const badge = group ? group.kind : kind.badge;
     const dof = group ? group.dof : kind.values;
-    const effectors = scene.effectors
-      .filter((e) => e.link === i)
-      .map((e) => h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`));
+    const effectors = linkEffectors.map((e) =>
+      h('span', { class: 'eff-badge', title: 'effector: the free end of the chain' }, `\u25ce ${e.name}`),
+    );
     return h(
       'button',
       {

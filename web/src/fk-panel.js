@@ -53,6 +53,8 @@ const JOINT_NOTES = {
 
 const K = (i) => `K_{${i + 1}}`;
 const T = (i) => `T_{${i + 1}}`;
+/** Chains with more links pick the frame shown by its K number instead of a menu of every frame. */
+const PICKER_MENU_MOST = 300;
 
 export class FkPanel {
   constructor(container, app, view) {
@@ -139,18 +141,43 @@ export class FkPanel {
   /** The card's title: whether the frame is a leaf, and the picker of the frame shown. */
   #heading(index) {
     const { scene } = this.app;
-    const picker = h(
-      'select',
-      {
-        class: 'inline',
-        'aria-label': 'frame shown',
-        dataset: { fk: 'frame' },
-        onchange: (e) => this.app.select(Number(e.target.value)),
-      },
-      ...scene.links.map((l, i) =>
-        h('option', { value: String(i), selected: i === index }, `K${i + 1} \u00b7 ${l.name}`),
-      ),
-    );
+    // A menu of every frame, or on a long chain (whose menu would be thousands of options, rebuilt on every
+    // selection) the frame's K number to type.
+    const picker =
+      scene.links.length > PICKER_MENU_MOST
+        ? h(
+            'label',
+            { class: 'inline', title: `K1 to K${scene.links.length}: the frame shown` },
+            'K',
+            h('input', {
+              class: 'num inline',
+              type: 'number',
+              min: '1',
+              max: String(scene.links.length),
+              step: '1',
+              value: String(index + 1),
+              'aria-label': 'frame shown',
+              dataset: { fk: 'frame' },
+              onchange: (e) => {
+                const k = Math.round(Number(e.target.value));
+                if (k >= 1 && k <= scene.links.length) this.app.select(k - 1);
+                else e.target.value = String(this.index + 1);
+              },
+            }),
+            ` \u00b7 ${scene.links[index].name}`,
+          )
+        : h(
+            'select',
+            {
+              class: 'inline',
+              'aria-label': 'frame shown',
+              dataset: { fk: 'frame' },
+              onchange: (e) => this.app.select(Number(e.target.value)),
+            },
+            ...scene.links.map((l, i) =>
+              h('option', { value: String(i), selected: i === index }, `K${i + 1} \u00b7 ${l.name}`),
+            ),
+          );
     const children = childrenOf(scene).children[index].length;
     return h('h3', {}, 'Forward kinematics', h('small', {}, children ? `${children} child arcs` : 'leaf node'), picker);
   }

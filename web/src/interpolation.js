@@ -1,6 +1,7 @@
 // Pose interpolation mode: a start and an end pose (captured from the current one) and a scrubber over t between
 // them, linear in joint space (continuous joints the short way round, as the core's interpolatePose does).
-import { h, formatNumber } from './elements.js';
+import { h } from './elements.js';
+import { poseText } from './pose-panel.js';
 
 export class Interpolation {
   constructor(container, app, scrubber) {
@@ -29,7 +30,7 @@ export class Interpolation {
   }
 
   #vector(pose) {
-    return `[${Array.from(pose ?? [], (v) => formatNumber(v, 2)).join(', ')}]`;
+    return poseText(pose ?? new Float64Array(0), 2);
   }
 
   render() {

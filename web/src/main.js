@@ -244,7 +244,15 @@ app.addEventListener('error', ({ detail }) => {
 
 // ---- start from the URL (its Share-link state, or preset / scene URL, mode, solver, target), else the default preset
 const api = installAutomation({ app, session, panel, plot, presets });
-const { params, problems } = await startFromUrl({ app, api, ik, presets, defaultPreset: DEFAULT_PRESET });
+document.body.dataset.setup = 'loading';
+const { params, problems } = await startFromUrl({
+  app,
+  api,
+  ik,
+  presets,
+  defaultPreset: DEFAULT_PRESET,
+  container: $('viewport'),
+});
 hud.set({ mode: MODE_NAMES[app.mode] });
 app.dispatchEvent(new CustomEvent('mode', { detail: { mode: app.mode } }));
 showProblems($('viewport'), problems);
@@ -258,4 +266,5 @@ function frame(now) {
   requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);
+document.body.dataset.setup = 'done';
 document.body.dataset.ready = 'true';

@@ -55,11 +55,33 @@ async function fetchScene(url) {
   }
 }
 
+/** Links above which a scene from the link is loaded behind a notice saying so (the core reads it in one call). */
+const NOTICE_FROM_LINKS = 1000;
+
+/**
+ * While `work` runs: a notice in `container` saying what the page is doing, painted before the work starts (it
+ * blocks the page while the core reads the scene) and removed after; `body[data-setup]` is "loading" meanwhile.
+ */
+async function withNotice(container, text, work) {
+  const notice = h('div', { class: 'load-progress', role: 'status' }, text);
+  container?.append(notice);
+  await new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+  try {
+    return work();
+  } finally {
+    notice.remove();
+  }
+}
+
+const linkCount = (scene) =>
+  Array.isArray(scene?.links) ? scene.links.length : Array.isArray(scene?.dh?.joints) ? scene.dh.joints.length : 0;
+
 /**
  * Starts the page from the URL; returns { params, problems, shown } (params: readQuery's, shown: the tabs shown).
- * `api` is window.ikplay (the solver and the target go through it, as any caller's would).
+ * `api` is window.ikplay (the solver and the target go through it, as any caller's would); `container` (the view)
+ * shows what the page is doing while a big scene loads.
  */
-export async function startFromUrl({ app, api, ik, presets, defaultPreset }) {
+export async function startFromUrl({ app, api, ik, presets, defaultPreset, container = null }) {
   const { params, errors } = readQuery(location.search, {
     presets: Object.keys(presets),
     methods: ik.solverMethods.map((m) => m.name),
@@ -72,7 +94,14 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset }) {
   if (state) {
     try {
       checkPageSize(state.scene);
-      app.loadDocument(state.scene, { frame: true });
+      const links = linkCount(state.scene);
+      if (links > NOTICE_FROM_LINKS)
+        await withNotice(
+          container,
+          `Loading the link's ${links.toLocaleString('en')}-link scene: the core reads and checks it, then the view and the panels are built\u2026`,
+          () => app.loadDocument(state.scene, { frame: true }),
+        );
+      else app.loadDocument(state.scene, { frame: true });
       loaded = true;
       if (params.preset || params.sceneUrl)
         problems.push({
@@ -96,7 +125,14 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset }) {
     try {
       const fetched = await fetchScene(params.sceneUrl);
       checkPageSize(fetched);
-      app.loadDocument(fetched, { frame: true });
+      const links = linkCount(fetched);
+      if (links > NOTICE_FROM_LINKS)
+        await withNotice(
+          container,
+          `Loading the ${links.toLocaleString('en')}-link scene from ${params.sceneUrl}: the core reads and checks it, then the view and the panels are built\u2026`,
+          () => app.loadDocument(fetched, { frame: true }),
+        );
+      else app.loadDocument(fetched, { frame: true });
       loaded = true;
     } catch (error) {
       problems.push(asProblem(error, 'scene'));

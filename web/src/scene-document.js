@@ -170,8 +170,12 @@ export class SceneDocument extends EventTarget {
     this.dispatchEvent(new CustomEvent('change', { detail: { structural: false, reverted: true } }));
   }
 
+  /** How many drafts this document has handed to the core's loadScene (valid or not). */
+  loads = 0;
+
   #load(doc) {
     const forCore = Object.fromEntries(Object.entries(doc).filter(([k]) => this.#coreKeys.has(k)));
+    this.loads++;
     return this.#ik.loadScene(forCore);
   }
 

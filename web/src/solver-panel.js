@@ -222,7 +222,7 @@ export class SolverPanel extends EventTarget {
     }
     const gains = this.#gainValues();
     const rest = this.#restValues();
-    const body = scene.joints.map((joint, i) =>
+    const row = (joint, i) =>
       h(
         'tr',
         {},
@@ -258,19 +258,19 @@ export class SolverPanel extends EventTarget {
             onchange: (e) => this.#setJointValue('rest', i, e.target.value),
           }),
         ),
-      ),
+      );
+    const table = h(
+      'table',
+      { class: 'per-joint-table' },
+      h('tr', {}, h('th', {}, 'joint'), h('th', {}, 'gain \u03b1\u1d62'), h('th', {}, 'rest \u03b8\u1d62')),
     );
+    // The rows are made when the table is first opened: a closed table on a 10,000-joint chain would otherwise cost
+    // 20,000 fields every time the panel is rebuilt.
+    const fill = () => table.append(...scene.joints.map(row));
+    if (details.open) fill();
+    else details.addEventListener('toggle', () => details.open && table.rows.length === 1 && fill());
     details.append(
-      h(
-        'div',
-        { class: 'table-scroll' },
-        h(
-          'table',
-          { class: 'per-joint-table' },
-          h('tr', {}, h('th', {}, 'joint'), h('th', {}, 'gain \u03b1\u1d62'), h('th', {}, 'rest \u03b8\u1d62')),
-          ...body,
-        ),
-      ),
+      h('div', { class: 'table-scroll' }, table),
       h(
         'div',
         { class: 'button-row' },

@@ -197,9 +197,37 @@ export function urlFor(state) {
 }
 
 let pending = 0;
+/** States whose JSON is longer than this are compressed in a worker (url-worker.js), not on the page's thread. */
+const WORKER_FROM_CHARS = 100_000;
+let worker = null;
+let latest = 0; // the id of the last state handed to the worker: an older reply is dropped
 
-/** Writes `state` into the address bar (replacing the entry), at most a few times a second. */
+/** The address of this page with `packed` (a compressed state) as its hash, keeping the view parameters. */
+function urlWithPacked(packed) {
+  const url = new URL(location.href);
+  for (const key of STATE_PARAMS) url.searchParams.delete(key);
+  url.hash = `${KEY}=${packed}`;
+  return url.href;
+}
+
+/**
+ * Writes `state` into the address bar (replacing the entry), at most a few times a second. A big state (a scene of
+ * thousands of links) is compressed in a worker, so that showing a pose never waits for it.
+ */
 export function writeUrlState(state) {
   clearTimeout(pending);
-  pending = setTimeout(() => history.replaceState(null, '', urlFor(state)), 250);
+  pending = setTimeout(() => {
+    const json = JSON.stringify(state);
+    if (json.length < WORKER_FROM_CHARS || typeof Worker === 'undefined') {
+      latest++; // a bigger state still in the worker is older than this one
+      return history.replaceState(null, '', urlWithPacked(LZString.compressToEncodedURIComponent(json)));
+    }
+    if (!worker) {
+      worker = new Worker(new URL('./url-worker.js', import.meta.url), { type: 'module' });
+      worker.onmessage = ({ data: { id, packed } }) => {
+        if (id === latest) history.replaceState(null, '', urlWithPacked(packed));
+      };
+    }
+    worker.postMessage({ id: ++latest, json });
+  }, 250);
 }

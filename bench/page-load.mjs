@@ -1,0 +1,130 @@
+// How the playground loads a big scene from a Share link (issue 12: "work on big scenes in slices or a worker, never
+// a frozen page"), in headless Chromium as `npm start` serves the page: per scene, the time from navigation to the
+// first animation frame that draws it, to the page's setup being complete (every panel built), the longest
+// main-thread task (PerformanceObserver 'longtask') and the animation frames that ran meanwhile.
+//   node bench/page-load.mjs [--root web/dist] [--runs 1] [chain1000 chain10000 tree10000 ...]
+// Prints one line per scene; figures, not a test (the machine's load, printed first, moves them).
+import { loadavg } from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import LZString from 'lz-string';
+import { createStaticServer } from '../scripts/serve.mjs';
+
+const args = process.argv.slice(2);
+const option = (name, fallback) => {
+  const at = args.indexOf(name);
+  return at >= 0 ? args.splice(at, 2)[1] : fallback;
+};
+const root = option('--root', fileURLToPath(new URL('../web/dist/', import.meta.url)));
+const runs = Number(option('--runs', '1'));
+
+const link = (name, parent) => ({
+  name,
+  parent,
+  origin: { xyz: parent === null ? [0, 0, 0] : [0.01, 0, 0], rpy: [0, 0, 0.002] },
+  joint: { type: 'revolute', axis: [0, 0, 1] },
+});
+/** An n-link serial chain with its effector at the tip. */
+export const chainScene = (n) => ({
+  format: 'ikplay-scene',
+  version: 1,
+  name: `${n}-link chain`,
+  links: Array.from({ length: n }, (_, i) => link(`l${i}`, i ? `l${i - 1}` : null)),
+  effectors: [{ name: 'tip', link: `l${n - 1}` }],
+});
+/** An n-link binary tree (link i hangs from link (i-1)/2), effectors on its last four leaves. */
+export const treeScene = (n) => ({
+  format: 'ikplay-scene',
+  version: 1,
+  name: `${n}-link tree`,
+  links: Array.from({ length: n }, (_, i) => {
+    const l = link(`n${i}`, i ? `n${(i - 1) >> 1}` : null);
+    l.origin.rpy = [0, 0, i % 2 ? 0.4 : -0.4];
+    l.origin.xyz = i ? [0.05, 0, 0.01] : [0, 0, 0];
+    return l;
+  }),
+  effectors: [1, 2, 3, 4].map((k) => ({ name: `leaf${k}`, link: `n${n - k}` })),
+});
+export const shareHash = (scene) =>
+  `#scene=${LZString.compressToEncodedURIComponent(JSON.stringify({ scene, mode: 'fk' }))}`;
+
+const SCENES = {
+  chain1000: () => chainScene(1000),
+  chain10000: () => chainScene(10000),
+  tree10000: () => treeScene(10000),
+};
+
+/**
+ * Before the page's scripts: a rAF counter, and a long-task observer. `window.__load.firstFrame` is when the frame
+ * after the first one that began with the scene in the view starts (the page marked itself ready, or its setup
+ * "building" or "done"): the page's frame loop has drawn the scene by then.
+ */
+function instrument() {
+  const load = { frames: 0, longest: 0, longTasks: 0, firstFrame: null, frameTimes: [] };
+  window.__load = load;
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) {
+      load.longTasks++;
+      load.longest = Math.max(load.longest, e.duration);
+    }
+  }).observe({ type: 'longtask', buffered: true });
+  let readySeen = false;
+  const tick = (now) => {
+    load.frames++;
+    load.frameTimes.push(now);
+    // The frame after the first one that began with the page ready: that one has rendered the scene.
+    if (readySeen && load.firstFrame === null) load.firstFrame = performance.now();
+    const setup = document.body?.dataset.setup;
+    readySeen ||= document.body?.dataset.ready === 'true' || setup === 'building' || setup === 'done';
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+}
+
+const server = createStaticServer(root);
+await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+const origin = `http://127.0.0.1:${server.address().port}`;
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking'],
+});
+console.log(
+  `load average ${loadavg()
+    .map((v) => v.toFixed(2))
+    .join(' ')}; ${root}`,
+);
+const names = args.length ? args : Object.keys(SCENES);
+for (const name of names) {
+  const hash = shareHash(SCENES[name]());
+  for (let run = 0; run < runs; run++) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await page.addInitScript(instrument);
+    await page.goto(`${origin}/${hash}`);
+    await page.waitForSelector('body[data-ready=true]', { timeout: 300000 });
+    // Setup is complete when the page says so (data-setup="done", if it has that state) and a frame has run.
+    await page.waitForFunction(
+      () => window.__load.firstFrame !== null && (document.body.dataset.setup ?? 'done') === 'done',
+      null,
+      { timeout: 300000, polling: 100 },
+    );
+    const done = await page.evaluate(() => performance.now());
+    await page.waitForTimeout(300); // the long-task observer reports after the task
+    const r = await page.evaluate(() => {
+      const { firstFrame, longest, longTasks, frameTimes } = window.__load;
+      const gaps = frameTimes.slice(1).map((t, i) => t - frameTimes[i]);
+      return { firstFrame, longest, longTasks, frames: frameTimes.length, worstGap: Math.max(0, ...gaps) };
+    });
+    const links = await page.evaluate(() => window.ikplay.scene().links.length);
+    console.log(
+      `${name.padEnd(11)} ${links} links: first frame ${(r.firstFrame / 1000).toFixed(2)} s, setup done ${(done / 1000).toFixed(2)} s, longest task ${Math.round(r.longest)} ms (${r.longTasks} long tasks), ${r.frames} frames, worst frame gap ${Math.round(r.worstGap)} ms`,
+    );
+    await page.close();
+  }
+}
+console.log(
+  `load average ${loadavg()
+    .map((v) => v.toFixed(2))
+    .join(' ')} at the end`,
+);
+await browser.close();
+server.close();

@@ -234,33 +234,39 @@ export class IkSession {
     // error without an iteration (the runner's last report is then the core's report()).
     const error = k === a.trace.length - 1 ? (a.last?.error ?? entry.error) : entry.error;
     this.hud.set({ status: a.status, word, iteration: entry.iteration, error, ms: runner.msPerFrame });
-    // The Jacobian tables at most ten times a second while iterating (the pose, plot and HUD above are not redone
-    // for them: a frame without a step redraws nothing).
-    this.#analysisDue = true;
-    if (now - this.#jacobianTime > 100 || !runner.playing) this.#analyze(now);
+    // The ellipsoid follows every step it belongs to (drawn in the same render); the Jacobian tables are rebuilt
+    // at most ten times a second while iterating, and a frame that only catches them up draws nothing.
+    const current = k === a.trace.length - 1;
+    const report = current ? this.#jacobianReport(a) : null;
+    if (report) this.#ellipsoid(report);
+    this.#analysisDue = current;
+    if (now - this.#jacobianTime > 100 || !runner.playing) this.#analyze(now, report);
   }
 
   #analysisDue = false;
 
-  /** The Jacobian tables and the ellipsoid for the iteration shown. */
-  #analyze(now) {
+  /** The Jacobian tables for the latest iteration (`report`: its solver.jacobian(), taken now if not given). */
+  #analyze(now, report = null) {
     this.#analysisDue = false;
     this.#jacobianTime = now;
     const a = this.runner.primary;
-    if (this.app.mode !== 'ik' || !a) return;
-    this.#analysis(a, Math.min(this.scrub, a.trace.length - 1) === a.trace.length - 1);
+    if (this.app.mode !== 'ik' || !a || Math.min(this.scrub, a.trace.length - 1) !== a.trace.length - 1) return;
+    report ??= this.#jacobianReport(a);
+    if (report) this.jacobian.show(report, this.app.scene);
   }
 
-  #analysis(run, current) {
-    if (!current) return;
-    let report;
+  /** The run's solver.jacobian() now, or null with the reason in the Jacobian tab. */
+  #jacobianReport(run) {
     try {
-      report = run.solver.jacobian();
+      return run.solver.jacobian();
     } catch (error) {
       this.jacobian.clear(`No Jacobian: ${error.message}`);
-      return;
+      return null;
     }
-    this.jacobian.show(report, this.app.scene);
+  }
+
+  /** The manipulability ellipsoid at the effector, from `report`. */
+  #ellipsoid(report) {
     if (this.options.ellipsoid && report.ellipsoid) {
       const shown = this.view.extra.ellipsoid;
       if (shown?.userData.ellipsoid) (placeEllipsoid(shown, report.ellipsoid, 0.12), this.view.requestRender());

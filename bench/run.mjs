@@ -372,7 +372,7 @@ function realtimeGoals(rows, realtime) {
       ),
     );
   const [one, two] = [1, 2].map((w) =>
-    realtime.find((r) => r.scene === 'crowd' && r.runtime === 'Chromium' && r.workers === w),
+    realtime.find((r) => r.scene === 'crowd' && r.runtime === 'Chromium' && r.workers === w && !r.tuned),
   );
   if (one)
     lines.push(
@@ -493,24 +493,38 @@ for (const method of HUNDRED_METHODS) {
   const run = runHundred(ik, hundredSpec(method), robot(realtimeSpec.hundred.scene), frames('hundred'));
   realtime.push({ scene: 'hundred', runtime: 'Node', method, run });
 }
-console.error('real time, Node: crowd on one thread');
-realtime.push({
-  scene: 'crowd',
-  runtime: 'Node',
-  workers: 1,
-  run: runCrowd(ik, realtimeSpec.crowd, robot(realtimeSpec.crowd.scene), { frames: frames('crowd') }),
-});
-// With the package's worker pool (worker_threads), where it has one.
-if (entry.createSolvePool) {
-  console.error('real time, Node: crowd in 2 workers');
-  const pool = entry.createSolvePool({ workers: 2 });
-  try {
-    const run = await runCrowdInPool(ik, pool, realtimeSpec.crowd, robot(realtimeSpec.crowd.scene), {
-      frames: frames('crowd'),
-    });
-    realtime.push({ scene: 'crowd', runtime: 'Node', workers: 2, run });
-  } finally {
-    pool.terminate();
+// The crowd with lm's defaults, then (a second, labelled row) with the spec's tuned options.
+const crowdRuns = [
+  { spec: realtimeSpec.crowd, tuned: null },
+  ...(realtimeSpec.crowd.tuned
+    ? [
+        {
+          spec: { ...realtimeSpec.crowd, solver: { ...realtimeSpec.crowd.solver, ...realtimeSpec.crowd.tuned } },
+          tuned: realtimeSpec.crowd.tuned,
+        },
+      ]
+    : []),
+];
+for (const { spec, tuned: crowdTuned } of crowdRuns) {
+  const label = crowdTuned ? ` (tuned: ${optionsText(crowdTuned)})` : '';
+  console.error(`real time, Node: crowd on one thread${label}`);
+  realtime.push({
+    scene: 'crowd',
+    runtime: 'Node',
+    workers: 1,
+    tuned: crowdTuned,
+    run: runCrowd(ik, spec, robot(spec.scene), { frames: frames('crowd') }),
+  });
+  // With the package's worker pool (worker_threads), where it has one.
+  if (entry.createSolvePool) {
+    console.error(`real time, Node: crowd in 2 workers${label}`);
+    const pool = entry.createSolvePool({ workers: 2 });
+    try {
+      const run = await runCrowdInPool(ik, pool, spec, robot(spec.scene), { frames: frames('crowd') });
+      realtime.push({ scene: 'crowd', runtime: 'Node', workers: 2, tuned: crowdTuned, run });
+    } finally {
+      pool.terminate();
+    }
   }
 }
 
@@ -532,10 +546,14 @@ if (options.browser) {
       const run = await page.call('hundred', frames('hundred'), method);
       realtime.push({ scene: 'hundred', runtime: 'Chromium', method, run });
     }
-    for (const workers of [1, 2]) {
-      console.error(`real time, Chromium: crowd, ${workers === 1 ? 'one thread' : `${workers} workers`}`);
-      const run = await page.call('crowd', frames('crowd'), workers === 1 ? 0 : workers, realtimeSpec.crowd.arms);
-      realtime.push({ scene: 'crowd', runtime: 'Chromium', workers, run });
+    for (const { tuned: crowdTuned } of crowdRuns) {
+      for (const workers of [1, 2]) {
+        const label = `${workers === 1 ? 'one thread' : `${workers} workers`}${crowdTuned ? ` (tuned: ${optionsText(crowdTuned)})` : ''}`;
+        console.error(`real time, Chromium: crowd, ${label}`);
+        const arms = realtimeSpec.crowd.arms;
+        const run = await page.call('crowd', frames('crowd'), workers === 1 ? 0 : workers, arms, crowdTuned ?? {});
+        realtime.push({ scene: 'crowd', runtime: 'Chromium', workers, tuned: crowdTuned, run });
+      }
     }
     const errors = page.errors();
     if (errors.length) throw new Error(`the bench page reported errors: ${errors.join('; ')}`);
@@ -553,7 +571,7 @@ const realtimeRows = realtime.map((r) =>
     : realtimeLine(
         'crowd',
         r.runtime,
-        `lm, ${r.workers === 1 ? '1 thread' : `${r.workers} workers`}: ${r.run.way}`,
+        `lm${r.tuned ? ` tuned (${optionsText(r.tuned)})` : ''}, ${r.workers === 1 ? '1 thread' : `${r.workers} workers`}: ${r.run.way}`,
         r.run,
         `${r.run.solves} arm-frames`,
       ),
@@ -612,11 +630,12 @@ ${speedSummary(reachable)}
 bench/robots/realtime.json, bench/realtime/. \`hundred\`: ${hundred.about}; ${frames('hundred')} frames at ${hundred.fps}
 frames per second of target motion, position tolerance ${hundred.solver.positionTolerance}, the method's defaults
 otherwise. \`crowd\`: ${crowd.about}; ${frames('crowd')} frames, tolerances ${crowd.solver.positionTolerance} m and
-${crowd.solver.orientationTolerance} rad, lm's defaults otherwise. Each target is the forward kinematics of a hidden
+${crowd.solver.orientationTolerance} rad, lm's defaults otherwise${crowd.tuned ? ` (rows labelled tuned: ${optionsText(crowd.tuned)}, ${crowd.tunedAbout})` : ''}. Each target is the forward kinematics of a hidden
 pose moving smoothly inside the limits (bench/realtime/motion.mjs), so every target is reachable. Timed per frame: the
 solve alone (hundred: \`setTargets\` + \`solve\`; crowd: every arm's \`setTargets\` + \`reset\` to its last pose +
 \`solve\`, or one \`scene.solveMany\` where the package has it), not making the targets; with workers, from posting the
-frame's targets to the last worker's reply. "reached": frames (arm-frames) whose returned pose puts every effector
+frame's targets to the last worker's reply (the package's pool: after one untimed batch that loads the workers' modules
+and scene; each worker keeps its arms' last poses, \`fromLast\`). "reached": frames (arm-frames) whose returned pose puts every effector
 within tolerance by forward kinematics.
 
 | scene | runtime | solver | median ms per frame | p99 ms | max ms | reached |

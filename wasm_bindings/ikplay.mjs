@@ -401,6 +401,7 @@ export function createApi(rawCore) {
     #handle;
     #sections;
     #effectorIndices;
+    #batch = null; // { key, solver }: solveMany's solver, kept while its options stay the same
     #address = 0; // the handle's scratch area (bytes): a pose in, its frames out
     #capacity = 0;
 
@@ -600,12 +601,24 @@ export function createApi(rawCore) {
         const rest = { iterations: new Int32Array(0), positionErrors: none.errors, orientationErrors: none.errors };
         return { ...none, ...rest, ...out };
       }
-      const solver = new Solver(this, { ...solverOptions, targets: batch.first });
+      // A batch sets every target's goals and start itself, so a solver made with the same options, goal effectors
+      // and parts gives the same results: kept for the next call (a crowd solves one batch per frame, and making
+      // the solver cost more than a few hundred of its solves' crossings).
+      const key = JSON.stringify([solverOptions, batch.names, batch.quaternions !== undefined]);
+      if (this.#batch?.key !== key) {
+        const solver = new Solver(this, { ...solverOptions, targets: batch.first });
+        this.#batch?.solver.dispose();
+        this.#batch = { key, solver };
+      }
+      const { solver } = this.#batch;
       try {
         const r = solver.handle.solveMany(batch.indices, batch.positions, batch.quaternions, batch.starts, warmStart);
         return { ...r, ...out };
-      } finally {
+      } catch (error) {
+        // A refused batch keeps nothing allocated.
         solver.dispose();
+        this.#batch = null;
+        throw error;
       }
     }
 
@@ -615,6 +628,8 @@ export function createApi(rawCore) {
     }
 
     dispose() {
+      this.#batch?.solver.dispose();
+      this.#batch = null;
       if (this.#handle) this.#handle.delete();
       this.#handle = null;
       dropped.unregister(this);

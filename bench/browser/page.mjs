@@ -68,10 +68,13 @@ window.benchPage = {
     const withMethod = { ...spec, solver: { ...spec.solver, method } };
     return runHundred(ik, withMethod, await text(`../robots/${spec.scene}`), frames);
   },
-  /** `crowd` on the page's thread, or split across `workers` workers; `arms` (default the spec's) for a quick run. */
-  async crowd(frames, workers = 0, arms = undefined) {
+  /**
+   * `crowd` on the page's thread, or split across `workers` workers; `arms` (default the spec's) for a quick run;
+   * `solver` options over the spec's (its tuned row).
+   */
+  async crowd(frames, workers = 0, arms = undefined, solver = {}) {
     const full = (await json('../robots/realtime.json')).crowd;
-    const spec = { ...full, arms: arms ?? full.arms };
+    const spec = { ...full, arms: arms ?? full.arms, solver: { ...full.solver, ...solver } };
     const sceneJson = await text(`../robots/${spec.scene}`);
     if (!workers) return runCrowd(ik, spec, sceneJson, { frames });
     // The package's worker pool where it has one, else the page's own workers (bench/browser/crowd-worker.mjs).

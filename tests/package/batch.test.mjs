@@ -225,7 +225,9 @@ test('terminate() ends the workers: a batch in flight and later calls reject, no
   pool.terminate();
   await assert.rejects(inFlight, /^Error: pool: terminated/);
   await assert.rejects(pool.solveMany(scene, targets, OPTIONS), /^Error: pool: used after terminate/);
-  await new Promise((resolve) => setTimeout(resolve, 100));
+  // The workers' ports close as they exit, which a loaded machine may take a while to get to.
+  for (let round = 0; round < 100 && process.getActiveResourcesInfo().includes('MessagePort'); round++)
+    await new Promise((resolve) => setTimeout(resolve, 50));
   assert.ok(!process.getActiveResourcesInfo().includes('MessagePort'), String(process.getActiveResourcesInfo()));
   scene.dispose();
 });

@@ -30,6 +30,8 @@ test('a tiny benchmark run reports lm, KDL, the peers and the real-time scenes',
     for (const line of [
       /^\| hundred \| Node \| lm, 1 thread \| [\d.]+ \| [\d.]+ \| [\d.]+ \| \d of 2 frames \|$/m,
       /^\| crowd \| Node \| lm, 1 thread: .+ \| [\d.]+ \| [\d.]+ \| [\d.]+ \| \d+ of 40 arm-frames \|$/m,
+      // The tuned rows come second and say their options; the pool keeps the arms' poses in its workers.
+      /^\| crowd \| Node \| lm tuned \(damping 0\.001\), 2 workers: .+ with fromLast\) \| [\d.]+ \| .+ of 40 arm-frames \|$/m,
     ])
       assert.match(report, line);
     assert.match(report, /^- (met|NOT met): threelink lm success /m);

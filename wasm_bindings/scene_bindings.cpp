@@ -78,8 +78,9 @@ SceneModel* SceneModel::create(const std::string& json) {
   return guarded("building the scene", [&] { return new SceneModel(json); });
 }
 
-std::string SceneModel::toJson() const {
-  return guarded([&] { return writeScene(scene); });
+// A JS string made here (toJsString): a scene's text may be too large for embind's unchecked copy on a full heap.
+val SceneModel::toJson() const {
+  return guarded("writing the scene", [&] { return toJsString(writeScene(scene)); });
 }
 
 val SceneModel::describe() const {
@@ -151,8 +152,11 @@ val SceneModel::forwardKinematics(const val& pose) {
 }
 
 unsigned SceneModel::scratch(int size) {
-  if (size > static_cast<int>(scratchArea.size())) scratchArea.resize(static_cast<size_t>(size));
-  return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratchArea.data()));
+  // Growing it can fail on a full heap: an exception thrown through embind would reach JS as a bare number.
+  return guarded("making room for a pose and its frames", [&] {
+    if (size > static_cast<int>(scratchArea.size())) scratchArea.resize(static_cast<size_t>(size));
+    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratchArea.data()));
+  });
 }
 
 unsigned SceneModel::forwardKinematicsInto() {

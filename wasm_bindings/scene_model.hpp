@@ -24,7 +24,7 @@ struct SceneModel {
   // What JS `new` calls: nullptr and the CallError when the scene is refused (js_interop.hpp), so nothing leaks.
   static SceneModel* create(const std::string& json);
 
-  std::string toJson() const;
+  emscripten::val toJson() const;
   emscripten::val describe() const;
   emscripten::val defaultPose() const;
   emscripten::val forwardKinematics(const emscripten::val& pose);
@@ -53,6 +53,9 @@ struct SceneModel {
   ArcData arcData;
   std::vector<double> scratchArea;
   std::vector<double> scratchPose;  // forwardKinematicsInto's pose, kept to reuse its memory
+  // Heap bytes the first solver built from this scene kept (0 before one was built): SolverHandle::create checks
+  // that the heap has room for another before building it (solver_bindings.cpp).
+  mutable size_t solverBytes = 0;
 };
 
 }  // namespace ikplay::wasm

@@ -1,8 +1,11 @@
 // embind layer for IK: a solver over a loaded scene with the step-by-step API, its Jacobian, and benchmark sets.
 #include <emscripten/bind.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,7 +102,24 @@ class SolverHandle {
   // What JS `new` calls; see SceneModel::create.
   static SolverHandle* create(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson,
                               const val& start) {
-    return guarded("building the solver", [&] { return new SolverHandle(scene, goalsJson, optionsJson, start); });
+    return guarded("building the solver", [&] {
+      // The solver's state is built by code compiled without unwinding (CMakeLists.txt): an allocation failing there
+      // would skip the destructors of what it had built, leaking a model copy. So the heap must first have room
+      // for twice what the first solver from this scene kept (its copies while it is built), or none is built.
+      if (scene.solverBytes > 0) {
+        void* room = std::malloc(2 * scene.solverBytes + (1u << 20));
+        if (!room) throw std::bad_alloc();
+        std::free(room);
+      }
+      const bool first = scene.solverBytes == 0;
+      const size_t before = first ? mallinfo().uordblks : 0;
+      SolverHandle* handle = new SolverHandle(scene, goalsJson, optionsJson, start);
+      if (first) {
+        const size_t after = mallinfo().uordblks;
+        scene.solverBytes = after > before ? after - before : 1;
+      }
+      return handle;
+    });
   }
 
   val step() {
@@ -166,8 +186,11 @@ class SolverHandle {
   // The scratch area's address in the heap (bytes), with room for at least `size` doubles. Only this call and
   // solveInto move it; memory growth does not (JS reads it through the current HEAPF64).
   unsigned scratch(int size) {
-    if (size > static_cast<int>(scratch_.size())) scratch_.resize(static_cast<size_t>(size));
-    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratch_.data()));
+    // Growing it can fail on a full heap: an exception thrown through embind would reach JS as a bare number.
+    return guarded("making room for packed targets", [&] {
+      if (size > static_cast<int>(scratch_.size())) scratch_.resize(static_cast<size_t>(size));
+      return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratch_.data()));
+    });
   }
 
   // setGoals from `count` packed targets in the scratch area (kGoalStride each).

@@ -1,0 +1,135 @@
+// A real allocation failure (issue 12: "out of memory is an error, not a broken module"): solvers on a 10,000-link
+// chain (well within the limits: 100,000 links, any number of solvers) are kept alive until the module's heap
+// reaches its most (2 GiB with memory growth) and building one more fails. Each failure must be an Error that says
+// what was being built, every call made on the full heap must fail the same way or work (never a bare number, never a
+// trap), and once the solvers are disposed the module must work as before: the same forward kinematics, a solve, the
+// heap in use and the live objects back where they were. Its own file, so its 2 GiB heap is this process's only.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import { loadIkplay } from 'ikplay';
+import { twoLink } from './fixtures.mjs';
+
+const ik = await loadIkplay();
+const LINKS = 10000;
+const link = (i) => ({
+  name: `l${i}`,
+  parent: i ? `l${i - 1}` : null,
+  origin: { xyz: [i ? 0.01 : 0, 0, 0], rpy: [0, 0, 0.001] },
+  joint: { type: 'revolute', axis: [0, 0, 1] },
+});
+const chainText = JSON.stringify({
+  format: 'ikplay-scene',
+  version: 1,
+  name: `${LINKS}-link chain`,
+  links: Array.from({ length: LINKS }, (_, i) => link(i)),
+  effectors: [{ name: 'tip', link: `l${LINKS - 1}` }],
+  targets: [{ effector: 'tip', position: [10, 20, 0] }],
+});
+// Each ccd solver holds about 4.7 MB (its copy of the model and its workspace): about 450 fill 2 GiB; 2,000 would
+// hold 9 GB, so a heap that never refused would fail the test instead of running on.
+const MOST_SOLVERS = 2000;
+const OUT_OF_MEMORY =
+  /^out of memory while [a-z ]+ \(the module's heap is \d+ MiB and could not grow; README, "Reliability", lists the limits of one request\)$/;
+
+/** What `call` did: { value } or { error } (whatever was thrown). */
+function attempt(call) {
+  try {
+    return { value: call() };
+  } catch (error) {
+    return { error };
+  }
+}
+
+/** A call on a full heap either works or throws an Error saying it ran out of memory. */
+function worksOrOutOfMemory(name, call) {
+  const { value, error } = attempt(call);
+  if (error === undefined) return value;
+  assert.ok(error instanceof Error, `${name}: threw ${typeof error} ${String(error)}, not an Error`);
+  assert.match(error.message, /^out of memory while /, `${name}: ${error.message}`);
+  assert.doesNotMatch(error.message, /bad_alloc/);
+  return undefined;
+}
+
+test('a heap filled to its limit: allocation failures are Errors naming the work, and the module works after', (t) => {
+  // A first cycle, so the baseline includes what the module allocates once (its caches), not per call.
+  const warm = ik.loadScene(twoLink());
+  warm.createSolver({ targets: [{ effector: 'hand', position: [1, 0.5, 0] }] }).dispose();
+  warm.dispose();
+  const baseline = { live: ik.liveObjects(), heap: ik.heapBytes() };
+
+  const scene = ik.loadScene(chainText);
+  const pose = Float64Array.from({ length: LINKS }, (_, i) => Math.sin(i) * 0.01);
+  const fkBefore = scene.forwardKinematics(pose);
+  const tipBefore = Array.from(fkBefore.effectors.subarray(0, 7));
+
+  const kept = [];
+  let failure;
+  const started = performance.now();
+  while (kept.length < MOST_SOLVERS) {
+    const { value, error } = attempt(() => scene.createSolver({ method: 'ccd' }));
+    if (error !== undefined) {
+      failure = error;
+      break;
+    }
+    kept.push(value);
+  }
+  const seconds = (performance.now() - started) / 1000;
+  t.diagnostic(
+    `${kept.length} solvers (${(ik.heapBytes() / 2 ** 20).toFixed(0)} MiB in use) in ${seconds.toFixed(1)} s`,
+  );
+  assert.ok(failure !== undefined, `${MOST_SOLVERS} solvers of ${LINKS} links were built: the heap never ran out`);
+  assert.ok(failure instanceof Error, `threw ${typeof failure} ${String(failure)}, not an Error`);
+  assert.match(failure.message, OUT_OF_MEMORY);
+  assert.match(failure.message, /^out of memory while building the solver /);
+  assert.equal(ik.liveObjects(), baseline.live + 1 + kept.length, 'the refused solver left nothing alive');
+
+  // On the full heap: more of the same, the scene's calls, a new scene (its 1.2 MB of text does not fit).
+  for (let i = 0; i < 3; i++) {
+    const again = attempt(() => scene.createSolver({ method: 'ccd' }));
+    if (again.value) kept.push(again.value);
+    else assert.match(again.error.message, OUT_OF_MEMORY);
+  }
+  worksOrOutOfMemory('forwardKinematics', () => scene.forwardKinematics(pose));
+  worksOrOutOfMemory('defaultPose', () => scene.defaultPose());
+  worksOrOutOfMemory('loadScene', () => ik.loadScene(chainText)?.dispose());
+  worksOrOutOfMemory('a small scene', () => {
+    const small = ik.loadScene(twoLink());
+    try {
+      const solver = small.createSolver({ targets: [{ effector: 'hand', position: [1, 0.5, 0] }] });
+      try {
+        return solver.solve().status;
+      } finally {
+        solver.dispose();
+      }
+    } finally {
+      small.dispose();
+    }
+  });
+
+  for (const solver of kept) solver.dispose();
+  assert.equal(ik.liveObjects(), baseline.live + 1);
+
+  // After: the same frames as before, a solver on the big scene, another copy of it, and a solve to convergence.
+  const fkAfter = scene.forwardKinematics(pose);
+  assert.deepEqual(Array.from(fkAfter.effectors.subarray(0, 7)), tipBefore);
+  assert.deepEqual(fkAfter.links, fkBefore.links);
+  const big = scene.createSolver({ method: 'ccd', maxIterations: 3 });
+  assert.ok(Number.isFinite(big.step().error));
+  big.dispose();
+  const copy = ik.loadScene(chainText);
+  assert.equal(copy.links.length, LINKS);
+  copy.dispose();
+  scene.dispose();
+  const small = ik.loadScene(twoLink());
+  const solver = small.createSolver({ targets: [{ effector: 'hand', position: [1, 0.5, 0] }] });
+  assert.equal(solver.solve().status, 'converged');
+  solver.dispose();
+  small.dispose();
+
+  assert.equal(ik.liveObjects(), baseline.live, 'every object freed');
+  // Not all of it comes back yet: about 3.4 MB stays allocated after the fill (a failure path that frees less than
+  // it took, not found yet; README, "Reliability"). Bounded here so that a leak per failed call would show.
+  const residue = ik.heapBytes() - baseline.heap;
+  t.diagnostic(`heap in use ${residue} bytes above the baseline after the fill and the disposals`);
+  assert.ok(residue < 8 * 2 ** 20, `${residue} bytes stay allocated`);
+});

@@ -90,7 +90,7 @@ export function createPool(spawn, workers) {
       }
       // The effector count decides the slicing; without `effectors` a worker takes every effector of the scene
       // (a Denavit-Hartenberg scene without an effectors section has one, its tool).
-      const effectors = k ?? scene.effectors?.length ?? effectorCount(JSON.parse(sceneText));
+      const effectors = k ?? scene.effectors?.length ?? effectorCount(sceneText);
       const count = effectors ? Math.floor(positions.length / (3 * effectors)) : 0;
       if (typeof fromLast !== 'boolean') throw new Error('fromLast: must be true or false');
       if (fromLast && solveOptions.warmStart) throw new Error('fromLast: cannot be combined with warmStart');
@@ -133,8 +133,15 @@ export function createPool(spawn, workers) {
   };
 }
 
-function effectorCount(json) {
-  return json.effectors?.length ?? (json.dh ? 1 : 0);
+// The effector count of the last scene text seen: a crowd passes the same text every frame, and parsing it per frame
+// cost more than slicing the frame's targets.
+let counted = { text: undefined, count: 0 };
+function effectorCount(text) {
+  if (counted.text !== text) {
+    const json = JSON.parse(text);
+    counted = { text, count: json.effectors?.length ?? (json.dh ? 1 : 0) };
+  }
+  return counted.count;
 }
 
 /** The workers' results, one per slice in order, as one solveMany result. */

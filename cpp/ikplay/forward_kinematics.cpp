@@ -7,6 +7,8 @@
 namespace ikplay {
 namespace {
 
+const glm::dmat3 kNoTurn(1.0);
+
 // The arc of link `i`: attachment transform followed by the joint's motion at its pose values.
 Transform arc(const Model& model, int i, const std::vector<double>& pose) {
   const Link& link = model.links[i];
@@ -32,7 +34,11 @@ void forwardKinematics(const Model& model, const std::vector<double>& pose, Kine
   for (int i = 0; i < n; ++i) {
     const Link& link = model.links[i];
     Transform& frame = data.links[i];
-    frame = (link.parent < 0 ? model.root : data.links[link.parent]) * link.origin;
+    const Transform& parent = link.parent < 0 ? model.root : data.links[link.parent];
+    frame.translation = parent.rotation * link.origin.translation + parent.translation;
+    // Most origins only translate (every link of a chain built from offsets): nine comparisons instead of a 3 x 3
+    // product per link and evaluation.
+    frame.rotation = link.origin.rotation == kNoTurn ? parent.rotation : parent.rotation * link.origin.rotation;
     if (link.moves()) {
       double coupled;
       jointTypeInfo(link.joint.type).moveFrame(frame, link.joint, model.jointValues(link, pose.data(), coupled));

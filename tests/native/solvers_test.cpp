@@ -111,6 +111,51 @@ TEST(LevenbergMarquardt, SolvesFullPoseTargetsFromTheMidLimitPoseWithinLimits) {
   }
 }
 
+// setGoals defers its restart to the next call that reads the state; what every reader returns must be what a
+// solver built afresh with those goals and that start gives (the oracle), and setGoals + reset must solve as reset.
+TEST(Solvers, SetGoalsReadsAsAnImmediateRestart) {
+  std::mt19937 rng(41);
+  const Model model = fixtures::planarArm({1.0, 0.8, 0.6}, true);
+  SolverOptions options;
+  options.method = "lm";
+  const std::vector<double> start = {0.1, 0.2, 0.3};
+  const std::vector<Goal> first = goalsAt(model, fixtures::randomPose(model, rng, 1.0), false);
+  const std::vector<Goal> second = goalsAt(model, fixtures::randomPose(model, rng, 1.0), false);
+  IkSolver solver(model, first, options, start);
+  solver.solve();
+  const std::vector<double> elsewhere = {-0.4, 0.5, -0.2};
+
+  solver.setGoals(second);  // back to the start pose
+  IkSolver fresh(model, second, options, start);
+  EXPECT_EQ(solver.pose(), fresh.pose());
+  EXPECT_EQ(solver.iteration(), 0);
+  EXPECT_EQ(solver.status(), fresh.status());
+  EXPECT_EQ(solver.report().error, fresh.report().error);
+  EXPECT_EQ(solver.solve().pose, fresh.solve().pose);
+
+  solver.setGoals(first, elsewhere);  // continues from `elsewhere`
+  IkSolver there(model, first, options, elsewhere);
+  EXPECT_EQ(solver.pose(), elsewhere);
+  EXPECT_EQ(solver.errors()[0].position, there.errors()[0].position);
+  EXPECT_TRUE(solver.trace().empty());
+
+  solver.setGoals(second, solver.pose());  // keepPose from a pose a pending restart gave
+  EXPECT_EQ(solver.pose(), elsewhere);
+  solver.setGoals(first, elsewhere);
+  solver.reset();  // setTargets + reset: one restart, from the start pose
+  IkSolver reset(model, first, options, start);
+  EXPECT_EQ(solver.pose(), start);
+  EXPECT_EQ(solver.solve().pose, reset.solve().pose);
+
+  // A refused set leaves the goals and the pending start as they were.
+  solver.setGoals(second, elsewhere);
+  std::vector<Goal> bad = second;
+  bad[0].effector = 7;
+  EXPECT_THROW(solver.setGoals(bad), InvalidInput);
+  EXPECT_EQ(solver.goals()[0].position, second[0].position);
+  EXPECT_EQ(solver.pose(), elsewhere);
+}
+
 TEST(Solvers, ConvergeOnRandomTreesWithSeveralPositionGoals) {
   std::mt19937 rng(23);
   for (const char* method : {"dls", "sdls", "lm", "ccd", "pinv-svd"}) {

@@ -61,6 +61,8 @@ struct IkSolver::State {
   double closestError = 0.0;
   std::vector<TraceEntry> trace;
   bool restarted = false;
+  bool pending = false;  // a restart from pendingPose is owed (setGoals, see defer)
+  std::vector<double> pendingPose;
 
   void prepare() {
     const int dof = c.model.dof();
@@ -101,6 +103,19 @@ struct IkSolver::State {
       c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
     }
     beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
+  }
+
+  // setGoals defers its restart to the first call that reads the state: setTargets followed by reset (what a user
+  // writes per target) then restarts once, from reset's pose, rather than twice. Every reader calls settle() first,
+  // so what any call returns is what an immediate restart would have given.
+  void defer(const std::vector<double>& pose) {
+    pendingPose = pose;
+    pending = true;
+  }
+  void settle() {
+    if (!pending) return;
+    pending = false;
+    restart(pendingPose);
   }
 
   // Singular values of the Jacobian over the task directions (a planar arm's zero rows left out).
@@ -339,6 +354,7 @@ IkSolver& IkSolver::operator=(IkSolver&&) noexcept = default;
 
 StepReport IkSolver::step() {
   State& s = *state_;
+  s.settle();
   if (s.status != SolveStatus::Running) return s.report();
   std::vector<double> singular = s.taskSingularValues();
   s.iterate();
@@ -353,6 +369,7 @@ StepReport IkSolver::step() {
 
 SolveResult IkSolver::solve() {
   State& s = *state_;
+  s.settle();
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   const bool budgeted = s.c.options.timeBudgetMs > 0.0 && s.c.options.timeBudgetMs < kMaxSolveMs;
@@ -387,36 +404,62 @@ SolveResult IkSolver::solve() {
   return result;
 }
 
-StepReport IkSolver::report() const { return state_->report(); }
+StepReport IkSolver::report() const {
+  state_->settle();
+  return state_->report();
+}
 
-void IkSolver::reset() { state_->restart(state_->start); }
+void IkSolver::reset() {
+  state_->pending = false;
+  state_->restart(state_->start);
+}
 
 void IkSolver::reset(const std::vector<double>& start) {
   state_->c.model.checkPose(start);
   state_->start = start;
+  state_->pending = false;
   state_->restart(start);
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals) {
   checkGoalsForMethod(*state_->method, state_->c.model, goals);
   state_->takeGoals(std::move(goals));
-  state_->restart(state_->start);
+  state_->defer(state_->start);
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose) {
   state_->c.model.checkPose(pose);
   checkGoalsForMethod(*state_->method, state_->c.model, goals);
-  const std::vector<double> current = pose;
+  const std::vector<double> current = pose;  // `pose` may be this solver's own pose(), which settle() would move
   state_->takeGoals(std::move(goals));
-  state_->restart(current);
+  state_->defer(current);
 }
 
-const std::vector<double>& IkSolver::pose() const { return state_->c.point.pose; }
-SolveStatus IkSolver::status() const { return state_->status; }
-const std::string& IkSolver::reason() const { return state_->reason; }
-int IkSolver::iteration() const { return state_->iteration; }
-std::vector<GoalError> IkSolver::errors() const { return state_->c.errors; }
-const std::vector<TraceEntry>& IkSolver::trace() const { return state_->trace; }
+// The readers of the state settle a deferred restart first (State is not const through the pointer).
+const std::vector<double>& IkSolver::pose() const {
+  state_->settle();
+  return state_->c.point.pose;
+}
+SolveStatus IkSolver::status() const {
+  state_->settle();
+  return state_->status;
+}
+const std::string& IkSolver::reason() const {
+  state_->settle();
+  return state_->reason;
+}
+int IkSolver::iteration() const {
+  state_->settle();
+  return state_->iteration;
+}
+std::vector<GoalError> IkSolver::errors() const {
+  state_->settle();
+  return state_->c.errors;
+}
+const std::vector<TraceEntry>& IkSolver::trace() const {
+  state_->settle();
+  return state_->trace;
+}
 const Model& IkSolver::model() const { return state_->c.model; }
 const std::vector<Goal>& IkSolver::goals() const { return state_->c.goals; }
 const SolverOptions& IkSolver::options() const { return state_->options; }
@@ -425,6 +468,7 @@ const SolverMethodInfo& IkSolver::method() const { return *state_->method; }
 const TaskSpace& IkSolver::taskSpace() const { return state_->c.task; }
 
 AppliedInverse IkSolver::appliedInverse(const Eigen::MatrixXd& jacobian) const {
+  state_->settle();
   return state_->step->inverse(state_->c, jacobian);
 }
 

@@ -12,43 +12,53 @@
 namespace ikplay {
 namespace {
 
-// Solves a x = b for a symmetric positive definite `a` by Cholesky, overwriting the lower triangle of `a` with the
-// factor and `b` with x; false when `a` is not numerically positive definite. Plain loops: at the 6 or 7 joints of an
-// arm, Eigen's dynamic-size LDLT spent more time in its pivoting and block bookkeeping than in arithmetic.
+// Solves a x = b for a symmetric positive definite `a` by Cholesky, a = U^T U, overwriting the upper triangle of `a`
+// with U and `b` with x; false when `a` is not numerically positive definite. Plain loops: at the 6 or 7 joints of an
+// arm, Eigen's dynamic-size LDLT spent more time in its pivoting and block bookkeeping than in arithmetic. The upper
+// factor keeps every inner loop on one column, contiguous in Eigen's column-major storage (the lower factor's loops
+// strode across columns, and were a fifth of a 4-effector tree's solve).
 bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
   const int n = static_cast<int>(a.rows());
+  double* const data = a.data();
+  double* const x = b.data();
   for (int j = 0; j < n; ++j) {
-    double pivot = a(j, j);
-    for (int k = 0; k < j; ++k) pivot -= a(j, k) * a(j, k);
+    const double* uj = data + static_cast<Eigen::Index>(j) * n;  // U(0..j-1, j), then a(j.., j)
+    double pivot = uj[j];
+    for (int k = 0; k < j; ++k) pivot -= uj[k] * uj[k];
     if (!(pivot > 0.0)) return false;
     pivot = std::sqrt(pivot);
-    a(j, j) = pivot;
+    data[static_cast<Eigen::Index>(j) * n + j] = pivot;
     for (int i = j + 1; i < n; ++i) {
-      double sum = a(i, j);
-      for (int k = 0; k < j; ++k) sum -= a(i, k) * a(j, k);
-      a(i, j) = sum / pivot;
+      double* ui = data + static_cast<Eigen::Index>(i) * n;
+      double sum = ui[j];
+      for (int k = 0; k < j; ++k) sum -= uj[k] * ui[k];
+      ui[j] = sum / pivot;
     }
   }
+  // U^T y = b, then U x = y (by columns of U).
   for (int i = 0; i < n; ++i) {
-    double sum = b[i];
-    for (int k = 0; k < i; ++k) sum -= a(i, k) * b[k];
-    b[i] = sum / a(i, i);
+    const double* ui = data + static_cast<Eigen::Index>(i) * n;
+    double sum = x[i];
+    for (int k = 0; k < i; ++k) sum -= ui[k] * x[k];
+    x[i] = sum / ui[i];
   }
   for (int i = n - 1; i >= 0; --i) {
-    double sum = b[i];
-    for (int k = i + 1; k < n; ++k) sum -= a(k, i) * b[k];
-    b[i] = sum / a(i, i);
+    const double* ui = data + static_cast<Eigen::Index>(i) * n;
+    x[i] /= ui[i];
+    for (int k = 0; k < i; ++k) x[k] -= ui[k] * x[i];
   }
   return true;
 }
 
-// square += scale * column column^T over the whole square (loops of the full column length vectorise).
-void addOuterProduct(double scale, const double* __restrict column, Eigen::MatrixXd& square) {
+// square += scale * column column^T, over the rows [first, end) where the column is non-zero: a stacked Jacobian of
+// several effectors has a joint's column non-zero only in the rows of the effectors below it (a tree's branch joint
+// moves one hand), so its product touches a 3 x 3 block of J J^T rather than the whole square.
+void addOuterProduct(double scale, const double* __restrict column, int first, int end, Eigen::MatrixXd& square) {
   const int rows = static_cast<int>(square.rows());
-  double* __restrict target = square.data();
-  for (int c = 0; c < rows; ++c, target += rows) {
+  double* __restrict target = square.data() + static_cast<Eigen::Index>(first) * rows;
+  for (int c = first; c < end; ++c, target += rows) {
     const double factor = scale * column[c];
-    for (int r = 0; r < rows; ++r) target[r] += column[r] * factor;
+    for (int r = first; r < end; ++r) target[r] += column[r] * factor;
   }
 }
 
@@ -66,6 +76,8 @@ void LevenbergMarquardt::resize(int rows, int dof) {
   step_.resize(dof);
   image_.resize(rows);
   held_.resize(dof);
+  first_.assign(dof, 0);
+  end_.assign(dof, 0);
   trial_.pose.resize(dof);
   trial_.jacobian.resize(rows, dof);
   trial_.error.resize(rows);
@@ -109,16 +121,21 @@ bool LevenbergMarquardt::solveTaskSpace(const SolverPoint& point) {
   rhs_ = point.error;
   for (int i = 0; i < dof; ++i) {
     if (held_[i]) {
-      rhs_.noalias() -= point.jacobian.col(i) * step_[i];
-      if (!fromFree) addOuterProduct(-1.0, point.jacobian.col(i).data(), system_);
+      const int first = first_[i];
+      const int count = end_[i] - first;
+      if (count <= 0) continue;
+      rhs_.segment(first, count).noalias() -= point.jacobian.col(i).segment(first, count) * step_[i];
+      if (!fromFree) addOuterProduct(-1.0, point.jacobian.col(i).data(), first, end_[i], system_);
     } else if (fromFree) {
-      addOuterProduct(1.0, point.jacobian.col(i).data(), system_);
+      addOuterProduct(1.0, point.jacobian.col(i).data(), first_[i], end_[i], system_);
     }
   }
   system_.diagonal().array() += mu_;
   if (!choleskySolve(system_, rhs_)) return false;
   for (int i = 0; i < dof; ++i) {
-    if (!held_[i]) step_[i] = point.jacobian.col(i).dot(rhs_);
+    if (held_[i]) continue;
+    const int count = end_[i] - first_[i];
+    step_[i] = count > 0 ? point.jacobian.col(i).segment(first_[i], count).dot(rhs_.segment(first_[i], count)) : 0.0;
   }
   return true;
 }
@@ -139,8 +156,18 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
       for (int i = j; i < dof; ++i) normal_(i, j) = normal_(j, i) = point.jacobian.col(i).dot(point.jacobian.col(j));
     }
     if (taskSpace_) {
+      const int rows = static_cast<int>(point.jacobian.rows());
       normal_.setZero();
-      for (int j = 0; j < dof; ++j) addOuterProduct(1.0, point.jacobian.col(j).data(), normal_);
+      for (int j = 0; j < dof; ++j) {
+        const double* column = point.jacobian.col(j).data();
+        int first = 0;
+        int end = rows;
+        while (first < end && column[first] == 0.0) ++first;
+        while (end > first && column[end - 1] == 0.0) --end;
+        first_[j] = first;
+        end_[j] = end;
+        addOuterProduct(1.0, column, first, end, normal_);
+      }
     }
     gradientCurrent_ = true;
   }

@@ -49,6 +49,9 @@ class LevenbergMarquardt {
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
   std::vector<bool> held_;  // joints held at a limit in this trial
+  // Task space: per column of J at the point, the rows [first_, end_) outside which it is zero.
+  std::vector<int> first_;
+  std::vector<int> end_;
   SolverPoint trial_;
   double mu_ = -1.0;
   double nu_ = 2.0;

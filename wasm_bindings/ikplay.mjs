@@ -205,13 +205,20 @@ export function createApi(rawCore) {
         jsonText(this.#options, 'solver'),
         this.#start,
       );
+      let address;
+      try {
+        address = handle.scratch(GOAL_STRIDE);
+      } catch (error) {
+        handle.delete(); // a full heap: the new solver goes at once (not when it is collected), the old one stays
+        throw error;
+      }
       if (this.#handle) {
         this.#handle.delete();
         dropped.unregister(this);
       }
       this.#handle = handle;
       dropped.register(this, handle, this);
-      this.#address = handle.scratch(GOAL_STRIDE);
+      this.#address = address;
       this.#capacity = GOAL_STRIDE;
       this.#reasons = [];
     }

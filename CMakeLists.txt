@@ -42,6 +42,19 @@ if(EMSCRIPTEN)
     cpp/ikplay/solvers/solver_methods.cpp cpp/ikplay/solvers/solver_problem.cpp cpp/ikplay/solvers/analytic_two_link.cpp
     cpp/ikplay/solvers/batch_solve.cpp
     PROPERTIES COMPILE_OPTIONS -fexceptions)
+  # The package's size (README, "Package size"): the code that reads, checks, builds and describes (run once per
+  # document, scene or call) is optimised for size; the numeric code that runs per iteration (forward kinematics and
+  # the joint registry's motions, Jacobians, the solvers' steps, Eigen's decompositions) keeps -O3. Under LTO one copy
+  # of each shared template survives, with the attributes of the file it came from, so no file here runs Eigen's
+  # products or decompositions (task_space, reach_evidence and manipulability_ellipsoid do, and stay at -O3): their
+  # kernels would otherwise be the size-optimised copies.
+  set_property(SOURCE
+    cpp/ikplay/scene.cpp cpp/ikplay/json_reader.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
+    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp cpp/ikplay/pose.cpp cpp/ikplay/workspace.cpp cpp/ikplay/arc_transforms.cpp
+    cpp/ikplay/chain_analysis.cpp cpp/ikplay/depth_first_traversal.cpp cpp/ikplay/two_link_solution_count.cpp
+    cpp/ikplay/solvers/solver_methods.cpp cpp/ikplay/solvers/solver_parameters.cpp
+    cpp/ikplay/solvers/solver_problem.cpp cpp/ikplay/solvers/batch_solve.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -Oz)
 endif()
 
 if(EMSCRIPTEN)

@@ -15,6 +15,9 @@ target_compile_options(ikplay_wasm PRIVATE -flto)
 target_link_options(ikplay_wasm PRIVATE -flto)
 # The binding catches C++ exceptions to rethrow them as JS Errors.
 target_compile_options(ikplay_wasm PRIVATE -fexceptions)
+# The embind layer converts and copies once per call: optimised for size like the core's readers (CMakeLists.txt),
+# except solver_bindings.cpp, whose Jacobian figures run Eigen's products (their kernels must stay the -O3 copies).
+set_property(SOURCE call_error_bindings.cpp scene_bindings.cpp APPEND PROPERTY COMPILE_OPTIONS -Oz)
 set_target_properties(ikplay_wasm PROPERTIES
   OUTPUT_NAME ikplay_core SUFFIX ".mjs"
   RUNTIME_OUTPUT_DIRECTORY ${IKPLAY_WASM_OUTPUT_DIR})
@@ -29,3 +32,14 @@ target_link_options(ikplay_wasm PRIVATE
   # No eval or new Function in the glue (embind's generated invokers), so the page runs under a CSP without
   # 'unsafe-eval' (README, "Security headers").
   -sDYNAMIC_EXECUTION=0)
+
+# Emscripten's glue without Closure (it needs Java) keeps its local names: esbuild (a devDependency) minifies it, 15
+# kB of gzip to 12. It renames only locals, so the module's exports and the names embind reads stay as they are.
+find_program(IKPLAY_ESBUILD esbuild PATHS ${CMAKE_SOURCE_DIR}/node_modules/.bin NO_DEFAULT_PATH)
+if(NOT IKPLAY_ESBUILD)
+  message(FATAL_ERROR "esbuild not found in ${CMAKE_SOURCE_DIR}/node_modules/.bin: run npm ci (npm run setup) first")
+endif()
+add_custom_command(TARGET ikplay_wasm POST_BUILD
+  COMMAND ${IKPLAY_ESBUILD} $<TARGET_FILE:ikplay_wasm> --minify --format=esm --log-level=warning --allow-overwrite
+          --outfile=$<TARGET_FILE:ikplay_wasm>
+  VERBATIM)

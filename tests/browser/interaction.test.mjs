@@ -234,3 +234,38 @@ test('README screenshot: the two-link preset in IK mode (written with UPDATE_SCR
   assert.deepEqual(shot.consoleErrors, []);
   await shot.close();
 });
+
+test('a click on a link in the view selects it as the tree does; a camera drag selects nothing', async () => {
+  await page.selectOption('#preset', 'three-link');
+  await page.click('#modes button[data-mode=fk]');
+  await page.click('[role=tab][data-tab=chain]');
+  await page.click('.tree-item[data-link="0"]');
+  await frames(page);
+  const selectedLink = () => page.locator('.tree-item.selected').getAttribute('data-link');
+  assert.equal(await selectedLink(), '0');
+  // The bone from K2 to K3 is link 2's body (K2 is link index 1): its midpoint, projected through the camera.
+  const { links } = await ikplay(() => window.ikplay.frames());
+  const mid = links[1].position.map((v, i) => (v + links[2].position[i]) / 2);
+  const at = await ikplay((p) => window.ikplay.screenOf(p), mid);
+  await page.mouse.click(at.x, at.y);
+  await frames(page);
+  assert.equal(await selectedLink(), '1', 'the clicked link is selected in the tree');
+  const name = await ikplay(() => window.ikplay.scene().links[1].name);
+  assert.ok((await page.locator('#chain-editor').textContent()).includes(name), `the editor shows ${name}'s form`);
+  await page.screenshot({ path: `${artifacts}pick-link-1280x800.png` });
+  // The frame shown in the FK panel follows the selection.
+  await page.click('[role=tab][data-tab=pose]');
+  assert.equal(await page.locator('#fk-product select').inputValue(), '1', 'the FK panel shows K2');
+  // A drag starting on another link's bone orbits the camera and selects nothing.
+  const other = await ikplay(
+    (p) => window.ikplay.screenOf(p),
+    links[0].position.map((v, i) => (v + links[1].position[i]) / 2),
+  );
+  await page.mouse.move(other.x, other.y);
+  await page.mouse.down();
+  await page.mouse.move(other.x + 60, other.y + 30, { steps: 6 });
+  await page.mouse.up();
+  await frames(page);
+  assert.equal(await selectedLink(), '1', 'still link index 1 after the drag');
+  assert.deepEqual(page.consoleErrors, []);
+});

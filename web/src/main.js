@@ -56,6 +56,9 @@ typesetAll();
 const ik = await loadIkplay();
 const view = new SceneView($('viewport'));
 const app = new App(ik, view);
+// A click on a link in the view selects it as the tree and the FK frame menu do; a click that hits no link keeps the
+// selection (missing a thin bone should not drop it). Drags of the camera or a target are no clicks (SceneView).
+view.addEventListener('pick', (e) => e.detail >= 0 && app.select(e.detail));
 const scrubber = new Scrubber($('scrubber'));
 const hud = new Hud($('hud'));
 const posePanel = new PosePanel($('pose-sliders'), app);

@@ -239,7 +239,9 @@ async function main(): Promise<void> {
   ];
   const options: IKSolverOptions = { method: 'lm', solver: { positionTolerance: 1e-7 } };
   const solver = new IKSolver(mesh, iks, options);
-  solver.update();
+  // update() is once per frame within the solver's time budget; the very first frames may run on wasm code not yet
+  // optimised by the engine and stop on the budget, so a few frames are given, as an animation loop would.
+  for (let frame = 0; frame < 10; frame++) solver.update();
   const helper: CCDIKHelper = solver.createHelper(0.05);
   mesh.updateMatrixWorld(true);
   const at = (i: number): Vector3 => new Vector3().setFromMatrixPosition(bones[i].matrixWorld);

@@ -4,6 +4,7 @@ import { readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { setFlagsFromString } from 'node:v8';
 import { loadIkplay, sceneFromURDF } from './node.mjs';
+import { parseStrictJson } from './strict-json.mjs';
 
 // Each command's synopsis and what it does; --help adds the method table for the commands that take --solver.
 const SYNOPSES = {
@@ -144,11 +145,12 @@ function parseNumberList(text, field) {
   });
 }
 
+/** JSON looked at in JS before the core reads it; a repeated key is refused as the core's reader refuses it. */
 function parseJson(text, field) {
   try {
-    return JSON.parse(text);
+    return parseStrictJson(text, field);
   } catch (e) {
-    throw new UsageError(`${field}: invalid JSON: ${e.message}`);
+    throw new UsageError(e.message);
   }
 }
 

@@ -158,6 +158,9 @@ test('bench: a malformed set exits 2 with one line naming the field', () => {
     ikplay('bench', file({ scene, seed: [0, 0, 0, 0, 0, 0], targets: [{ effector: 'tool', position: [0, 'x', 0] }] })),
     /^ikplay: targets\[0\]\.position/,
   );
+  // JSON.parse would keep the second "seed" (a valid one) without a word; the core's reader refuses the repeat.
+  const seedTwice = `{"scene": ${JSON.stringify(scene)}, "seed": [0], "seed": [0, 0, 0, 0, 0, 0], "targets": []}`;
+  expectBadInput(ikplay('bench', file(seedTwice)), /^ikplay: set: seed: duplicate key$/m);
 });
 
 /** The `name=value` pairs of a help text's lines, by the method (or "every method") whose block they are in. */

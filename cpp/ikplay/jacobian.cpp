@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "ikplay/joints/joint_type.hpp"
+#include "ikplay/svd.hpp"
 
 namespace ikplay {
 namespace {

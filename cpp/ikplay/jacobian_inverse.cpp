@@ -1,6 +1,8 @@
 // Damped and plain pseudoinverses through the SVD.
 #include "ikplay/jacobian_inverse.hpp"
 
+#include "ikplay/svd.hpp"
+
 namespace ikplay {
 
 Eigen::MatrixXd dampedPseudoInverse(const Eigen::MatrixXd& jacobian, double lambda, double cutoff) {

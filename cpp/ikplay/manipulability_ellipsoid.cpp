@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "ikplay/svd.hpp"
+
 namespace ikplay {
 
 ManipulabilityEllipsoid manipulabilityEllipsoid(const Eigen::MatrixXd& linearJacobian) {

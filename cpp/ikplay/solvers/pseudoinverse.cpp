@@ -3,6 +3,7 @@
 
 #include "ikplay/jacobian_inverse.hpp"
 #include "ikplay/solvers/velocity_step.hpp"
+#include "ikplay/svd.hpp"
 
 namespace ikplay {
 namespace {

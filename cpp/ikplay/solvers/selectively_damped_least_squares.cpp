@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ikplay/solvers/velocity_step.hpp"
+#include "ikplay/svd.hpp"
 
 namespace ikplay {
 namespace {

@@ -308,7 +308,14 @@ test('events: ik-step per step, ik-stop once with the status, ik-pose when a sli
   const hand = (await figureCall(q, 'f', 'frames')).effectors[0].position;
   assert.ok(Math.hypot(hand[0] - 1.8 * Math.cos(t1), hand[1] - 1.8 * Math.sin(t1)) < 1e-9, `${hand}`);
   const f3 = (v) => String(Number(v.toFixed(3)));
-  assert.ok((await q.locator('#f [part=status]').innerText()).includes(`hand at (${f3(hand[0])}, ${f3(hand[1])}, 0)`));
+  // The status line follows the pose on the figure's next redraw, which may come after the ik-pose event.
+  const words = `hand at (${f3(hand[0])}, ${f3(hand[1])}, 0)`;
+  let status = '';
+  for (let tries = 0; tries < 100 && !status.includes(words); tries++) {
+    if (tries > 0) await q.waitForTimeout(50);
+    status = await q.locator('#f [part=status]').innerText();
+  }
+  assert.ok(status.includes(words), `status "${status}" says ${words}`);
   // The inline scene is live: a new script text reloads the figure.
   await q.evaluate((doc) => {
     document.querySelector('#f script').textContent = JSON.stringify({ ...doc, name: 'edited inline arm' });

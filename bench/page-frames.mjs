@@ -3,8 +3,7 @@
 //   node bench/page-frames.mjs [--seconds 3] [--root web/dist] [preset ...]
 // Prints one line per preset; figures, not a test (the machine's load moves them).
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { createStaticServer } from '../scripts/serve.mjs';
+import { startBrowser } from '../tests/browser/harness.mjs';
 
 const args = process.argv.slice(2);
 const at = args.indexOf('--seconds');
@@ -12,16 +11,9 @@ const seconds = at >= 0 ? Number(args.splice(at, 2)[1]) : 3;
 const rootAt = args.indexOf('--root');
 const root = rootAt >= 0 ? args.splice(rootAt, 2)[1] : fileURLToPath(new URL('../web/dist/', import.meta.url));
 
-const server = createStaticServer(root);
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-const origin = `http://127.0.0.1:${server.address().port}`;
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking'],
-});
-const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-await page.goto(`${origin}/`);
-await page.waitForSelector('body[data-ready=true]');
+// The browser tests' server and Chromium (the playground, 1280 x 800, once it is ready).
+const browser = await startBrowser({ root });
+const page = await browser.open();
 const presets = args.length ? args : await page.evaluate(() => window.ikplay.presets());
 
 /** p95 of the frame intervals (ms) over `ms` of animation frames, and the frame count. */
@@ -48,7 +40,7 @@ const sample = (ms) =>
 
 const rows = [];
 for (const id of presets) {
-  await page.goto(`${origin}/?preset=${id}&mode=ik`);
+  await page.goto(`${browser.url}?preset=${id}&mode=ik`);
   await page.waitForSelector('body[data-ready=true]');
   await sample(500); // settle after load
   const idle = await sample(seconds * 1000);
@@ -65,4 +57,3 @@ for (const id of presets) {
   );
 }
 await browser.close();
-server.close();

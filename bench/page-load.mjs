@@ -6,9 +6,8 @@
 // Prints one line per scene; figures, not a test (the machine's load, printed first, moves them).
 import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import LZString from 'lz-string';
-import { createStaticServer } from '../scripts/serve.mjs';
+import { startBrowser } from '../tests/browser/harness.mjs';
 
 const args = process.argv.slice(2);
 const option = (name, fallback) => {
@@ -81,13 +80,8 @@ function instrument() {
   requestAnimationFrame(tick);
 }
 
-const server = createStaticServer(root);
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-const origin = `http://127.0.0.1:${server.address().port}`;
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking'],
-});
+// The browser tests' server and Chromium; pages come from its context, since open() would wait for a ready page.
+const browser = await startBrowser({ root });
 console.log(
   `load average ${loadavg()
     .map((v) => v.toFixed(2))
@@ -97,9 +91,9 @@ const names = args.length ? args : Object.keys(SCENES);
 for (const name of names) {
   const hash = shareHash(SCENES[name]());
   for (let run = 0; run < runs; run++) {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const page = await browser.context.newPage();
     await page.addInitScript(instrument);
-    await page.goto(`${origin}/${hash}`);
+    await page.goto(`${browser.url}${hash}`);
     await page.waitForSelector('body[data-ready=true]', { timeout: 300000 });
     // Setup is complete when the page says so (data-setup="done", if it has that state) and a frame has run.
     await page.waitForFunction(
@@ -127,4 +121,3 @@ console.log(
     .join(' ')} at the end`,
 );
 await browser.close();
-server.close();

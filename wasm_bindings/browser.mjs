@@ -2,7 +2,7 @@
 // loadIkplay({ wasmUrl }), or the bytes of ({ wasmBinary }). Vite and webpack 5 emit the file that the
 // `new URL(..., import.meta.url)` below names and rewrite the URL; a plain page needs no import map.
 import createIkplayCore from './dist/ikplay_core.mjs';
-import { createLoader, wasmLoadError } from './loader.mjs';
+import { createLoader, instantiateModule, wasmLoadError } from './loader.mjs';
 import { createPool } from './solve-pool.mjs';
 
 export { unpackFrames, sphericalJointLinks, universalJointLinks, readVector } from './ikplay.mjs';
@@ -31,38 +31,44 @@ async function compileWasm(url) {
   }
 }
 
-/** Instantiates the compiled module for the glue, and rejects (instead of waiting for ever) when that fails. */
-function instantiateCompiled(module) {
-  return new Promise((resolve, reject) => {
-    createIkplayCore({
-      instantiateWasm(imports, receive) {
-        WebAssembly.instantiate(module, imports).then((instance) => receive(instance, module), reject);
-        return {};
-      },
-    }).then(resolve, reject);
+// The default .wasm compiled once per page: the default load instantiates it and every solve pool posts it to its
+// workers. A failed compile is not kept (the next call tries again).
+let defaultModule;
+function compiledDefault() {
+  defaultModule ??= compileWasm(new URL('./dist/ikplay_core.wasm', import.meta.url)).catch((error) => {
+    defaultModule = undefined;
+    throw error;
   });
+  return defaultModule;
 }
 
 /** Loads the WebAssembly core (once per page without options; a failed load is tried again) and returns the API. */
 export const loadIkplay = createLoader(async ({ wasmUrl, wasmBinary }) => {
   if (wasmBinary !== undefined) return createIkplayCore({ wasmBinary });
-  return instantiateCompiled(await compileWasm(wasmUrl ?? new URL('./dist/ikplay_core.wasm', import.meta.url)));
+  return instantiateModule(createIkplayCore, await (wasmUrl === undefined ? compiledDefault() : compileWasm(wasmUrl)));
 });
 
 export default loadIkplay;
 
-/** Module Web Workers that split solveMany batches across cores (index.d.ts, SolvePool); terminate() when done. */
+/**
+ * Module Web Workers that split solveMany batches across cores (index.d.ts, SolvePool); terminate() when done. Each
+ * worker instantiates the page's compiled default module (posted to it), or loads the .wasm itself if that failed.
+ */
 export function createSolvePool({ workers = globalThis.navigator?.hardwareConcurrency ?? 2 } = {}) {
-  return createPool(() => {
-    const worker = new Worker(new URL('./solve-worker-browser.mjs', import.meta.url), { type: 'module' });
-    return {
-      post: (message, transfer) => worker.postMessage(message, transfer),
-      listen(onMessage, onError) {
-        worker.addEventListener('message', (event) => onMessage(event.data));
-        worker.addEventListener('error', (event) => onError(new Error(event.message || 'solve worker failed')));
-      },
-      terminate: () => worker.terminate(),
-      idle: () => {},
-    };
-  }, workers);
+  return createPool(
+    () => {
+      const worker = new Worker(new URL('./solve-worker-browser.mjs', import.meta.url), { type: 'module' });
+      return {
+        post: (message, transfer) => worker.postMessage(message, transfer),
+        listen(onMessage, onError) {
+          worker.addEventListener('message', (event) => onMessage(event.data));
+          worker.addEventListener('error', (event) => onError(new Error(event.message || 'solve worker failed')));
+        },
+        terminate: () => worker.terminate(),
+        idle: () => {},
+      };
+    },
+    workers,
+    compiledDefault(),
+  );
 }

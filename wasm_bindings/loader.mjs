@@ -37,6 +37,26 @@ export function createLoader(instantiate) {
   };
 }
 
+/**
+ * The Emscripten module made by `createCore` (the glue) from an already compiled WebAssembly.Module; rejects (instead
+ * of waiting for ever) when instantiating fails. The default load and the solve pool's workers instantiate one
+ * compiled module this way: a module posted to a worker shares its compiled and optimised code, so a worker neither
+ * compiles the .wasm again nor starts on the baseline tier.
+ */
+export function instantiateModule(createCore, module) {
+  return new Promise((resolve, reject) => {
+    createCore({
+      instantiateWasm(imports, receive) {
+        WebAssembly.instantiate(module, imports).then((instance) => receive(instance, module), reject);
+        return {};
+      },
+    }).then(resolve, reject);
+  });
+}
+
+/** The API on a compiled WebAssembly.Module (what a solve-pool worker runs on the module its pool sent it). */
+export const apiOnModule = async (createCore, module) => createApi(await instantiateModule(createCore, module));
+
 /** The Error for a module that could not be fetched or read, saying what to pass instead. */
 export function wasmLoadError(where, cause) {
   return new Error(

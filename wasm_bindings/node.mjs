@@ -4,7 +4,7 @@ import { readFile } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import createIkplayCore from './dist/ikplay_core.mjs';
-import { createLoader, wasmLoadError } from './loader.mjs';
+import { createLoader, instantiateModule, wasmLoadError } from './loader.mjs';
 import { createPool } from './solve-pool.mjs';
 
 export { unpackFrames, sphericalJointLinks, universalJointLinks, readVector } from './ikplay.mjs';
@@ -24,25 +24,51 @@ async function readWasm(wasmUrl = new URL('./dist/ikplay_core.wasm', import.meta
   }
 }
 
+// The default .wasm compiled once per process: the default load instantiates it and every solve pool posts it to its
+// workers (a worker thread given the module shares its compiled code). A failed compile is not kept.
+let defaultModule;
+function compiledDefault() {
+  defaultModule ??= readWasm()
+    .then((bytes) =>
+      WebAssembly.compile(bytes).catch((error) => {
+        throw wasmLoadError(String(new URL('./dist/ikplay_core.wasm', import.meta.url)), error);
+      }),
+    )
+    .catch((error) => {
+      defaultModule = undefined;
+      throw error;
+    });
+  return defaultModule;
+}
+
 /** Loads the WebAssembly core (once per process without options; a failed load is tried again) and returns the API. */
 export const loadIkplay = createLoader(async ({ wasmUrl, wasmBinary }) =>
-  createIkplayCore({ wasmBinary: wasmBinary ?? (await readWasm(wasmUrl)) }),
+  wasmUrl === undefined && wasmBinary === undefined
+    ? instantiateModule(createIkplayCore, await compiledDefault())
+    : createIkplayCore({ wasmBinary: wasmBinary ?? (await readWasm(wasmUrl)) }),
 );
 
 export default loadIkplay;
 
-/** Worker threads that split solveMany batches across cores (index.d.ts, SolvePool); terminate() when done. */
+/**
+ * Worker threads that split solveMany batches across cores (index.d.ts, SolvePool); terminate() when done. Each
+ * worker instantiates the process's compiled default module (posted to it), or loads the .wasm itself if that failed.
+ */
 export function createSolvePool({ workers = availableParallelism() } = {}) {
-  return createPool(() => {
-    const worker = new Worker(new URL('./solve-worker-node.mjs', import.meta.url));
-    return {
-      post: (message, transfer) => worker.postMessage(message, transfer),
-      listen(onMessage, onError) {
-        worker.on('message', onMessage);
-        worker.on('error', onError);
-      },
-      terminate: () => worker.terminate(),
-      idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
-    };
-  }, workers);
+  return createPool(
+    () => {
+      const worker = new Worker(new URL('./solve-worker-node.mjs', import.meta.url));
+      return {
+        post: (message, transfer) => worker.postMessage(message, transfer),
+        listen(onMessage, onError) {
+          worker.on('message', onMessage);
+          worker.on('error', onError);
+        },
+        terminate: () => worker.terminate(),
+        idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
+      };
+    },
+    workers,
+    compiledDefault(),
+  );
 }

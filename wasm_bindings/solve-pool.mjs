@@ -1,8 +1,10 @@
-// A pool of workers, each with its own module, that splits a solveMany batch across cores: contiguous slices of the
-// targets go to the workers (one message each, its typed arrays transferred) and their packed results are joined in
-// order. The entries supply how a worker is started (worker_threads in Node, Web Workers in browsers); the workers
-// run serveBatches's loop. With `fromLast` each worker keeps its slice's result poses, so a crowd followed frame by
-// frame sends only its targets.
+// A pool of workers that splits a solveMany batch across cores: contiguous slices of the targets go to the workers (one
+// message each, its typed arrays transferred) and their packed results are joined in order. The entries supply how a
+// worker is started (worker_threads in Node, Web Workers in browsers) and the compiled module every worker
+// instantiates (posted once: the workers share its code, so none compiles the .wasm again or runs on the baseline
+// tier while the main thread's copy is optimised); the workers run serveWorker's loop. With `fromLast` each worker
+// keeps its slice's result poses, so a crowd followed frame by frame sends only its targets; a worker is sent the
+// scene's text only when it changes.
 
 const SLICED = { positions: 3, quaternions: 4 }; // numbers per effector per target
 
@@ -29,9 +31,10 @@ function sliceOf(values, from, to) {
 
 /**
  * A pool of `workers` started by `spawn()`, each `{ post(message, transfer), listen(onMessage, onError), terminate(),
- * idle(isIdle) }`.
+ * idle(isIdle) }`; `module` resolves to the WebAssembly.Module each worker instantiates (rejected or null: each worker
+ * loads the .wasm itself).
  */
-export function createPool(spawn, workers) {
+export function createPool(spawn, workers, module = null) {
   if (!Number.isInteger(workers) || workers < 1) throw new Error('workers: must be a positive integer');
   let nextId = 1;
   const pending = new Map(); // id -> { resolve, reject, worker }
@@ -62,12 +65,29 @@ export function createPool(spawn, workers) {
   const settleIdle = () => pool.forEach((w) => w.idle(![...pending.values()].some((c) => c.worker === w)));
   settleIdle();
 
-  const call = (worker, message, transfer) =>
+  // Every worker's first message is the module; a batch asked for before it is known waits, so it arrives after it.
+  let started = false;
+  const starting = Promise.resolve(module)
+    .catch(() => null) // the workers' own loads then report what failed, per batch
+    .then((compiled) => {
+      if (!closed) pool.forEach((w) => w.post({ module: compiled ?? null }, []));
+      started = true;
+    });
+  const sentText = new Map(); // worker -> the scene text it was last sent
+  const call = (worker, { sceneText, ...message }, transfer) =>
     new Promise((resolve, reject) => {
       const id = nextId++;
       pending.set(id, { resolve, reject, worker });
       worker.idle(false);
-      worker.post({ id, ...message }, transfer);
+      const post = () => {
+        if (closed) return; // terminate() rejected it
+        // The same text as the last batch's is not sent again (a crowd sends one scene every frame).
+        const same = sentText.get(worker) === sceneText;
+        sentText.set(worker, sceneText);
+        worker.post({ id, ...message, ...(same ? {} : { sceneText }) }, transfer);
+      };
+      if (started) post();
+      else starting.then(post);
     });
 
   return {
@@ -169,14 +189,22 @@ function joinResults(results) {
 }
 
 /**
- * A worker's loop: solves each batch it is sent with `ik` (scenes kept by their text, the last few, each with the
- * result poses of its `keep` slices) and posts the packed results back, their buffers transferred. `listen(handler)`
- * and `post(message, transfer)` are the environment's.
+ * A worker's loop: the first message is the module (`{ module }`: a compiled WebAssembly.Module, or null), which
+ * `load(module)` turns into the API; then it solves each batch it is sent (scenes kept by their text, the last few,
+ * each with the result poses of its `keep` slices; a batch without `sceneText` has the previous batch's) and posts
+ * the packed results back, their buffers transferred. Batches that arrive while the module loads wait for it; a
+ * failed load is each batch's error. `listen(handler)` and `post(message, transfer)` are the environment's.
  */
-export function serveBatches(ik, listen, post) {
+export function serveWorker(load, listen, post) {
   const scenes = new Map(); // text -> { scene, kept: Map(keep -> poses) }
-  listen(({ id, sceneText, targets, options, keep }) => {
+  let ik;
+  let failed;
+  let lastText;
+  let waiting = null; // batches that came while the module loaded
+  const solve = ({ id, sceneText = lastText, targets, options, keep }) => {
     try {
+      if (failed) throw failed;
+      lastText = sceneText;
       let entry = scenes.get(sceneText);
       if (!entry) {
         entry = { scene: ik.loadScene(sceneText), kept: new Map() };
@@ -201,5 +229,17 @@ export function serveBatches(ik, listen, post) {
     } catch (error) {
       post({ id, error: String(error?.message ?? error) }, []);
     }
+  };
+  listen((message) => {
+    if (ik || failed) return solve(message);
+    if (waiting) return waiting.push(message);
+    waiting = [];
+    const settle = () => waiting.splice(0).forEach(solve);
+    Promise.resolve()
+      .then(() => load(message.module ?? null))
+      .then(
+        (api) => ((ik = api), settle()),
+        (error) => ((failed = error instanceof Error ? error : new Error(String(error))), settle()),
+      );
   });
 }

@@ -1,23 +1,13 @@
-// The solve pool's worker in browsers (a module Web Worker): one module per worker, batches by postMessage. Messages
-// that arrive while the module loads wait for it.
+// The solve pool's worker in browsers (a module Web Worker): instantiates the module its pool posts first (the page's
+// compiled default module, whose code the workers share), or loads the .wasm itself when sent none; then batches by
+// postMessage. No top-level await: bundlers build workers as classic scripts by default (Vite's worker.format 'iife').
+import createIkplayCore from './dist/ikplay_core.mjs';
+import { apiOnModule } from './loader.mjs';
 import { loadIkplay } from './browser.mjs';
-import { serveBatches } from './solve-pool.mjs';
+import { serveWorker } from './solve-pool.mjs';
 
-const early = [];
-self.onmessage = (event) => early.push(event.data);
-// No top-level await: bundlers build workers as classic scripts by default (Vite's worker.format 'iife').
-loadIkplay().then(
-  (ik) =>
-    serveBatches(
-      ik,
-      (handler) => {
-        self.onmessage = (event) => handler(event.data);
-        early.splice(0).forEach(handler);
-      },
-      (message, transfer) => self.postMessage(message, transfer),
-    ),
-  (error) =>
-    setTimeout(() => {
-      throw error; // the worker's error event, as a failed top-level await raised it
-    }),
+serveWorker(
+  (module) => (module ? apiOnModule(createIkplayCore, module) : loadIkplay()),
+  (handler) => (self.onmessage = (event) => handler(event.data)),
+  (message, transfer) => self.postMessage(message, transfer),
 );

@@ -226,7 +226,8 @@ export interface Scene {
   /**
    * Solves a batch of targets in one call, the loop in the module: a solver with `options` (the scene's `solver`
    * section under them) solves every target from `options.pose` (default: the scene's default pose), from
-   * `targets.starts`, or with `warmStart` from the previous target's result.
+   * `targets.starts`, or with `warmStart` from the previous target's result. Given starts and warmStart are warm
+   * starts: lm begins them at `warmStartDamping` rather than `damping`.
    */
   solveMany(targets: BatchTargets, options?: SolveManyOptions): BatchResults;
   /** Frees the core's memory for this scene; the object is unusable afterwards. */
@@ -254,7 +255,15 @@ export interface SolverOptions {
   orientationTolerance?: number;
   maxIterations?: number;
   timeBudgetMs?: number;
+  /** dls: the damping λ. lm: the initial μ (relative to max diag(JᵀJ)) of a cold start (default 0.1). */
   damping?: number;
+  /**
+   * lm: the initial μ of a warm start, a start pose given with the goals and believed close to their solution
+   * (setTargets keeping the pose, solveMany's `starts` and `warmStart`, a pool's `fromLast`); default 1e-3,
+   * Madsen, Nielsen and Tingleff's τ for that case. Starts from the solver's start pose (createSolver's `pose`,
+   * reset(), setTargets with keepPose false, solveMany without starts) use `damping`.
+   */
+  warmStartDamping?: number;
   adaptiveDamping?: boolean;
   adaptiveThreshold?: number;
   svdCutoff?: number;
@@ -494,6 +503,10 @@ export interface Solver {
   reset(pose?: PoseLike): void;
   pose(): Float64Array;
   errors(): EffectorError[];
+  /**
+   * New targets; by default (keepPose) the solver continues from where it is, a warm start (lm: `warmStartDamping`);
+   * with keepPose false it goes back to its start pose.
+   */
   setTargets(targets: TargetInput[], options?: { keepPose?: boolean }): void;
   setTarget(effector: string, target: Omit<TargetInput, 'effector'>): void;
   setOptions(options: SolverOptions): void;
@@ -551,7 +564,10 @@ export interface LoadOptions {
 }
 /** Loads the module; without options once per process or page. A failed load is not kept: calling again retries. */
 export declare function loadIkplay(options?: LoadOptions): Promise<Ikplay>;
-/** Workers (worker_threads in Node, module Web Workers in browsers), each with its own module. */
+/**
+ * Workers (worker_threads in Node, module Web Workers in browsers), each instantiating the compiled module of the
+ * process or page (posted to it once, its compiled code shared), each batch's slice transferred, not copied.
+ */
 export interface SolvePool {
   /** The number of workers. */
   readonly size: number;

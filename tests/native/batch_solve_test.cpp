@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "ikplay/forward_kinematics.hpp"
@@ -113,6 +114,69 @@ TEST(BatchSolve, WarmStartFollowsATrajectoryFromThePreviousResult) {
     coldIterations += cold.iterations[t];
   }
   EXPECT_LT(warmIterations, coldIterations);
+}
+
+// A warm start (a start pose given with the goals: here the previous answer of each target followed) begins lm at
+// warmStartDamping, Madsen, Nielsen and Tingleff's tau = 1e-3 for a start believed close; the oracle is a solver
+// started cold at the same pose with damping set to that value. Cold starts keep damping and ignore warmStartDamping.
+TEST(BatchSolve, LmWarmStartsBeginAtWarmStartDamping) {
+  const Model model = fixtures::loadRobot("ur5.json");
+  SolverOptions options = lmOptions();
+  options.positionTolerance = options.orientationTolerance = 1e-4;
+  BatchTargets targets;
+  targets.effectors = {0};
+  KinematicsData data;
+  std::vector<double> moving(model.dof());
+  for (int t = 0; t < 60; ++t) {
+    for (int i = 0; i < model.dof(); ++i) moving[i] = 0.3 + 0.4 * std::sin(0.05 * t + 1.3 * i);
+    forwardKinematics(model, moving, data);
+    const Transform& frame = data.effectors[0];
+    const glm::dquat q = quaternionFromRotation(frame.rotation);
+    targets.positions.insert(targets.positions.end(), {frame.translation.x, frame.translation.y, frame.translation.z});
+    targets.quaternions.insert(targets.quaternions.end(), {q.x, q.y, q.z, q.w});
+  }
+  targets.warmStart = true;
+  const std::vector<double> start(model.dof(), 0.3);
+  IkSolver solver(model, goalsOf(targets, 0), options, start);
+  const BatchResults warm = solveBatch(solver, targets);
+  SolverOptions asCold = options;
+  asCold.damping = options.warmStartDamping;
+  std::vector<double> previous = start;
+  int warmTrials = 0;
+  for (int t = 0; t < warm.count; ++t) {
+    const std::vector<double> pose(warm.poses.begin() + t * model.dof(), warm.poses.begin() + (t + 1) * model.dof());
+    if (t > 0) {  // target 0 starts from the solver's start pose: a cold start
+      IkSolver oracle(model, goalsOf(targets, t), asCold, previous);
+      const SolveResult r = oracle.solve();
+      EXPECT_EQ(pose, r.pose) << "target " << t;
+      EXPECT_EQ(warm.iterations[t], r.iterations) << "target " << t;
+      warmTrials += warm.iterations[t];
+    }
+    EXPECT_EQ(warm.statuses[t], SolveStatus::Converged) << "target " << t;
+    forwardKinematics(model, pose, data);
+    const GoalError e = goalError(data, goalsOf(targets, t)[0]);
+    EXPECT_LE(e.position, 1e-4);
+    EXPECT_LE(e.orientation, 1e-4);
+    previous = pose;
+  }
+  // With warmStartDamping = damping (every start as it was before) the same path takes more trials.
+  SolverOptions same = options;
+  same.warmStartDamping = options.damping;
+  IkSolver before(model, goalsOf(targets, 0), same, start);
+  const BatchResults slower = solveBatch(before, targets);
+  int slowerTrials = 0;
+  for (int t = 1; t < slower.count; ++t) {
+    EXPECT_EQ(slower.statuses[t], SolveStatus::Converged) << "target " << t;
+    slowerTrials += slower.iterations[t];
+  }
+  EXPECT_LT(warmTrials, slowerTrials);
+  // Cold starts (every target from the solver's start pose) do not read warmStartDamping.
+  targets.warmStart = false;
+  const BatchResults cold = solveBatch(solver, targets);
+  const BatchResults coldBefore = solveBatch(before, targets);
+  EXPECT_EQ(cold.poses, coldBefore.poses);
+  EXPECT_EQ(cold.iterations, coldBefore.iterations);
+  EXPECT_EQ(cold.statuses, coldBefore.statuses);
 }
 
 TEST(BatchSolve, StartsGiveEachTargetItsOwnStart) {

@@ -188,8 +188,9 @@ struct ObjectSpot {
 
 std::vector<ObjectSpot> objectSpots() {
   const std::string solverKeys =
-      "method, positionTolerance, orientationTolerance, maxIterations, timeBudgetMs, damping, adaptiveDamping, "
-      "adaptiveThreshold, svdCutoff, maxJointStep, maxTargetDistance, stepSize, nullspaceGains, restPose, limits, "
+      "method, positionTolerance, orientationTolerance, maxIterations, timeBudgetMs, damping, warmStartDamping, "
+      "adaptiveDamping, adaptiveThreshold, svdCutoff, maxJointStep, maxTargetDistance, stepSize, nullspaceGains, "
+      "restPose, limits, "
       "maxRestarts, seed, stallIterations, stallTolerance, restartIterations, restartTolerance, trustRadius, "
       "settleTolerance, recordTrace";
   const std::string targetKeys = "effector, position, quaternion, weight, enabled";

@@ -63,6 +63,7 @@ struct IkSolver::State {
   bool restarted = false;
   bool pending = false;  // a restart from pendingPose is owed (setGoals, see defer)
   std::vector<double> pendingPose;
+  bool pendingWarm = false;  // and pendingPose came with the goals (a warm start)
 
   void prepare() {
     const int dof = c.model.dof();
@@ -108,14 +109,15 @@ struct IkSolver::State {
   // setGoals defers its restart to the first call that reads the state: setTargets followed by reset (what a user
   // writes per target) then restarts once, from reset's pose, rather than twice. Every reader calls settle() first,
   // so what any call returns is what an immediate restart would have given.
-  void defer(const std::vector<double>& pose) {
+  void defer(const std::vector<double>& pose, bool warm) {
     pendingPose = pose;
+    pendingWarm = warm;
     pending = true;
   }
   void settle() {
     if (!pending) return;
     pending = false;
-    restart(pendingPose);
+    restart(pendingPose, pendingWarm);
   }
 
   // Singular values of the Jacobian over the task directions (a planar arm's zero rows left out).
@@ -125,8 +127,10 @@ struct IkSolver::State {
     return std::vector<double>(sigma.data(), sigma.data() + sigma.size());
   }
 
-  void restart(const std::vector<double>& pose) {
+  // `warm`: the pose came with the goals (setGoals(goals, pose)), which lm starts with its warm-start damping.
+  void restart(const std::vector<double>& pose, bool warm = false) {
     c.point.pose = pose;
+    c.warmStart = warm;
     moveStartIntoLimits();
     c.random = Random(c.options.seed);
     iteration = 0;
@@ -196,6 +200,7 @@ struct IkSolver::State {
     searchStart = iteration;  // each search has its own maxIterations
     for (int i = 0; i < c.model.dof(); ++i)
       c.point.pose[i] = c.random.uniform(c.sampling.lower[i], c.sampling.upper[i]);
+    c.warmStart = false;  // a random pose is a cold start
     c.refresh();
     step->reset(c);
     windowCount = 0;
@@ -221,7 +226,10 @@ struct IkSolver::State {
     ++iteration;
     const StepOutcome outcome = step->iterate(c);
     restarted = outcome == StepOutcome::Restarted;
-    if (restarted) ++restarts;
+    if (restarted) {
+      ++restarts;
+      c.warmStart = false;  // the method jumped to a random pose: its next search starts cold
+    }
     c.wrapContinuousJoints();
     if (!withinRange(c.point.pose)) {
       // A step too large for its problem (a huge stepSize, a target 1e9 away) must not leave a pose no call accepts.
@@ -424,7 +432,7 @@ void IkSolver::reset(const std::vector<double>& start) {
 void IkSolver::setGoals(std::vector<Goal> goals) {
   checkGoalsForMethod(*state_->method, state_->c.model, goals);
   state_->takeGoals(std::move(goals));
-  state_->defer(state_->start);
+  state_->defer(state_->start, false);
 }
 
 void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose) {
@@ -432,7 +440,7 @@ void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose
   checkGoalsForMethod(*state_->method, state_->c.model, goals);
   const std::vector<double> current = pose;  // `pose` may be this solver's own pose(), which settle() would move
   state_->takeGoals(std::move(goals));
-  state_->defer(current);
+  state_->defer(current, true);
 }
 
 // The readers of the state settle a deferred restart first (State is not const through the pointer).

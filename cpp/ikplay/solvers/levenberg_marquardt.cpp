@@ -241,7 +241,7 @@ class LmStep final : public MethodStep {
 
   StepOutcome iterate(SolverContext& c) override {
     if (c.hasBias() && c.reached()) return restBiasStep(c);
-    const auto outcome = lm_.iterate(c.model, c.goals, c.bounds, c.options.damping, c.point);
+    const auto outcome = lm_.iterate(c.model, c.goals, c.bounds, initialDamping(c), c.point);
     bool stalled = outcome == LevenbergMarquardt::Outcome::Stalled;
     if (outcome == LevenbergMarquardt::Outcome::Accepted) {
       c.updateErrors();
@@ -276,13 +276,19 @@ class LmStep final : public MethodStep {
   AppliedInverse inverse(const SolverContext& c, const Eigen::MatrixXd& jacobian) const override {
     Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
     const double mu =
-        lm_.damping() > 0.0 ? lm_.damping() : c.options.damping * std::max(normal.diagonal().maxCoeff(), 1e-12);
+        lm_.damping() > 0.0 ? lm_.damping() : initialDamping(c) * std::max(normal.diagonal().maxCoeff(), 1e-12);
     normal.diagonal().array() += mu;
     return {"(J\u1d40J + \u03bcI)\u207b\u00b9J\u1d40, \u03bc = " + std::to_string(mu),
             normal.ldlt().solve(jacobian.transpose())};
   }
 
  private:
+  // A start given with the goals (the last answer of a target followed) is believed close: Madsen, Nielsen and
+  // Tingleff's tau = 1e-3 for that case (warmStartDamping) rather than the cold start's damping.
+  static double initialDamping(const SolverContext& c) {
+    return c.warmStart ? c.options.warmStartDamping : c.options.damping;
+  }
+
   void start(SolverContext& c) {
     lm_.reset();
     trials_ = 0;
@@ -324,8 +330,8 @@ extern const SolverMethodInfo kLevenbergMarquardtMethod{
     "within the time budget when it stalls.",
     {R"(\Delta\theta = (J^{\mathsf T}J + \mu I)^{-1} J^{\mathsf T} e)"},
     {true, true, true, true, true, false, true},
-    {"damping", "maxRestarts", "seed", "restartIterations", "restartTolerance", "nullspaceGains", "restPose",
-     "settleTolerance", "limits", "stepSize", "svdCutoff"},
+    {"damping", "warmStartDamping", "maxRestarts", "seed", "restartIterations", "restartTolerance", "nullspaceGains",
+     "restPose", "settleTolerance", "limits", "stepSize", "svdCutoff"},
     {{"timeBudgetMs", 5.0}, {"maxIterations", 100000}, {"maxRestarts", 100000}},
     [](const SolverContext& c) -> std::unique_ptr<MethodStep> { return std::make_unique<LmStep>(c); },
     nullptr,

@@ -63,6 +63,9 @@ struct SolverContext {
   SolverPoint point;
   std::vector<GoalError> errors;  // per goal at point.pose
   std::vector<double> previous;   // the pose before this iteration
+  // The search began at a pose given with the goals (setGoals(goals, pose): the last answer of a target followed),
+  // believed close to their solution; false from the solver's start pose and after a jump to a random pose.
+  bool warmStart = false;
   Random random{1};
 
   // Forward kinematics, Jacobian (when used), stacked error and per-goal errors at point.pose.

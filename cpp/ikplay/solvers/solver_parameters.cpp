@@ -25,6 +25,11 @@ const std::vector<SolverParameter> kParameters = {
     {"damping", "damping \u03bb",
      "dls: the damping \u03bb (adaptive: its largest value). lm: the initial \u03bc relative to max diag(J\u1d40J).",
      &O::damping, 0.0, kBig, false, 0, 2, 0.001},
+    {"warmStartDamping", "warm-start damping \u03bc\u2080",
+     "lm: the initial \u03bc relative to max diag(J\u1d40J) when the start pose comes with the goals (a target "
+     "followed from the last answer: setTargets keeping the pose, solveMany's starts and warmStart): believed close, "
+     "so Madsen, Nielsen and Tingleff's \u03c4 = 1e-3; damping is the initial \u03bc of every other start.",
+     &O::warmStartDamping, 0.0, kBig, false, 0, 2, 0.001},
     {"adaptiveDamping", "adaptive \u03bb",
      "dls: \u03bb\u00b2 = damping\u00b2 (1 \u2212 (\u03c3_min / threshold)\u00b2) below the threshold, 0 above, so "
      "damping acts only near a singularity.",

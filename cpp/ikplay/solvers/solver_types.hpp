@@ -47,6 +47,8 @@ struct SolverOptions {
   int maxIterations = 200;
   double timeBudgetMs = 0.0;  // 0: no time limit
   double damping = 0.1;
+  // lm: the initial damping of a warm start (a start pose given with the goals, believed close to their solution).
+  double warmStartDamping = 1e-3;
   bool adaptiveDamping = false;
   double adaptiveThreshold = 0.1;
   double svdCutoff = 1e-6;

@@ -55,7 +55,7 @@ function inThreadPool(workers, module, load) {
   const seen = [];
   const pool = createPool(
     () => {
-      const log = { messages: [], loads: [] };
+      const log = { messages: [], loads: [], terminated: 0 };
       seen.push(log);
       let toWorker;
       let toPool;
@@ -70,7 +70,7 @@ function inThreadPool(workers, module, load) {
           setImmediate(() => toWorker(message));
         },
         listen: (onMessage) => (toPool = onMessage),
-        terminate() {},
+        terminate: () => log.terminated++,
         idle() {},
       };
     },
@@ -123,6 +123,13 @@ test('every worker is posted the compiled module first, instantiates it, and is 
     assert.deepEqual(Array.from(a.poses), Array.from(b.poses));
     assert.deepEqual(Array.from(b.poses), Array.from(scene.solveMany(targets, OPTIONS).poses));
     assert.equal(seen[0].messages.at(-1).sceneText, ur5);
+    // terminate() ends every worker, once, and the pool refuses work after it.
+    pool.terminate();
+    assert.deepEqual(
+      seen.map((log) => log.terminated),
+      [1, 1],
+    );
+    await assert.rejects(pool.solveMany(ur5, targets, OPTIONS), /^Error: pool: used after terminate/);
   } finally {
     pool.terminate();
     scene.dispose();

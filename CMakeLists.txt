@@ -30,18 +30,14 @@ target_include_directories(ikplay_core PUBLIC ${CMAKE_SOURCE_DIR}/cpp)
 target_link_libraries(ikplay_core PUBLIC ikplay_glm ikplay_eigen PRIVATE ikplay_json)
 target_compile_options(ikplay_core PRIVATE -Wall -Wextra -Wpedantic)
 if(EMSCRIPTEN)
-  # Emscripten 3.1.6 implements C++ exceptions in JS (its cache has no wasm-exceptions runtime): with -fexceptions
-  # every call that may unwind goes through a JS trampoline, which made the solvers three times slower than native.
-  # So only the code that reads input and builds models is compiled with it: it catches parser errors and must free
-  # what it built when it throws InvalidInput. A throw unwinding frames built without it skips their destructors (a
-  # leak), so every file that throws is on this list, and the numeric code's entry points check their inputs first
-  # (solvers/solver_problem.cpp), before they own anything.
-  set_source_files_properties(
-    cpp/ikplay/scene.cpp cpp/ikplay/json_reader.cpp cpp/ikplay/goals_json.cpp cpp/ikplay/benchmark_set.cpp
-    cpp/ikplay/model.cpp cpp/ikplay/dh.cpp cpp/ikplay/goals.cpp cpp/ikplay/pose.cpp cpp/ikplay/workspace.cpp
-    cpp/ikplay/solvers/solver_methods.cpp cpp/ikplay/solvers/solver_problem.cpp cpp/ikplay/solvers/analytic_two_link.cpp
-    cpp/ikplay/solvers/batch_solve.cpp
-    PROPERTIES COMPILE_OPTIONS -fexceptions)
+  # C++ exceptions as WebAssembly's own (the exception-handling proposal: Node 17+, Chromium 95+, Firefox 100+, Safari
+  # 15.2+; in 3.1.6's cache its runtime is libc++abi-except.a, the emulation's is libc++abi.a). A throw costs nothing
+  # until it happens, so every file is built with it and a throw runs the destructors of every frame it leaves.
+  # Emscripten's JS emulation (-fexceptions) routed every call that may unwind through a JS trampoline: confined to
+  # the readers, it made a 10,000-link scene's load take 700 ms a thousand links in Node and a throw through the
+  # numeric code skip its destructors (3.4 MB stayed allocated after a heap filled to failure). PUBLIC: the bindings
+  # are built with it too.
+  target_compile_options(ikplay_core PUBLIC -fwasm-exceptions)
   # The package's size (README, "Package size"): the code that reads, checks, builds and describes (run once per
   # document, scene or call) is optimised for size; the numeric code that runs per iteration (forward kinematics and
   # the joint registry's motions, Jacobians, the solvers' steps, Eigen's decompositions) keeps -O3. Under LTO one copy

@@ -13,8 +13,6 @@ target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
 target_compile_options(ikplay_core PRIVATE -flto)
 target_compile_options(ikplay_wasm PRIVATE -flto)
 target_link_options(ikplay_wasm PRIVATE -flto)
-# The binding catches C++ exceptions to rethrow them as JS Errors.
-target_compile_options(ikplay_wasm PRIVATE -fexceptions)
 # The embind layer converts and copies once per call: optimised for size like the core's readers (CMakeLists.txt),
 # except solver_bindings.cpp, whose Jacobian figures run Eigen's products (their kernels must stay the -O3 copies).
 set_property(SOURCE call_error_bindings.cpp scene_bindings.cpp APPEND PROPERTY COMPILE_OPTIONS -Oz)
@@ -22,7 +20,8 @@ set_target_properties(ikplay_wasm PROPERTIES
   OUTPUT_NAME ikplay_core SUFFIX ".mjs"
   RUNTIME_OUTPUT_DIRECTORY ${IKPLAY_WASM_OUTPUT_DIR})
 target_link_options(ikplay_wasm PRIVATE
-  --bind -fexceptions
+  # WebAssembly exceptions (CMakeLists.txt says why): the bindings catch every C++ exception at the boundary.
+  --bind -fwasm-exceptions
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createIkplayCore
   # Node gets the .wasm bytes from node.mjs; the glue's own Node paths break under ES modules in 3.1.6.
   -sENVIRONMENT=web,worker

@@ -53,9 +53,6 @@ struct SceneModel {
   ArcData arcData;
   std::vector<double> scratchArea;
   std::vector<double> scratchPose;  // forwardKinematicsInto's pose, kept to reuse its memory
-  // Heap bytes the first solver built from this scene kept (0 before one was built): SolverHandle::create checks
-  // that the heap has room for another before building it (solver_bindings.cpp).
-  mutable size_t solverBytes = 0;
 };
 
 }  // namespace ikplay::wasm

@@ -1,6 +1,5 @@
 // embind layer for IK: a solver over a loaded scene with the step-by-step API, its Jacobian, and benchmark sets.
 #include <emscripten/bind.h>
-#include <malloc.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -102,24 +101,7 @@ class SolverHandle {
   // What JS `new` calls; see SceneModel::create.
   static SolverHandle* create(const SceneModel& scene, const std::string& goalsJson, const std::string& optionsJson,
                               const val& start) {
-    return guarded("building the solver", [&] {
-      // The solver's state is built by code compiled without unwinding (CMakeLists.txt): an allocation failing there
-      // would skip the destructors of what it had built, leaking a model copy. So the heap must first have room
-      // for twice what the first solver from this scene kept (its copies while it is built), or none is built.
-      if (scene.solverBytes > 0) {
-        void* room = std::malloc(2 * scene.solverBytes + (1u << 20));
-        if (!room) throw std::bad_alloc();
-        std::free(room);
-      }
-      const bool first = scene.solverBytes == 0;
-      const size_t before = first ? mallinfo().uordblks : 0;
-      SolverHandle* handle = new SolverHandle(scene, goalsJson, optionsJson, start);
-      if (first) {
-        const size_t after = mallinfo().uordblks;
-        scene.solverBytes = after > before ? after - before : 1;
-      }
-      return handle;
-    });
+    return guarded("building the solver", [&] { return new SolverHandle(scene, goalsJson, optionsJson, start); });
   }
 
   val step() {

@@ -122,7 +122,7 @@ class Model {
   // children before parents); links not named keep their relative order after those named.
   void orderPose(const std::vector<int>& links);
   // Throws InvalidInput ("pose: ...") unless `pose` has dof() finite values. Algorithms do not check (they run per
-  // iteration, in code built without exceptions): callers check once, where a pose enters the library.
+  // iteration): callers check once, where a pose enters the library.
   void checkPose(const std::vector<double>& pose, const std::string& field = "pose") const;
 
  private:

@@ -89,6 +89,9 @@ test('a heap filled to its limit: allocation failures are Errors naming the work
     if (again.value) kept.push(again.value);
     else assert.match(again.error.message, OUT_OF_MEMORY);
   }
+  // toJSON writes the whole scene (about 1.9 MB of text): on the old module its third try aborted the module, and
+  // every call after it threw a bare number.
+  for (let i = 0; i < 6; i++) worksOrOutOfMemory(`toJSON, try ${i + 1}`, () => scene.toJSON());
   worksOrOutOfMemory('forwardKinematics', () => scene.forwardKinematics(pose));
   worksOrOutOfMemory('defaultPose', () => scene.defaultPose());
   worksOrOutOfMemory('loadScene', () => ik.loadScene(chainText)?.dispose());
@@ -127,9 +130,9 @@ test('a heap filled to its limit: allocation failures are Errors naming the work
   small.dispose();
 
   assert.equal(ik.liveObjects(), baseline.live, 'every object freed');
-  // Not all of it comes back yet: about 3.4 MB stays allocated after the fill (a failure path that frees less than
-  // it took, not found yet; README, "Reliability"). Bounded here so that a leak per failed call would show.
+  // Every byte comes back: a failure anywhere unwinds through destructors (WebAssembly exceptions in every file;
+  // with the JS emulation confined to the readers, 3.4 to 6.4 MB stayed allocated after the fill).
   const residue = ik.heapBytes() - baseline.heap;
   t.diagnostic(`heap in use ${residue} bytes above the baseline after the fill and the disposals`);
-  assert.ok(residue < 8 * 2 ** 20, `${residue} bytes stay allocated`);
+  assert.ok(residue <= 4096, `${residue} bytes stay allocated`);
 });

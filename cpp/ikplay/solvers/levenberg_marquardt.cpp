@@ -231,13 +231,24 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
 
 namespace {
 
-// lm as a method: trials with Nielsen's rule; a stall restarts from a random pose within the sampling ranges while
-// restarts remain. Progress is judged over windows of restartIterations accepted trials (rejected ones only raise
-// the damping): a window that removes less than restartTolerance of the error restarts, since a fresh start is
-// cheaper than crawling toward a limit or a local minimum.
+// How many random poses a restart draws; it starts from the one whose goals are nearest. On the 4-effector tree
+// (bench/robots/tree4.json), of the targets the mid-limit start missed, a search from one uniform pose reached the
+// goals 17 % of the time and one from the best of 16 30 %, in fewer iterations (11.5 rather than 13.6): a tree's
+// search must find a basin for every effector at once, and a start already near them is more often in one. The 16
+// forward kinematics cost about three iterations' instructions; 32 or 64 saved fewer iterations than they cost.
+constexpr int kRestartCandidates = 16;
+
+// lm as a method: trials with Nielsen's rule; a stall restarts from the best of kRestartCandidates random poses
+// within the sampling ranges while restarts remain. Progress is judged over windows of restartIterations accepted
+// trials (rejected ones only raise the damping): a window that removes less than restartTolerance of the error
+// restarts, since a fresh start is cheaper than crawling toward a limit or a local minimum.
 class LmStep final : public MethodStep {
  public:
-  explicit LmStep(const SolverContext& c) { lm_.resize(static_cast<int>(c.point.error.size()), c.model.dof()); }
+  explicit LmStep(const SolverContext& c) {
+    lm_.resize(static_cast<int>(c.point.error.size()), c.model.dof());
+    candidate_.resize(c.model.dof());
+    candidateError_.resize(c.point.error.size());
+  }
 
   StepOutcome iterate(SolverContext& c) override {
     if (c.hasBias() && c.reached()) return restBiasStep(c);
@@ -258,8 +269,7 @@ class LmStep final : public MethodStep {
     if (!stalled) return outcome == LevenbergMarquardt::Outcome::Rejected ? StepOutcome::Rejected : StepOutcome::Moved;
     if (restarts_ >= c.options.maxRestarts) return StepOutcome::Stalled;
     ++restarts_;
-    for (int i = 0; i < c.model.dof(); ++i)
-      c.point.pose[i] = c.random.uniform(c.sampling.lower[i], c.sampling.upper[i]);
+    drawRestartPose(c);
     c.refresh();
     start(c);
     return StepOutcome::Restarted;
@@ -289,6 +299,23 @@ class LmStep final : public MethodStep {
     return c.warmStart ? c.options.warmStartDamping : c.options.damping;
   }
 
+  // c.point.pose <- the candidate of smallest stacked error (forward kinematics only: no Jacobian, no allocation).
+  void drawRestartPose(SolverContext& c) {
+    const int dof = c.model.dof();
+    double best = 0.0;
+    for (int k = 0; k < kRestartCandidates; ++k) {
+      for (int i = 0; i < dof; ++i) candidate_[i] = c.random.uniform(c.sampling.lower[i], c.sampling.upper[i]);
+      forwardKinematics(c.model, candidate_, candidateData_);
+      stackedError(candidateData_, c.goals, candidateError_);
+      const double error = candidateError_.squaredNorm();
+      // The first is taken whatever its error, so a restart always moves.
+      if (k == 0 || error < best) {
+        best = error;
+        std::copy(candidate_.begin(), candidate_.end(), c.point.pose.begin());
+      }
+    }
+  }
+
   void start(SolverContext& c) {
     lm_.reset();
     trials_ = 0;
@@ -315,6 +342,9 @@ class LmStep final : public MethodStep {
   }
 
   LevenbergMarquardt lm_;
+  std::vector<double> candidate_;  // drawRestartPose's scratch
+  KinematicsData candidateData_;
+  Eigen::VectorXd candidateError_;
   Eigen::VectorXd step_;
   int restarts_ = 0;
   int trials_ = 0;

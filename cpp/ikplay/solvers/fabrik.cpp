@@ -91,6 +91,8 @@ class FabrikStep final : public SweepStep {
     points_.resize(nodes_.size());
     reached_.resize(nodes_.size());
     frames_.resize(joints_);
+    relative_.resize(joints_);
+    onParent_.resize(nodes_.size());
     measureOffsets(c);
   }
 
@@ -130,10 +132,17 @@ class FabrikStep final : public SweepStep {
   void sweep(SolverContext& c) override {
     const KinematicsData& data = c.point.data;
     if (c.model.hasMimics()) measureOffsets(c);
-    // The joint frames after their motion, as forward kinematics gave them, and every point.
-    for (int i = 0; i < joints_; ++i) frames_[i] = data.links[nodes_[i].link];
+    // The joint frames after their motion, as forward kinematics gave them, each relative to its parent node's (which
+    // the joints below keep while the pass turns those above: a child's frame is then one product, without the
+    // trigonometry of its joint's motion), and every point.
+    for (int i = 0; i < joints_; ++i) {
+      frames_[i] = data.links[nodes_[i].link];
+      relative_[i] = nodes_[i].parent < 0 ? frames_[i] : ikplay::inverse(frames_[nodes_[i].parent]) * frames_[i];
+    }
     for (size_t i = 0; i < nodes_.size(); ++i) {
-      points_[i] = transformPoint(parentFrame(nodes_[i], frames_), nodes_[i].offset.translation);
+      const Node& node = nodes_[i];
+      points_[i] = transformPoint(parentFrame(node, frames_), node.offset.translation);
+      if (node.parent >= 0) onParent_[i] = transformPoint(relative_[node.parent], node.offset.translation);
     }
     forwardReaching(c);
     backwardReaching(c);
@@ -153,22 +162,23 @@ class FabrikStep final : public SweepStep {
     }
   }
 
-  // Root to leaf: each joint's value from its frame before its motion (its parent's new frame and the fixed offset),
-  // the points below it and its effectors, which turn (or slide) with it; each change carried to those effectors.
+  // Root to leaf: each joint's value from its frame (its parent's new frame and its relative frame), the points below
+  // it and its effectors, which turn (or slide) with it; each change carried to those effectors. A joint's motion by
+  // `change` after its motion to q is its motion to q + change (rotations and screws about one axis compose), so the
+  // new frame is the frame moved by the change.
   void backwardReaching(SolverContext& c) {
     effectors_.assign(points_.begin() + joints_, points_.end());
     for (int i = 0; i < joints_; ++i) {
       const Node& node = nodes_[i];
       const Link& arc = c.model.links[node.link];
+      const JointTypeInfo& type = jointTypeInfo(arc.joint.type);
       double& q = c.point.pose[arc.poseIndex];
-      const Transform start = parentFrame(node, frames_) * node.offset;  // before the joint's motion
-      Transform frame = start;
-      jointTypeInfo(arc.joint.type).moveFrame(frame, arc.joint, &q);
+      const Transform frame = node.parent < 0 ? relative_[i] : frames_[node.parent] * relative_[i];
       const glm::dvec3 axis = frame.rotation * arc.joint.axis;
-      const bool turns = jointTypeInfo(arc.joint.type).angular;
+      const bool turns = type.angular;
       AxisAlignment alignment;
       for (int child = node.firstChild; child >= 0; child = nodes_[child].nextSibling) {
-        align(c, frame, axis, child, frame, turns, kBones, kLookThrough, alignment);
+        align(frame, axis, child, frame, -1, turns, kBones, kLookThrough, alignment);
       }
       for (int k : effectorsBelow_[i]) {
         const glm::dvec3 from = effectors_[k - joints_] - frame.translation;
@@ -183,23 +193,30 @@ class FabrikStep final : public SweepStep {
         // A slide moves every point alike: by their weighted mean gap along the axis.
         q = clampToBounds(c.bounds, arc.poseIndex, q + alignment.axialGap / alignment.axialWeight);
       }
-      if (q != before) {
-        const Transform moved = jointDisplacement(arc, frame, before, q);
-        for (int k : effectorsBelow_[i]) effectors_[k - joints_] = transformPoint(moved, effectors_[k - joints_]);
+      frames_[i] = frame;
+      if (q == before) continue;
+      const double change = q - before;
+      type.moveFrame(frames_[i], arc.joint, &change);
+      // Each effector keeps its place in the joint's frame: from the old frame into the new one.
+      const glm::dmat3 back = glm::transpose(frame.rotation);
+      for (int k : effectorsBelow_[i]) {
+        glm::dvec3& effector = effectors_[k - joints_];
+        effector = transformPoint(frames_[i], back * (effector - frame.translation));
       }
-      frames_[i] = start;
-      jointTypeInfo(arc.joint.type).moveFrame(frames_[i], arc.joint, &q);
     }
   }
 
   // Adds the pair of node `child` (where it is, where the forward pass put it) to the alignment of the joint with frame
-  // `joint` and world `axis`, and while `bones` last, the pairs of the points below it; `carrier` is the world frame
-  // `child` hangs from. For a joint that `turns`, a point on the axis does not count as a bone (it adds only its gap
-  // along the axis, for a screw): up to `passes` of them hand the turn on to the points below.
-  void align(const SolverContext& c, const Transform& joint, const glm::dvec3& axis, int child,
-             const Transform& carrier, bool turns, int bones, int passes, AxisAlignment& alignment) const {
+  // `joint` and world `axis`, and while `bones` last, the pairs of the points below it. `child` hangs from the world
+  // frame `carrier` (via < 0) or from the frame of node `via`, which hangs from `carrier` (onParent_ places `child`
+  // there): a node's frame is composed only when the points below it are needed. For a joint that `turns`, a point on
+  // the axis does not count as a bone (it adds only its gap along the axis, for a screw): up to `passes` of them hand
+  // the turn on to the points below.
+  void align(const Transform& joint, const glm::dvec3& axis, int child, const Transform& carrier, int via, bool turns,
+             int bones, int passes, AxisAlignment& alignment) const {
     const Node& node = nodes_[child];
-    const glm::dvec3 from = transformPoint(carrier, node.offset.translation) - joint.translation;
+    const glm::dvec3 point = transformPoint(carrier, via < 0 ? node.offset.translation : onParent_[child]);
+    const glm::dvec3 from = point - joint.translation;
     const glm::dvec3 to = reached_[child] - joint.translation;
     const glm::dvec3 across = from - glm::dot(from, axis) * axis;
     alignment.addAxial(glm::dot(to - from, axis), node.weight);
@@ -209,12 +226,10 @@ class FabrikStep final : public SweepStep {
     } else if (passes-- == 0) {
       return;
     }
-    if (bones == 0 || node.link < 0) return;
-    const Link& arc = c.model.links[node.link];
-    Transform frame = carrier * node.offset;
-    jointTypeInfo(arc.joint.type).moveFrame(frame, arc.joint, &c.point.pose[arc.poseIndex]);
+    if (bones == 0 || node.link < 0 || node.firstChild < 0) return;
+    const Transform own = via < 0 ? carrier : carrier * relative_[via];  // the frame `child` hangs from
     for (int below = node.firstChild; below >= 0; below = nodes_[below].nextSibling) {
-      align(c, joint, axis, below, frame, turns, bones, passes, alignment);
+      align(joint, axis, below, own, child, turns, bones, passes, alignment);
     }
   }
 
@@ -223,7 +238,11 @@ class FabrikStep final : public SweepStep {
   int joints_ = 0;                                // nodes_[0, joints_) are joints, the rest effectors
   std::vector<glm::dvec3> points_;                // where each point is at the start of the iteration
   std::vector<glm::dvec3> reached_;               // where the forward pass put it
-  std::vector<Transform> frames_;      // each joint's world frame after its motion (new ones during backward reaching)
+  std::vector<Transform> frames_;  // each joint's world frame after its motion (new ones during backward reaching)
+  // At the iteration's start: each joint's frame after its motion in its parent node's, and each point in the frame
+  // its parent node hangs from.
+  std::vector<Transform> relative_;
+  std::vector<glm::dvec3> onParent_;
   std::vector<glm::dvec3> effectors_;  // each effector node's position during backward reaching
 };
 

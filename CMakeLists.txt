@@ -59,9 +59,12 @@ else()
   enable_testing()
   add_subdirectory(tests/native)
   add_subdirectory(bench)
-  # The sanitizer build (scripts/sanitize.sh: clang with ASan, UBSan and libFuzzer's coverage) adds the fuzz target.
+  # The sanitizer build (scripts/sanitize.sh: clang with ASan and UBSan) adds the fuzz target, and libFuzzer's
+  # coverage instrumentation to the core and the fuzz target only: the fuzzer never links the test files, which need
+  # no coverage counters (they compile a few per cent faster and run without them).
   option(IKPLAY_FUZZ "Build the libFuzzer target tests/fuzz" OFF)
   if(IKPLAY_FUZZ)
+    target_compile_options(ikplay_core PRIVATE -fsanitize=fuzzer-no-link)
     add_subdirectory(tests/fuzz)
   endif()
 endif()

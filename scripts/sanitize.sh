@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # The sanitizer tiers, on a build of their own (build/sanitize: clang 14, -O1, AddressSanitizer, UndefinedBehavior-
-# Sanitizer, libFuzzer's coverage): `sanitize.sh tests` runs the native GoogleTest suite in it, `sanitize.sh fuzz
-# SECONDS` runs libFuzzer over the readers and solve (tests/fuzz) from the seed corpus for that long. Each builds
-# first (incrementally) and prints one result line: "sanitized tests: N passed, M failed", "fuzz: N inputs in S s,
-# C crashes".
+# Sanitizer, libFuzzer's coverage in the core): `sanitize.sh tests` runs the selection of the native GoogleTest suite
+# that `npm test` runs (tests/native/CMakeLists.txt says which files and why), `sanitize.sh tests all` the whole suite
+# (`npm run sanitize`), `sanitize.sh fuzz SECONDS` runs libFuzzer over the readers and solve (tests/fuzz) from the
+# seed corpus for that long. Each builds first (incrementally, the fuzz target always) and prints one result line:
+# "sanitized tests: N passed, M failed", "fuzz: N inputs in S s, C crashes".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build/sanitize
-flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
-flags+=" -fsanitize=fuzzer-no-link"
+# Line tables, not full debug info: the reports' stack traces keep file and line, and the core compiles in a quarter
+# less CPU (426 -> 328 s).
+# Coverage for libFuzzer is added to the core and the fuzz target only (IKPLAY_FUZZ, CMakeLists.txt).
+flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
 
-build() {
-  if [ ! -f "$dir/build.ninja" ]; then
+build() { # targets...
+  # Configured again when the flags above changed since (CMake keeps a build's first CMAKE_CXX_FLAGS).
+  if [ ! -f "$dir/build.ninja" ] || ! grep -qxF "CMAKE_CXX_FLAGS:STRING=$flags" "$dir/CMakeCache.txt"; then
     mkdir -p "$dir"
     # A build type of its own, so CMake adds no -O3 after the flags.
     cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -21,7 +25,7 @@ build() {
     }
   fi
   local out
-  out=$(cmake --build "$dir" --target ikplay_tests ikplay_fuzz -- --quiet 2>&1) || {
+  out=$(cmake --build "$dir" --target "$@" ikplay_fuzz -- --quiet 2>&1) || {
     echo "$out"
     exit 1
   }
@@ -33,21 +37,45 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 case "${1:-}" in
   tests)
-    build
-    log=$dir/tests.log
-    status=0
-    "$dir/tests/native/ikplay_tests" --gtest_brief=1 >"$log" 2>&1 || status=$?
-    total=$(grep -oE "^\[==========\] [0-9]+ tests? from" "$log" | grep -oE "[0-9]+" | head -1 || true)
-    # --gtest_brief prints one "[  FAILED  ] Suite.Name (N ms)" line per failed test.
-    failed=$(grep -cE "^\[  FAILED  \] [^ ]+ \([0-9]+ ms\)$" "$log" || true)
-    # A sanitizer abort ends the run early: everything not reported passed counts as failed.
-    if [ "$status" -ne 0 ] && [ "$failed" -eq 0 ]; then
-      tail -30 "$log"
-      failed=${total:-1}
-    elif [ "$failed" -ne 0 ]; then
-      grep -E "^\[  FAILED  \]|Failure|ERROR: " "$log" | head -40
-    fi
-    echo "sanitized tests: $((${total:-0} - failed)) passed, $failed failed"
+    case "${2:-selection}" in
+      selection) target=ikplay_tests_selection ;;
+      all) target=ikplay_tests ;;
+      *)
+        echo "usage: sanitize.sh tests [selection | all]" >&2
+        exit 2
+        ;;
+    esac
+    build "$target"
+    # One GoogleTest shard per core, each its own process: a sanitizer abort ends only its shard. GoogleTest gives
+    # shard i the tests i, i + shards, ... of the list, so an aborted shard's count is known without its summary.
+    shards=$(nproc)
+    listed=$("$dir/tests/native/$target" --gtest_list_tests | grep -c "^  " || true)
+    total=0
+    failed=0
+    for ((i = 0; i < shards; i++)); do
+      GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$i "$dir/tests/native/$target" --gtest_brief=1 \
+        >"$dir/tests-$i.log" 2>&1 &
+      pids[i]=$!
+    done
+    for ((i = 0; i < shards; i++)); do
+      log=$dir/tests-$i.log
+      status=0
+      wait "${pids[i]}" || status=$?
+      n=$(grep -oE "^\[==========\] [0-9]+ tests? from" "$log" | grep -oE "[0-9]+" | head -1 || true)
+      # --gtest_brief prints one "[  FAILED  ] Suite.Name (N ms)" line per failed test.
+      f=$(grep -cE "^\[  FAILED  \] [^ ]+ \([0-9]+ ms\)$" "$log" || true)
+      # A sanitizer abort ends the shard early: its tests count as failed (--gtest_brief reports no passes).
+      if [ "$status" -ne 0 ] && [ "$f" -eq 0 ]; then
+        tail -30 "$log"
+        n=$(((listed - i + shards - 1) / shards))
+        f=$n
+      elif [ "$f" -ne 0 ]; then
+        grep -E "^\[  FAILED  \]|Failure|ERROR: " "$log" | head -40
+      fi
+      total=$((total + ${n:-0}))
+      failed=$((failed + f))
+    done
+    echo "sanitized tests: $((total - failed)) passed, $failed failed"
     ;;
   fuzz)
     seconds=${2:?usage: sanitize.sh fuzz SECONDS}
@@ -69,7 +97,7 @@ case "${1:-}" in
     [ "$crashes" -eq 0 ]
     ;;
   *)
-    echo "usage: sanitize.sh tests | fuzz SECONDS" >&2
+    echo "usage: sanitize.sh tests [selection | all] | fuzz SECONDS" >&2
     exit 2
     ;;
 esac

@@ -11,8 +11,10 @@ bash scripts/format.sh --check
 echo "== native tests"
 ctest --test-dir build/native --output-on-failure -j2 | tee "$results/native.log" | grep -v "^ *Start \|Test *#"
 
-# The sanitizer tiers (scripts/sanitize.sh): the native suite under ASan + UBSan, then a bounded libFuzzer run.
-echo "== sanitized native tests (clang 14, -O1, ASan + UBSan)"
+# The sanitizer tiers (scripts/sanitize.sh): a selection of the native suite under ASan + UBSan (the files on input,
+# error paths, ownership and the solvers' loops: tests/native/CMakeLists.txt; all of it by `npm run sanitize`), then a
+# bounded libFuzzer run (longer by `npm run fuzz`).
+echo "== sanitized native tests (a selection; clang 14, -O1, ASan + UBSan)"
 bash scripts/sanitize.sh tests | tee "$results/sanitized.log" || true
 echo "== fuzz (libFuzzer over the readers and solve)"
 bash scripts/sanitize.sh fuzz 40 | tee "$results/fuzz.log" || true

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "ikplay/benchmark_set.hpp"
 #include "ikplay/forward_kinematics.hpp"
@@ -166,7 +167,7 @@ TEST(Solvers, ConvergeOnRandomTreesWithSeveralPositionGoals) {
       for (double& q : start) q += std::uniform_real_distribution<double>(-0.15, 0.15)(rng);
       std::vector<Goal> goals = goalsAt(model, target, false);
       // CCD serves one goal at a time, so goals pulling a shared joint apart make it crawl: it gets one goal.
-      if (method == "ccd") goals.resize(1);
+      if (std::string(method) == "ccd") goals.resize(1);
       SolverOptions options = optionsFor(method);
       options.maxIterations = 5000;
       IkSolver solver(model, goals, options, start);
@@ -275,7 +276,7 @@ TEST(Limits, EnforcedLimitsAreNeverViolatedAtAnyStep) {
       options.recordTrace = true;
       options.maxIterations = 300;
       // Targets partly outside the reachable set push joints against their limits.
-      std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), method != "ccd");
+      std::vector<Goal> goals = goalsAt(model, fixtures::randomPose(model, rng), std::string(method) != "ccd");
       *goals[0].position *= 1.3;
       IkSolver solver(model, goals, options, std::vector<double>(model.dof(), 0.0));
       const SolveResult result = solver.solve();
@@ -350,7 +351,7 @@ TEST(StepApi, StepsReportWhatTheyDidAndTheTraceReplaysToTheSamePose) {
     EXPECT_EQ(first.iteration, 1);
     EXPECT_EQ(first.errors.size(), goals.size());
     EXPECT_EQ(first.delta.size(), static_cast<size_t>(model.dof()));
-    if (method != "ccd") EXPECT_EQ(first.singularValues.size(), 6u);
+    if (std::string(method) != "ccd") EXPECT_EQ(first.singularValues.size(), 6u);
     const StepReport second = solver.step();
     EXPECT_EQ(second.iteration, 2);
     const SolveResult result = solver.solve();

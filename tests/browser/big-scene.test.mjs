@@ -79,6 +79,10 @@ test('a 10,000-link scene: a notice while it loads, one load, capped labels, sli
     'Frame labels: every 50th of 10,000 frames (K50, K100, …), K0, the selected link’s and the effectors’',
   );
   assert.ok(await page.locator('.label-note').isVisible());
+  // Coarse geometry above COARSE_FROM_LINKS (chain-figure.js): under 100 triangles a link, where the full set is 400+.
+  const view = await page.locator('#viewport').evaluate((el) => ({ ...el.dataset }));
+  assert.equal(view.figureDetail, 'coarse');
+  assert.ok(Number(view.figureTriangles) / LINKS < 100, `${view.figureTriangles} triangles for ${LINKS} links`);
   await page.screenshot({ path: join(artifacts, 'big-scene-10000.png') });
 
   // The sliders: a virtual list of every joint, a screenful of rows in the page; joint 9,000's row when scrolled to.

@@ -17,6 +17,8 @@ test('the page loads with no console errors and draws the default chain', async 
   await frames(page);
   assert.deepEqual(page.consoleErrors, []);
   assert.ok((await drawnFraction(page)) > 0.02, 'the canvas shows something besides the background');
+  // A small scene keeps the full geometry (chain-figure.js: coarse only from COARSE_FROM_LINKS links).
+  assert.equal(await page.locator('#viewport').getAttribute('data-figure-detail'), 'full');
   await page.screenshot({ path: `${artifacts}playground-1280x800.png` });
 });
 

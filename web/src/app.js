@@ -55,13 +55,13 @@ export class App extends EventTarget {
   /**
    * Replaces the whole document (a preset, a file, a URL, automation). Throws when it does not load. `presetId`
    * names the preset it came from; any other document is a custom scene, so the preset menu and caption stop
-   * describing the previous preset.
+   * describing the previous preset. `read`: what `document.read(doc)` returned, when the core has read it already.
    */
-  loadDocument(doc, { frame = true, pose = null, record = true, presetId = null } = {}) {
+  loadDocument(doc, { frame = true, pose = null, record = true, presetId = null, read = null } = {}) {
     const previous = this.presetId;
     this.presetId = presetId; // read by the scene listeners, which run inside replace()
     try {
-      return this.document.replace(doc, { frame, pose, record });
+      return this.document.replace(doc, { frame, pose, record, read });
     } catch (error) {
       this.presetId = previous;
       throw error;

@@ -9,6 +9,25 @@ const Y = new THREE.Vector3(0, 1, 0);
 const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16, 1);
 const unitSphere = new THREE.SphereGeometry(1, 16, 10);
 const unitBox = new THREE.BoxGeometry(1, 1, 1);
+
+/**
+ * Scenes of at least this many links are drawn with coarse geometry (DETAIL.coarse). The full set costs about 420
+ * triangles a link (a 64-triangle bone, a 288-triangle sphere and a 64-triangle disc): 4.2 M on a 10,000-link chain,
+ * which the software WebGL of a machine without a GPU (SwiftShader in headless Chromium) pays per triangle, so the
+ * first frame of such a chain took 10 to 13 s of the page's main thread at load 10. From this count on a bone is a
+ * pixel or two across anyway, so hexagonal bones and discs and octahedral spheres (44 triangles a link) look the same.
+ */
+export const COARSE_FROM_LINKS = 1000;
+/** The geometry of a figure's bones, joint spheres and revolute discs, by detail. */
+const DETAIL = {
+  full: { bone: unitCylinder, sphere: unitSphere, disc: unitCylinder },
+  // Open bones (their ends sit inside the joint spheres), 6 around.
+  coarse: {
+    bone: new THREE.CylinderGeometry(1, 1, 1, 6, 1, true),
+    sphere: new THREE.SphereGeometry(1, 4, 2), // an octahedron
+    disc: new THREE.CylinderGeometry(1, 1, 1, 6, 1),
+  },
+};
 // Ghosts are thin and faint: coarser tubes and dots (software WebGL pays per triangle and per shaded pixel).
 const ghostCylinder = new THREE.CylinderGeometry(1, 1, 1, 8, 1);
 const ghostSphere = new THREE.SphereGeometry(1, 10, 6);
@@ -37,13 +56,14 @@ function label(text, className) {
 }
 
 /**
- * How each joint type is drawn along its axis (a fixed joint has no glyph): its geometry with its scale (`r`: the bone
- * radius, `reach`: the scene's size, `pitch`: a helical joint's), and how far the joint's value carries its frame
+ * How each joint type is drawn along its axis (a fixed joint has no glyph): its geometry (an instanced type's from the
+ * figure's DETAIL set; a helical joint's made for `r`, `reach` and `pitch`) with its scale (`r`: the bone radius,
+ * `reach`: the scene's size, `pitch`: a helical joint's), and how far the joint's value carries its frame
  * along the axis. The glyph stays with the parent, centred where the value is zero: a revolute disc turns in place,
  * the frame slides along a prismatic rail and screws along a helical thread.
  */
 const GLYPHS = {
-  revolute: { geometry: () => unitCylinder, scale: (r) => [r * 2.3, r * 0.9, r * 2.3], travel: () => 0 },
+  revolute: { geometry: (detail) => detail.disc, scale: (r) => [r * 2.3, r * 0.9, r * 2.3], travel: () => 0 },
   prismatic: { geometry: () => unitBox, scale: (r, reach) => [r * 1.1, reach * 0.16, r * 1.1], travel: (v) => v },
   helical: {
     geometry: (r, reach, pitch) =>
@@ -121,6 +141,12 @@ function instanced(geometry, material, links) {
   return mesh;
 }
 
+/** The smallest of 1, 2, 5, 10, 20, 50, ... times a power of ten that is at least `x`. */
+export function niceCeil(x) {
+  const p = 10 ** Math.floor(Math.log10(x));
+  return [1, 2, 5, 10].map((m) => m * p).find((v) => v >= x);
+}
+
 const HIDDEN = new THREE.Matrix4().makeScale(0, 0, 0);
 const color = new THREE.Color();
 
@@ -137,8 +163,13 @@ export class ChainFigure extends THREE.Group {
    * the revolute discs, the prismatic rails and the effector marks are one InstancedMesh each, the frames' axes one
    * set of line segments; only helical glyphs (a geometry each) are meshes of their own. The frame and effector labels
    * hang on empty anchors moved with their frames.
+   *
+   * `labelCap`: the most frame labels made. Beyond it only every k-th frame's label exists (`labelStride` k = 1, 2,
+   * 5, 10, 20, 50, ..., the smallest that fits), with the effector links' and, while it is selected, the selected
+   * link's (showSpareLabel): a label and its anchor are a DOM element and an object the renderers walk, and making
+   * 10,000 of them to drop all but 300 took the page a third of a second.
    */
-  constructor(scene, size, { ghost = false, color: tint = COLORS.bone, opacity = 1 } = {}) {
+  constructor(scene, size, { ghost = false, color: tint = COLORS.bone, opacity = 1, labelCap = Infinity } = {}) {
     super();
     this.scene = scene;
     this.ghost = ghost;
@@ -146,12 +177,14 @@ export class ChainFigure extends THREE.Group {
     this.radius = ghost ? size.radius * 0.6 : size.radius;
     this.reach = size.reach;
     this.materials = figureMaterials(ghost, tint, opacity);
+    this.detail = scene.links.length >= COARSE_FROM_LINKS ? 'coarse' : 'full';
+    const detail = DETAIL[this.detail];
     this.emphasis = { path: new Set(), current: -1 };
     this.atLimit = new Set();
     this.pitches = ghost ? new Map() : helicalPitches(scene);
     this.labels = [];
     this.selected = -1;
-    this.frameAxes = []; // per link: the anchor its K label hangs on (at the link's frame)
+    this.frameAxes = new Map(); // link -> the anchor its K label hangs on (at the link's frame), for labels made
     this.effectorMarks = []; // per effector: the anchor its name label hangs on
 
     // Bones: from link `from` (-1: the root) to link `to` or effector `toEffector`; picking one selects `owner`.
@@ -160,7 +193,7 @@ export class ChainFigure extends THREE.Group {
       ...scene.effectors.map((e, k) => ({ from: e.link, to: -1, toEffector: k, owner: e.link })),
     ];
     this.boneMesh = instanced(
-      ghost ? ghostCylinder : unitCylinder,
+      ghost && this.detail === 'full' ? ghostCylinder : detail.bone,
       this.materials.instanced,
       this.bones.map((b) => b.owner),
     );
@@ -173,11 +206,12 @@ export class ChainFigure extends THREE.Group {
       type: link.joint.type,
       pitch: this.pitches.get(link.name) ?? 0,
       position: new THREE.Vector3(),
+      quaternion: new THREE.Quaternion(), // the frame's, for a label made later
       glyph: null, // { mesh, instance } of an instanced glyph, or { mesh } of a helical one
     }));
     if (!ghost) {
       this.sphereMesh = instanced(
-        unitSphere,
+        detail.sphere,
         this.materials.instanced,
         scene.links.map((_, i) => i),
       );
@@ -187,7 +221,7 @@ export class ChainFigure extends THREE.Group {
       for (const type of ['revolute', 'prismatic']) {
         const links = scene.links.flatMap((l, i) => (l.joint.type === type ? [i] : []));
         if (!links.length) continue;
-        const mesh = instanced(GLYPHS[type].geometry(), this.materials.instanced, links);
+        const mesh = instanced(GLYPHS[type].geometry(detail), this.materials.instanced, links);
         links.forEach((i, instance) => (this.joints[i].glyph = { mesh, instance }));
         this.glyphMeshes[type] = mesh;
         this.add(mesh);
@@ -217,8 +251,19 @@ export class ChainFigure extends THREE.Group {
       this.add(anchor);
       this.effectorMarks.push(anchor);
     });
-    if (!ghost) this.#addFrames(size.reach);
+    if (!ghost) this.#addFrames(size.reach, labelCap);
     this.#paint();
+  }
+
+  /** The triangles the figure's meshes draw (instances included): what software WebGL pays for per frame. */
+  get triangles() {
+    let sum = 0;
+    this.traverse((o) => {
+      if (!o.isMesh) return;
+      const g = o.geometry;
+      sum += ((g.index ?? g.getAttribute('position')).count / 3) * (o.isInstancedMesh ? o.count : 1);
+    });
+    return sum;
   }
 
   /** The link a raycast hit on one of `pickables` picks. */
@@ -228,7 +273,7 @@ export class ChainFigure extends THREE.Group {
   }
 
   /** The frames K0 (root), K1, ... as axes with their labels, and the effectors' name labels. */
-  #addFrames(reach) {
+  #addFrames(reach, labelCap) {
     const { scene } = this;
     const axesSize = Math.max(reach * 0.07, this.radius * 4);
     this.axesSizes = [axesSize * 1.6, ...scene.links.map(() => axesSize)];
@@ -250,23 +295,26 @@ export class ChainFigure extends THREE.Group {
     this.rootFrame = root;
     this.#placeAxes(0, root.position, root.quaternion);
     // Frames that always coincide with their parent's (no translation, a joint that never carries its frame along
-    // its axis) share one label.
-    const labelOf = [];
+    // its axis) share one label: per link, the link whose label names its frame, and per such owner its text.
+    this.labelOwner = [];
+    const names = new Map(); // owner -> { numbers, titles }
     scene.links.forEach((link, i) => {
-      const anchor = new THREE.Group();
       const travels = GLYPHS[link.joint.type]?.travel(1, this.joints[i].pitch);
       const coincident = link.parent >= 0 && !travels && Math.hypot(...link.origin.position) < 1e-9;
-      if (coincident) {
-        labelOf[i] = labelOf[link.parent];
-        labelOf[i].element.textContent += `\u00b7${i + 1}`;
-        labelOf[i].element.title += `, ${link.name}`;
-      } else {
-        labelOf[i] = this.#label(`K${i + 1}`, 'frame', axesSize * 0.3, link.name, { frame: i + 1, link: i });
-        anchor.add(labelOf[i]);
-      }
-      this.add(anchor);
-      this.frameAxes.push(anchor);
+      this.labelOwner[i] = coincident ? this.labelOwner[link.parent] : i;
+      const entry = coincident ? names.get(this.labelOwner[i]) : { numbers: [], titles: [] };
+      entry.numbers.push(i + 1);
+      entry.titles.push(link.name);
+      if (!coincident) names.set(i, entry);
     });
+    this.#labelText = names;
+    this.frameLabelCount = names.size;
+    this.labelStride = names.size > labelCap ? niceCeil(names.size / labelCap) : 1;
+    this.#labelOffset = axesSize * 0.3;
+    const keyLinks = this.keyLinks;
+    for (const owner of names.keys())
+      if ((owner + 1) % this.labelStride === 0 || keyLinks.has(owner)) this.#frameLabel(owner);
+      else this.#spares.add(owner);
     scene.effectors.forEach((effector, e) => {
       this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0, undefined, { keep: true }));
     });
@@ -283,6 +331,51 @@ export class ChainFigure extends THREE.Group {
       v.toArray(out, (f * 6 + k) * 3);
     }
     attribute.needsUpdate = true;
+  }
+
+  #labelText = new Map();
+  #labelOffset = 0;
+  #spares = new Set(); // owners whose label is not made (beyond labelCap)
+  #spareShown = -1;
+
+  /** The K label of owner link `i` on a new anchor at its frame; returns the anchor. */
+  #frameLabel(i) {
+    const { numbers, titles } = this.#labelText.get(i);
+    const anchor = new THREE.Group();
+    anchor.add(
+      this.#label(`K${numbers.join('\u00b7')}`, 'frame', this.#labelOffset, titles.join(', '), {
+        frame: i + 1,
+        link: i,
+      }),
+    );
+    const joint = this.joints[i];
+    anchor.position.copy(joint.position);
+    anchor.quaternion.copy(joint.quaternion);
+    anchor.visible = this.#framesVisible;
+    anchor.children[0].visible = this.#labelsVisible;
+    this.add(anchor);
+    this.frameAxes.set(i, anchor);
+    return anchor;
+  }
+
+  /**
+   * Shows the label of link `link` while it is selected when it is one that labelCap left out (any other link: none),
+   * and drops the one shown before.
+   */
+  showSpareLabel(link) {
+    if (link === this.#spareShown) return;
+    if (this.#spareShown >= 0) {
+      const anchor = this.frameAxes.get(this.#spareShown);
+      const label = anchor.children[0];
+      label.element.remove();
+      this.labels.splice(this.labels.indexOf(label), 1);
+      anchor.removeFromParent();
+      this.frameAxes.delete(this.#spareShown);
+      this.#spareShown = -1;
+    }
+    if (!this.#spares.has(link)) return;
+    this.#frameLabel(link);
+    this.#spareShown = link;
   }
 
   /** `data.frame`: the K number; `data.link`: the link it names; `data.keep`: never thinned out. */
@@ -319,6 +412,7 @@ export class ChainFigure extends THREE.Group {
     this.joints.forEach((joint, i) => {
       frameAt(fk.links, i, a, q);
       joint.position.copy(a);
+      joint.quaternion.copy(q);
       if (joint.glyph) {
         const axis = b.copy(joint.axis).applyQuaternion(q);
         turn.setFromUnitVectors(Y, axis);
@@ -330,11 +424,9 @@ export class ChainFigure extends THREE.Group {
         else
           mesh.setMatrixAt(instance, m.compose(at, turn, s.set(...GLYPHS[joint.type].scale(this.radius, this.reach))));
       }
-      if (this.frameAxes[i]) {
-        this.frameAxes[i].position.copy(a);
-        this.frameAxes[i].quaternion.copy(q);
-        this.#placeAxes(i + 1, a, q);
-      }
+      const anchor = this.frameAxes.get(i);
+      if (anchor) (anchor.position.copy(a), anchor.quaternion.copy(q));
+      if (this.axesLines) this.#placeAxes(i + 1, a, q);
     });
     this.#placeSpheres();
     this.effectorMarks.forEach((anchor, e) => {
@@ -425,14 +517,19 @@ export class ChainFigure extends THREE.Group {
   }
 
   showFrames(visible) {
-    for (const anchor of this.frameAxes) anchor.visible = visible;
+    this.#framesVisible = visible;
+    for (const anchor of this.frameAxes.values()) anchor.visible = visible;
     if (this.rootFrame) this.rootFrame.visible = visible;
     if (this.axesLines) this.axesLines.visible = visible;
   }
 
   showLabels(visible) {
+    this.#labelsVisible = visible;
     for (const l of this.labels) l.visible = visible;
   }
+
+  #framesVisible = true;
+  #labelsVisible = true;
 
   dispose() {
     for (const l of this.labels) l.element.remove();

@@ -291,13 +291,13 @@ export class FkPanel {
     const key = this.#active();
     for (const b of this.container.querySelectorAll('.fk-product .factor'))
       b.classList.toggle('active', b.dataset.factor === String(key));
-    // Every factor's matrix on its button, for checking the product (full precision).
-    for (const f of this.product.factors) {
-      const b = this.container.querySelector(`.fk-product .factor[data-factor="${f.link}"]`);
-      if (b) b.dataset.matrix = JSON.stringify(f.T);
+    // Every shown factor's matrix on its button, for checking the product (full precision). By button, not by factor:
+    // a long chain shows a few of its factors (looking up a button for each of 10,000 took a tenth of a second).
+    const byLink = new Map(this.product.factors.map((f) => [String(f.link), f]));
+    for (const b of this.container.querySelectorAll('.fk-product .factor[data-factor]')) {
+      const matrix = b.dataset.factor === 'root' ? this.product.root : byLink.get(b.dataset.factor)?.T;
+      if (matrix) b.dataset.matrix = JSON.stringify(matrix);
     }
-    const rootButton = this.container.querySelector('.fk-product .factor[data-factor="root"]');
-    if (rootButton) rootButton.dataset.matrix = JSON.stringify(this.product.root);
     if (key === 'root') {
       const p = scene.root.position.map((v) => fixed(v, 3)).join(', ');
       this.detail.replaceChildren(

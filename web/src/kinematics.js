@@ -25,6 +25,35 @@ export function chainTo(scene, index) {
 }
 
 /**
+ * One factor of a chain product: its link, the joint value and the matrices A, J and T = A·J of its arc, each copied
+ * out of the core's packed arrays when first read (the FK panel reads those of the few factors it shows; copying all
+ * of a 10,000-link chain's took it a tenth of a second per pose).
+ */
+class Factor {
+  #arcs;
+  #A;
+  #J;
+  #T;
+  constructor(arcs, link, value) {
+    this.#arcs = arcs;
+    this.link = link;
+    this.value = value;
+  }
+
+  get A() {
+    return (this.#A ??= rowMajor(this.#arcs.attachments, this.link));
+  }
+
+  get J() {
+    return (this.#J ??= rowMajor(this.#arcs.articulations, this.link));
+  }
+
+  get T() {
+    return (this.#T ??= rowMajor(this.#arcs.arcs, this.link));
+  }
+}
+
+/**
  * The factors of K_index in world coordinates at `pose`, all from the core: T0 (`root`), then per arc
  * { link, A, J, T = A·J, value }, and `world`, the core's frame of the link.
  */
@@ -32,13 +61,7 @@ export function chainProduct(scene, pose, index) {
   const arcs = scene.arcs(pose);
   const factors = chainTo(scene, index).map((i) => {
     const { poseIndex } = scene.links[i].joint;
-    return {
-      link: i,
-      A: rowMajor(arcs.attachments, i),
-      J: rowMajor(arcs.articulations, i),
-      T: rowMajor(arcs.arcs, i),
-      value: poseIndex >= 0 ? pose[poseIndex] : 0,
-    };
+    return new Factor(arcs, i, poseIndex >= 0 ? pose[poseIndex] : 0);
   });
   return { root: rowMajor(arcs.root), factors, world: rowMajor(arcs.frames, index) };
 }

@@ -55,19 +55,30 @@ async function fetchScene(url) {
   }
 }
 
-/** Links above which a scene from the link is loaded behind a notice saying so (the core reads it in one call). */
+/** Links above which a scene from the link is loaded behind a notice saying so, in slices (loadWithNotice). */
 const NOTICE_FROM_LINKS = 1000;
 
+/** Resolves in a task after the next frame has been painted. */
+const painted = () => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+
 /**
- * While `work` runs: a notice in `container` saying what the page is doing, painted before the work starts (it
- * blocks the page while the core reads the scene) and removed after; `body[data-setup]` is "loading" meanwhile.
+ * Loads the big document `doc` behind a notice in `container` saying what the page is doing, in two tasks with a
+ * paint between: the core reads the scene (one call that blocks the page), then the view and the panels are built.
+ * The notice is painted before each and removed after; `body[data-setup]` is "loading" meanwhile.
  */
-async function withNotice(container, text, work) {
-  const notice = h('div', { class: 'load-progress', role: 'status' }, text);
+async function loadWithNotice(app, container, doc, what) {
+  const notice = h(
+    'div',
+    { class: 'load-progress', role: 'status' },
+    `Loading ${what}: the core reads and checks it, then the view and the panels are built\u2026`,
+  );
   container?.append(notice);
-  await new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
   try {
-    return work();
+    await painted();
+    const read = app.document.read(doc);
+    notice.textContent = `Loading ${what}: read and checked; building the view and the panels\u2026`;
+    await painted();
+    app.loadDocument(doc, { frame: true, read });
   } finally {
     notice.remove();
   }
@@ -96,11 +107,7 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset, conta
       checkPageSize(state.scene);
       const links = linkCount(state.scene);
       if (links > NOTICE_FROM_LINKS)
-        await withNotice(
-          container,
-          `Loading the link's ${links.toLocaleString('en')}-link scene: the core reads and checks it, then the view and the panels are built\u2026`,
-          () => app.loadDocument(state.scene, { frame: true }),
-        );
+        await loadWithNotice(app, container, state.scene, `the link's ${links.toLocaleString('en')}-link scene`);
       else app.loadDocument(state.scene, { frame: true });
       loaded = true;
       if (params.preset || params.sceneUrl)
@@ -127,10 +134,11 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset, conta
       checkPageSize(fetched);
       const links = linkCount(fetched);
       if (links > NOTICE_FROM_LINKS)
-        await withNotice(
+        await loadWithNotice(
+          app,
           container,
-          `Loading the ${links.toLocaleString('en')}-link scene from ${params.sceneUrl}: the core reads and checks it, then the view and the panels are built\u2026`,
-          () => app.loadDocument(fetched, { frame: true }),
+          fetched,
+          `the ${links.toLocaleString('en')}-link scene from ${params.sceneUrl}`,
         );
       else app.loadDocument(fetched, { frame: true });
       loaded = true;

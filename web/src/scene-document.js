@@ -113,14 +113,24 @@ export class SceneDocument extends EventTarget {
    * the listeners with `replace: true`. When it does not load, the last valid document stays and its error is
    * thrown (message with the field path first).
    */
-  replace(doc, { record = true, ...detail } = {}) {
-    if (!this.#set(doc, { ...detail, replace: true })) {
+  replace(doc, { record = true, read = null, ...detail } = {}) {
+    if (!this.#set(doc, { ...detail, replace: true }, read)) {
       const message = this.#error.text;
       if (this.#doc) this.revert();
       throw new Error(message);
     }
     if (record) this.#record();
     return this.#scene;
+  }
+
+  /**
+   * The core's half of replace() for a big document: reads `doc` into the core (one long call) and returns it read,
+   * for replace(doc, { read }) in a later task, so that the page can paint in between (page-start.js). Throws the
+   * core's error when it does not load, and then changes nothing.
+   */
+  read(doc) {
+    const draft = frozenCopy(doc);
+    return { doc, draft, scene: this.#load(draft) };
   }
 
   /**
@@ -180,11 +190,12 @@ export class SceneDocument extends EventTarget {
   }
 
   /** Loads `doc` as the document; returns true when it loaded. Listeners may set the document again meanwhile. */
-  #set(doc, detail) {
-    const draft = frozenCopy(doc);
+  #set(doc, detail, read = null) {
+    const done = read?.doc === doc ? read : null; // read() already loaded it
+    const draft = done ? done.draft : frozenCopy(doc);
     let scene;
     try {
-      scene = this.#load(draft);
+      scene = done ? done.scene : this.#load(draft);
     } catch (error) {
       this.#draft = draft;
       this.#error = splitError(error);

@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DRenderer, CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { ChainFigure, measureScene } from './chain-figure.js';
+import { ChainFigure, measureScene, niceCeil } from './chain-figure.js';
 import './view-labels.css';
 
 export const OVERLAY_COLORS = {
@@ -27,11 +27,6 @@ const STRIDES = [1, 2, 5, 10, 20, 50];
  */
 export const FRAME_LABEL_CAP = 300;
 const EDGE = 4; // px kept between a label and the view's edge
-
-function niceCeil(x) {
-  const p = 10 ** Math.floor(Math.log10(x));
-  return [1, 2, 5, 10].map((m) => m * p).find((v) => v >= x);
-}
 
 /** The view's background and grid (the playground's dark theme); a figure on a lesson page passes its own. */
 export const VIEW_COLORS = { background: 0x12161c, gridCenter: 0x3a4656, grid: 0x252c36 };
@@ -191,48 +186,24 @@ export class SceneView extends EventTarget {
   }
 
   /**
-   * Keeps at most FRAME_LABEL_CAP frame labels of `figure` (K0 and the effectors' names always): the others leave
-   * the scene graph and the page, held in #spareLabels so that the selected link's comes back while it is selected.
-   * Says what is labelled in the view's note.
+   * Says in the view's note which frames are labelled when the figure keeps only some of its frame labels (at most
+   * FRAME_LABEL_CAP, made by the figure: K0 and the effectors' names always).
    */
-  #capLabels(figure) {
-    this.#spareLabels = new Map();
-    const frameLabels = figure.labels.filter((l) => l.userData.link !== undefined);
-    const stride = frameLabels.length > FRAME_LABEL_CAP ? niceCeil(frameLabels.length / FRAME_LABEL_CAP) : 1;
-    const keyLinks = figure.keyLinks;
-    if (stride > 1) {
-      for (const l of frameLabels) {
-        if (l.userData.frame % stride === 0 || keyLinks.has(l.userData.link)) continue;
-        this.#spareLabels.set(l.userData.link, { label: l, parent: l.parent });
-        l.removeFromParent();
-        l.element.remove();
-      }
-    }
+  #noteLabels(figure) {
+    const stride = figure.labelStride;
     this.labelStride = stride;
     this.#labelNote.hidden = stride === 1 || !this.options.labels;
     this.#labelNote.textContent =
       stride === 1
         ? ''
-        : `Frame labels: every ${stride === 2 ? '2nd' : `${stride}th`} of ${frameLabels.length.toLocaleString('en')} frames (K${stride}, K${2 * stride}, \u2026), K0, the selected link\u2019s and the effectors\u2019`;
+        : `Frame labels: every ${stride === 2 ? '2nd' : `${stride}th`} of ${figure.frameLabelCount.toLocaleString('en')} frames (K${stride}, K${2 * stride}, \u2026), K0, the selected link\u2019s and the effectors\u2019`;
   }
 
-  /** The selected link's label, when it is a spare (see #capLabels), hangs in the view while it is selected. */
+  /** The selected link's label, when the figure left it out (see ChainFigure's labelCap), shows while it is selected. */
   #reattachSelectedLabel() {
-    const selected = this.figure?.selected ?? -1;
-    if (this.#shownSpare && this.#shownSpare.link !== selected) {
-      this.#shownSpare.label.removeFromParent();
-      this.#shownSpare.label.element.remove();
-      this.#shownSpare = null;
-    }
-    const spare = this.#spareLabels.get(selected);
-    if (spare && !this.#shownSpare) {
-      spare.parent.add(spare.label);
-      this.#shownSpare = { link: selected, label: spare.label };
-    }
+    this.figure?.showSpareLabel(this.figure.selected);
   }
 
-  #spareLabels = new Map();
-  #shownSpare = null;
   #labelNote;
 
   /** Rebuilds the figure for a newly loaded scene; `frame` points the camera at it. */
@@ -242,12 +213,14 @@ export class SceneView extends EventTarget {
     for (const key of Object.keys(this.extra)) this.setOverlay(key, null);
     this.size = measureScene(scene, fk);
     this.scene = scene;
-    this.figure = new ChainFigure(scene, this.size);
+    this.figure = new ChainFigure(scene, this.size, { labelCap: FRAME_LABEL_CAP });
     this.world.add(this.figure);
     this.figure.showFrames(this.options.frames);
     this.figure.showLabels(this.options.labels);
-    this.#shownSpare = null;
-    this.#capLabels(this.figure);
+    this.#noteLabels(this.figure);
+    // What it costs software WebGL (chain-figure.js: COARSE_FROM_LINKS), for the tests and bench/page-load.mjs.
+    this.container.dataset.figureDetail = this.figure.detail;
+    this.container.dataset.figureTriangles = String(this.figure.triangles);
     this.#grid();
     if (frame) this.frameAll(fk);
     this.requestRender();

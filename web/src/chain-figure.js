@@ -115,11 +115,13 @@ export function measureScene(scene, fk) {
 }
 
 /** One material per role; a ghost draws its bones and effectors in `color`, everything at `opacity`. */
-function figureMaterials(ghost, color, opacity) {
+function figureMaterials(ghost, color, opacity, coarse) {
   const transparent = opacity < 1;
   const extra = { transparent, opacity, depthWrite: !transparent };
-  // A ghost's faint shading needs no specular term: Lambert costs less per pixel.
-  const mat = (c) => (ghost ? new THREE.MeshLambertMaterial({ color: c, ...extra }) : standard(c, extra));
+  // A ghost's faint shading needs no specular term, nor does a big scene's coarse geometry (bones a few pixels
+  // across): Lambert costs less per pixel, which software WebGL pays on every frame of 10,000 links.
+  const lambert = ghost || coarse;
+  const mat = (c) => (lambert ? new THREE.MeshLambertMaterial({ color: c, ...extra }) : standard(c, extra));
   return {
     // White: the instanced parts take their colours from their instances (COLORS, or the ghost's colour).
     instanced: mat(0xffffff),
@@ -176,8 +178,8 @@ export class ChainFigure extends THREE.Group {
     this.tint = ghost ? tint : COLORS.bone;
     this.radius = ghost ? size.radius * 0.6 : size.radius;
     this.reach = size.reach;
-    this.materials = figureMaterials(ghost, tint, opacity);
     this.detail = scene.links.length >= COARSE_FROM_LINKS ? 'coarse' : 'full';
+    this.materials = figureMaterials(ghost, tint, opacity, this.detail === 'coarse');
     const detail = DETAIL[this.detail];
     this.emphasis = { path: new Set(), current: -1 };
     this.atLimit = new Set();

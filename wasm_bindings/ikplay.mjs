@@ -466,10 +466,7 @@ export function createApi(rawCore) {
 
     /** The scene's `targets` and `solver` sections (parsed once; solvers copy what they keep). */
     sections() {
-      if (!this.#sections) {
-        const { targets, solver } = this.toJSON();
-        this.#sections = { targets, solver };
-      }
+      this.#sections ??= JSON.parse(this.handle.sectionsJson());
       return this.#sections;
     }
 

@@ -83,6 +83,15 @@ val SceneModel::toJson() const {
   return guarded("writing the scene", [&] { return toJsString(writeScene(scene)); });
 }
 
+val SceneModel::sectionsJson() const {
+  return guarded("writing the scene's sections", [&] {
+    std::string text = "{";
+    if (!scene.targetsJson.empty()) text += "\"targets\":" + scene.targetsJson;
+    if (!scene.solverJson.empty()) text += (text.size() > 1 ? ",\"solver\":" : "\"solver\":") + scene.solverJson;
+    return toJsString(text + "}");
+  });
+}
+
 val SceneModel::describe() const {
   return guarded("describing the scene", [&] { return describeModel(); });
 }
@@ -311,6 +320,7 @@ EMSCRIPTEN_BINDINGS(ikplay_scene) {
   emscripten::class_<SceneModel>("SceneModel")
       .constructor(&SceneModel::create, emscripten::allow_raw_pointers())
       .function("toJson", &SceneModel::toJson)
+      .function("sectionsJson", &SceneModel::sectionsJson)
       .function("describe", &SceneModel::describe)
       .function("defaultPose", &SceneModel::defaultPose)
       .function("forwardKinematics", &SceneModel::forwardKinematics)

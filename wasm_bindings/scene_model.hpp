@@ -25,6 +25,9 @@ struct SceneModel {
   static SceneModel* create(const std::string& json);
 
   emscripten::val toJson() const;
+  // The targets and solver sections alone, as one object's JSON text: what a solver defaults to, without writing the
+  // whole scene (about 1.3 MB of text for 10,000 links, a third of a second of the playground's setup).
+  emscripten::val sectionsJson() const;
   emscripten::val describe() const;
   emscripten::val defaultPose() const;
   emscripten::val forwardKinematics(const emscripten::val& pose);

@@ -157,3 +157,21 @@ test('a 100,000-link chain loads and its tip lies at the sum of the links', () =
   assert.ok(Math.abs(tip[0] - (0.001 * (n - 1) + 0.001 * n)) < 1e-6, `tip x ${tip[0]}`);
   scene.dispose();
 });
+
+test("sections() reads the scene's targets and solver sections as toJSON() writes them, and solvers default to them", () => {
+  const withBoth = twoLink();
+  withBoth.targets = [{ effector: 'hand', position: [1.2, 0.5, 0] }];
+  withBoth.solver = { method: 'dls', damping: 0.05, maxIterations: 50 };
+  for (const doc of [twoLink(), withBoth]) {
+    const scene = ik.loadScene(doc);
+    const { targets, solver } = scene.toJSON();
+    assert.deepEqual(scene.sections(), { ...(targets && { targets }), ...(solver && { solver }) });
+    scene.dispose();
+  }
+  const scene = ik.loadScene(withBoth);
+  const solver = scene.createSolver();
+  assert.equal(solver.method, 'dls');
+  assert.equal(solver.solve().status, 'converged');
+  solver.dispose();
+  scene.dispose();
+});

@@ -137,6 +137,9 @@ test('a shared URL reproduces the scene', async () => {
     el.value = '0.7';
     el.dispatchEvent(new Event('input', { bubbles: true }));
   });
+  // Share writes the state the page holds: wait until it holds the slider's pose (applied on the next frame; a
+  // fresh-clone run once shared the pose before it).
+  await page.waitForFunction(() => window.ikplay.state().pose.some((v) => Math.abs(v - 0.7) < 0.01));
   await page.click('#share');
   const url = await page.evaluate(() => location.href);
   const scene = await ikplay(() => window.ikplay.scene());

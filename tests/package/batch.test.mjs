@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { test } from 'node:test';
 import { createSolvePool, loadIkplay } from 'ikplay';
-import { twoLink } from './fixtures.mjs';
+import { movingTargets, twoLink } from './fixtures.mjs';
 
 const ik = await loadIkplay();
 const ur5 = JSON.parse(readFileSync(new URL('../../bench/robots/ur5.json', import.meta.url), 'utf8'));
@@ -157,20 +157,6 @@ test('a pool of workers solves a batch to the same results as solveMany in one t
     scene.dispose();
   }
 });
-
-/** Arms' targets at frame `f`: the effector frames of poses that move a little per frame from `centre` (packed). */
-function movingTargets(scene, arms, f) {
-  const positions = new Float64Array(3 * arms);
-  const quaternions = new Float64Array(4 * arms);
-  const pose = new Float64Array(scene.dof);
-  for (let k = 0; k < arms; k++) {
-    for (let i = 0; i < scene.dof; i++) pose[i] = 0.3 + 0.4 * Math.sin(0.05 * f + 0.7 * k + 1.3 * i);
-    const fk = scene.forwardKinematics(pose).effectors;
-    positions.set(fk.subarray(0, 3), 3 * k);
-    quaternions.set(fk.subarray(3, 7), 4 * k);
-  }
-  return { positions, quaternions };
-}
 
 test('a pool followed frame by frame with fromLast solves as solveMany from the last poses; FK reaches', async () => {
   const scene = ik.loadScene(ur5);

@@ -97,3 +97,17 @@ export function seededRandom(seed) {
     return s / 2 ** 32;
   };
 }
+
+/** Arms' targets at frame `f` (packed positions and quaternions): FK of poses that move a little per frame. */
+export function movingTargets(scene, arms, f) {
+  const positions = new Float64Array(3 * arms);
+  const quaternions = new Float64Array(4 * arms);
+  const pose = new Float64Array(scene.dof);
+  for (let k = 0; k < arms; k++) {
+    for (let i = 0; i < scene.dof; i++) pose[i] = 0.3 + 0.4 * Math.sin(0.05 * f + 0.7 * k + 1.3 * i);
+    const fk = scene.forwardKinematics(pose).effectors;
+    positions.set(fk.subarray(0, 3), 3 * k);
+    quaternions.set(fk.subarray(3, 7), 4 * k);
+  }
+  return { positions, quaternions };
+}

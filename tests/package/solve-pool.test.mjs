@@ -12,26 +12,13 @@ import { createSolvePool, loadIkplay } from 'ikplay';
 import createIkplayCore from '../../wasm_bindings/dist/ikplay_core.mjs';
 import { apiOnModule } from '../../wasm_bindings/loader.mjs';
 import { createPool, serveWorker } from '../../wasm_bindings/solve-pool.mjs';
+import { movingTargets } from './fixtures.mjs';
 
 const ik = await loadIkplay();
 const ur5 = readFileSync(new URL('../../bench/robots/ur5.json', import.meta.url), 'utf8');
 const wasm = new URL('../../wasm_bindings/dist/ikplay_core.wasm', import.meta.url);
 const OPTIONS = { method: 'lm', timeBudgetMs: 0, positionTolerance: 1e-4, orientationTolerance: 1e-4 };
 const KEYS = ['poses', 'statuses', 'errors', 'iterations', 'positionErrors', 'orientationErrors'];
-
-/** Arms' targets at frame `f` (packed positions and quaternions): FK of poses that move a little per frame. */
-function movingTargets(scene, arms, f) {
-  const positions = new Float64Array(3 * arms);
-  const quaternions = new Float64Array(4 * arms);
-  const pose = new Float64Array(scene.dof);
-  for (let k = 0; k < arms; k++) {
-    for (let i = 0; i < scene.dof; i++) pose[i] = 0.3 + 0.4 * Math.sin(0.05 * f + 0.7 * k + 1.3 * i);
-    const fk = scene.forwardKinematics(pose).effectors;
-    positions.set(fk.subarray(0, 3), 3 * k);
-    quaternions.set(fk.subarray(3, 7), 4 * k);
-  }
-  return { positions, quaternions };
-}
 
 /** Asserts that every pose of `result` puts the tool on its target within the tolerances (forward kinematics). */
 function assertReached(scene, result, { positions, quaternions }, what) {

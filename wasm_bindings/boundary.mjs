@@ -78,7 +78,8 @@ export function throwingCore(core) {
       return raise(new value(...args));
     };
   }
-  return Object.assign(Object.create(core), wrapped);
+  // `raise` checks a plain export's call (solver_bindings.cpp: the per-target calls) the way every call here is checked.
+  return Object.assign(Object.create(core), wrapped, { raise });
 }
 
 /**

@@ -184,7 +184,10 @@ export function createApi(rawCore) {
     #packedTargets = null;
     #options;
     #start;
-    #scratch = new Float64Array(GOAL_STRIDE); // targets packed in JS before they are copied into the heap
+    // Targets are packed in JS before they are copied into the heap, into the buffer #packedTargets does not hold
+    // (a refused set leaves the targets in force intact; no allocation per set).
+    #buffers = [new Float64Array(GOAL_STRIDE), new Float64Array(GOAL_STRIDE)];
+    #self = 0; // the core object's address, for the plain exports of the per-target calls (solver_bindings.cpp)
     #address = 0; // the handle's scratch area (bytes), where packed targets go and results come from
     #capacity = 0; // its size in doubles
     #reasons = []; // reason texts by the index a solve reports, fetched once each
@@ -217,6 +220,7 @@ export function createApi(rawCore) {
         dropped.unregister(this);
       }
       this.#handle = handle;
+      this.#self = handle.address();
       dropped.register(this, handle, this);
       this.#address = address;
       this.#capacity = GOAL_STRIDE;
@@ -226,6 +230,12 @@ export function createApi(rawCore) {
     get handle() {
       if (!this.#handle) throw new Error('solver: used after dispose()');
       return this.#handle;
+    }
+
+    /** The core object's address for the plain exports, once it is known not disposed. */
+    #live() {
+      if (!this.#handle) throw new Error('solver: used after dispose()');
+      return this.#self;
     }
 
     get method() {
@@ -276,7 +286,7 @@ export function createApi(rawCore) {
     solve() {
       // One crossing: the binding packs the result into the scratch area, read here from the current heap view.
       // The area only grows, so the capacity known stays a lower bound when it moves.
-      this.#address = this.handle.solveInto();
+      this.#address = core.raise(core._ikplay_solver_solve_into(this.#live()));
       const base = this.#address / 8;
       const heap = core.HEAPF64;
       const dof = this.#scene.dof;
@@ -318,7 +328,9 @@ export function createApi(rawCore) {
 
     /** Back to the start pose (or to `pose`, which becomes the start); iteration 0, trace cleared. */
     reset(pose) {
-      if (pose === undefined) return this.handle.reset(undefined); // the core keeps the start pose
+      if (pose === undefined) {
+        return core.raise(core._ikplay_solver_reset(this.#live())); // the core keeps the start pose
+      }
       this.#start = poseArray(pose, 'pose');
       this.handle.reset(this.#start);
     }
@@ -343,8 +355,9 @@ export function createApi(rawCore) {
     setTargets(targets, { keepPose = true } = {}) {
       if (!Array.isArray(targets)) throw new Error('targets: must be an array');
       const size = targets.length * GOAL_STRIDE;
-      if (this.#scratch.length < size) this.#scratch = new Float64Array(size);
-      const packed = this.#scratch;
+      const spare = this.#buffers[0].buffer === this.#packedTargets?.buffer ? 1 : 0;
+      if (this.#buffers[spare].length < size) this.#buffers[spare] = new Float64Array(size);
+      const packed = this.#buffers[spare];
       for (let i = 0; i < targets.length; i++) packTarget(targets[i], i, this.#scene, packed, i * GOAL_STRIDE);
       const handle = this.handle;
       if (this.#capacity < size) {
@@ -353,8 +366,8 @@ export function createApi(rawCore) {
       }
       const used = packed.subarray(0, size);
       core.HEAPF64.set(used, this.#address / 8);
-      handle.setGoalsPacked(targets.length, keepPose);
-      this.#packedTargets = used.slice();
+      core.raise(core._ikplay_solver_set_goals_packed(this.#live(), targets.length, keepPose ? 1 : 0));
+      this.#packedTargets = used;
       this.#targets = null;
     }
 

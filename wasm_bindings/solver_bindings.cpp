@@ -1,5 +1,6 @@
 // embind layer for IK: a solver over a loaded scene with the step-by-step API, its Jacobian, and benchmark sets.
 #include <emscripten/bind.h>
+#include <emscripten/emscripten.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -151,6 +152,13 @@ class SolverHandle {
       }
     });
   }
+
+  void resetToStart() {
+    guarded([&] { solver_.reset(); });
+  }
+
+  // This object's address, for the plain exports below (JS keeps it beside the handle).
+  unsigned address() const { return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(this)); }
 
   // New targets; with keepPose the solver continues from where it is (a target dragged while playing), else it
   // goes back to its start pose. The start pose is not changed either way; a refused set changes nothing.
@@ -365,6 +373,7 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
       .function("reset", &SolverHandle::reset)
       .function("setGoals", &SolverHandle::setGoals)
       .function("scratch", &SolverHandle::scratch)
+      .function("address", &SolverHandle::address)
       .function("setGoalsPacked", &SolverHandle::setGoalsPacked)
       .function("solveInto", &SolverHandle::solveInto)
       .function("reasonText", &SolverHandle::reasonText)
@@ -390,3 +399,16 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
 }
 
 }  // namespace ikplay::wasm
+
+// The three calls a solve loop makes per target (setTargets, reset, solve) as plain WebAssembly exports: without eval
+// (-sDYNAMIC_EXECUTION=0, for the page's CSP) embind's generic invoker converts `this` and each argument through
+// closures, about 0.4 µs a call in Node, more than the rest of the JS face's work per target (issue 11's goal: at
+// most 3 µs beside the solve). A failed call raises CallError as every guarded call does; JS reads the flag after.
+using ikplay::wasm::SolverHandle;
+extern "C" {
+EMSCRIPTEN_KEEPALIVE void ikplay_solver_set_goals_packed(SolverHandle* solver, int count, int keepPose) {
+  solver->setGoalsPacked(count, keepPose != 0);
+}
+EMSCRIPTEN_KEEPALIVE void ikplay_solver_reset(SolverHandle* solver) { solver->resetToStart(); }
+EMSCRIPTEN_KEEPALIVE unsigned ikplay_solver_solve_into(SolverHandle* solver) { return solver->solveInto(); }
+}

@@ -83,6 +83,29 @@ test('a refused setTargets is not applied: the solver goes on solving the target
   scene.dispose();
 });
 
+test('a set refused half-way, in JS or in the core, leaves the targets read back as they were', () => {
+  const scene = ik.loadScene(twoLink());
+  const solver = scene.createSolver({ targets: [{ effector: 'hand', position: [1, 1, 0] }] });
+  const first = [{ effector: 'hand', position: [1.2, 0.5, 0], weight: 1, enabled: true }];
+  const second = [{ effector: 'hand', position: [0.5, 1.2, 0], weight: 2, enabled: true }];
+  solver.setTargets(first);
+  solver.setTargets(second); // packed targets held, and a spare buffer the next set packs into
+  const refusals = [
+    // refused in JS by the second target, after the first is packed
+    [{ effector: 'hand', position: [9, 9, 0] }, { effector: 'hand', position: [1, 'x', 0] }],
+    // packed whole, refused by the core (a zero quaternion cannot be normalised)
+    [{ effector: 'hand', position: [7, 7, 0] }, { effector: 'hand', quaternion: [0, 0, 0, 0] }],
+  ];
+  for (const targets of refusals) {
+    assert.throws(() => solver.setTargets(targets), /^Error: targets\[1\]\./);
+    assert.deepEqual(solver.targets, second);
+  }
+  solver.setTargets(first);
+  assert.deepEqual(solver.targets, first);
+  solver.dispose();
+  scene.dispose();
+});
+
 test('non-finite numbers are named as what they are, by their field', () => {
   const scene = ik.loadScene(twoLink());
   assert.throws(

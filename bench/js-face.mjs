@@ -1,56 +1,37 @@
-// What the JS face costs beside the solve (issue 11): the loop a user writes, setTargets + reset + solve per target
-// through the package, against the same targets solved by the in-module loop (runBenchmark), per target and as
-// medians over three passes. Figures are printed, never asserted.
-//   node bench/js-face.mjs [SET.json] (default build/bench/sets/ur5.json, written by npm run bench) [--method lm]
+// What the JS face costs beside the solve (issue 11), alone: bench/js-face-loop.mjs's loop in Node, printed per pass.
+// bench/run.mjs runs the same loop in Node and in Chromium for the benchmark of record. Figures are never asserted.
+//   node bench/js-face.mjs [SET.json] (default build/bench/n300/sets/ur5.json, written by npm run bench -- --n 300)
+//                          [--method lm] [--passes P] [--warmup W]
 import { loadIkplay } from '../wasm_bindings/node.mjs';
+import { jsFaceLoop } from './js-face-loop.mjs';
 import { readStrictJson } from './strict-json.mjs';
 
 const args = process.argv.slice(2);
-const methodAt = args.indexOf('--method');
-const method = methodAt >= 0 ? args.splice(methodAt, 2)[1] : 'lm';
-const file = args[0] ?? new URL('../build/bench/sets/ur5.json', import.meta.url);
+const flag = (name, fallback) => {
+  const at = args.indexOf(name);
+  return at >= 0 ? args.splice(at, 2)[1] : fallback;
+};
+const method = flag('--method', 'lm');
+const passes = Number(flag('--passes', 3));
+const warmup = Number(flag('--warmup', 200));
+const name = args[0] ?? 'build/bench/n300/sets/ur5.json';
 let set;
 try {
-  set = readStrictJson(file, args[0] ?? 'build/bench/sets/ur5.json');
+  if (!(Number.isInteger(passes) && passes > 0)) throw new Error('--passes: must be a positive integer');
+  if (!(Number.isInteger(warmup) && warmup >= 0)) throw new Error('--warmup: must be a whole number');
+  set = readStrictJson(args[0] ?? new URL(`../${name}`, import.meta.url), name);
 } catch (error) {
   console.error(`bench/js-face.mjs: ${error.message}`);
   process.exit(2);
 }
 const ik = await loadIkplay();
-const targets = set.targets.map((t) => [t].flat());
-const scene = ik.loadScene(set.scene);
-const solver = scene.createSolver({
-  method,
-  pose: set.seed,
-  targets: targets[0],
-  positionTolerance: set.tolerance?.position ?? 1e-5,
-  orientationTolerance: set.tolerance?.orientation ?? 1e-5,
-  timeBudgetMs: set.budgetMs ?? 5,
-});
-const median = (values) => [...values].sort((a, b) => a - b)[values.length >> 1];
-console.log(`${set.scene.name ?? 'set'}, ${method}, ${targets.length} targets; times in µs (medians per target)`);
-for (let pass = 1; pass <= 3; pass++) {
-  const inModule = ik.runBenchmark({ ...set, scene: { ...set.scene, solver: { method } } }).solutions;
-  const phases = { setTargets: [], reset: [], solve: [] };
-  const overhead = [];
-  targets.forEach((t, i) => {
-    const a = performance.now();
-    solver.setTargets(t);
-    const b = performance.now();
-    solver.reset();
-    const c = performance.now();
-    solver.solve();
-    const d = performance.now();
-    phases.setTargets.push(1000 * (b - a));
-    phases.reset.push(1000 * (c - b));
-    phases.solve.push(1000 * (d - c));
-    overhead.push(1000 * (d - a) - inModule[i].us);
-  });
-  const line = Object.entries(phases).map(([k, v]) => `${k} ${median(v).toFixed(2)}`);
+const run = jsFaceLoop(ik, set, { method, passes, warmup });
+console.log(
+  `${set.scene.name ?? 'set'}, ${method}, ${run.targets} targets after ${warmup} warm-up; µs, medians per target`,
+);
+run.passes.forEach((p, i) => {
+  const phases = ['setTargets', 'reset', 'solve', 'loop'].map((k) => `${k} ${p[k].toFixed(2)}`).join(', ');
   console.log(
-    `pass ${pass}: ${line.join(', ')}; in-module ${median(inModule.map((s) => s.us)).toFixed(2)};` +
-      ` overhead (JS loop minus in-module, same target) ${median(overhead).toFixed(2)}`,
+    `pass ${i + 1}: ${phases}; in-module ${p.inModule.toFixed(2)}; overhead (loop minus in-module, same target) ${p.overhead.toFixed(2)}`,
   );
-}
-solver.dispose();
-scene.dispose();
+});

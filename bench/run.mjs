@@ -15,6 +15,7 @@ import { fileURLToPath } from 'node:url';
 import * as entry from '../wasm_bindings/node.mjs';
 import { PEERS } from './peers.mjs';
 import { readStrictJson } from './strict-json.mjs';
+import { jsFaceLoop } from './js-face-loop.mjs';
 import { runCrowd, runCrowdInPool, runHundred } from './realtime/scenes.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -321,7 +322,53 @@ function machine() {
 }
 
 /** The issue's real-time, peer, browser and WebAssembly figures (issue 11's goals), each with what was measured. */
-function realtimeGoals(rows, realtime) {
+/** The JS face's loop against the in-module one, per runtime and pass (bench/js-face-loop.mjs). */
+function jsFaceTable(jsFace) {
+  const lines = [
+    '| runtime | pass | loop µs per target | in-module µs per target | overhead µs per target |',
+    '| --- | ---: | ---: | ---: | ---: |',
+  ];
+  for (const run of jsFace)
+    run.passes.forEach((p, i) => {
+      const cells = [p.loop, p.inModule, p.overhead].map((v) => fixed(v, 2));
+      lines.push(`| ${run.runtime} | ${i + 1} | ${cells.join(' | ')} |`);
+    });
+  const phases = (run) => Object.entries(run.phases).map(([k, v]) => `\`${k}\` ${fixed(v, 2)} µs`);
+  return [
+    lines.join('\n'),
+    '',
+    // Chromium's timer counts in 5 µs steps: a call timed alone there says 0 or 5, not what it costs.
+    ...jsFace
+      .filter((run) => run.runtime !== 'Chromium')
+      .map((run) => `Each call timed alone in ${run.runtime} (medians): ${phases(run).join(', ')}.`),
+  ].join('\n');
+}
+
+function jsFaceGoals(jsFace) {
+  const lines = [];
+  for (const run of jsFace) {
+    const overhead = median(run.passes.map((p) => p.overhead));
+    lines.push(
+      goal(
+        overhead <= 3,
+        `the JS face in ${run.runtime}: ${fixed(overhead, 2)} µs per target beside the in-module solve (${run.method}, the median of ${run.passes.length} passes) (goal ≤ 3 µs)`,
+      ),
+    );
+  }
+  const [node, chromium] = ['Node', 'Chromium'].map((r) => jsFace.find((run) => run.runtime === r));
+  if (node && chromium) {
+    const ratio = chromium.passes[0].loop / node.passes[0].loop;
+    lines.push(
+      goal(
+        ratio <= 1.2,
+        `the JS face's loop, first pass after a ${chromium.warmup}-target warm-up: Chromium ${fixed(chromium.passes[0].loop, 2)} µs per target, ${fixed(ratio, 2)} × Node's ${fixed(node.passes[0].loop, 2)} µs (goal ≤ 1.2 ×)`,
+      ),
+    );
+  }
+  return lines;
+}
+
+function realtimeGoals(rows, realtime, jsFace) {
   const lines = [];
   const find = (set, solver, runtime = 'wasm') =>
     rows.find((r) => r.set === set && r.solver === solver && r.runtime === runtime && !Object.keys(r.options).length);
@@ -388,6 +435,7 @@ function realtimeGoals(rows, realtime) {
         `crowd with 2 workers in Chromium: median ${fixed(median(two.run.times), 2)} ms per frame, ${fixed(median(one.run.times) / median(two.run.times), 2)} × one thread's throughput (goal ≥ 1.8 ×)`,
       ),
     );
+  lines.push(...jsFaceGoals(jsFace));
   // WebAssembly against native, per set: the largest ratio of means over the methods with default options.
   for (const runtime of ['wasm', 'chromium']) {
     for (const set of [...new Set(rows.map((r) => r.set))]) {
@@ -451,6 +499,16 @@ native(['--n', String(options.n), '--write-sets', setsDir]);
 const index = readJson(`${setsDir}/index.json`, `${setsPath}/index.json`);
 const sets = index.filter((s) => !options.sets || options.sets.includes(s.name));
 if (!sets.length) throw new Error(`--sets: none of ${options.sets} (sets: ${index.map((s) => s.name)})`);
+
+// The JS face's loop first, on a module that has run nothing else (as in Chromium below): its first pass is what a
+// page's first solves after a 200-target warm-up cost. On UR5's set (written whatever --sets says) when lm is run.
+const JS_FACE_SET = 'ur5';
+const jsFace = [];
+if (index.some((s) => s.name === JS_FACE_SET) && methods.includes('lm')) {
+  console.error(`JS face, Node: ${JS_FACE_SET} lm`);
+  const set = readJson(`${setsDir}/${JS_FACE_SET}.json`, `${setsPath}/${JS_FACE_SET}.json`);
+  jsFace.push({ runtime: 'Node', ...jsFaceLoop(ik, set) });
+}
 
 console.error(`native: ${methods.join(', ')} (defaults, then tuned: ${Object.keys(tuned)}) and KDL`);
 const nativeJson = `${workDir}/native.json`;
@@ -534,6 +592,10 @@ if (options.browser) {
   const page = await openBenchPage();
   browser = { version: chromiumVersion() };
   try {
+    if (jsFace.length) {
+      console.error(`JS face, Chromium: ${JS_FACE_SET} lm`);
+      jsFace.push({ runtime: 'Chromium', ...(await page.call('jsFace', `../../${setsPath}/${JS_FACE_SET}.json`)) });
+    }
     // The page's module tiers up while it runs: one set solved first, not timed, so no row pays for compilation.
     await page.call('runSet', `../../${setsPath}/${sets[0].name}.json`, 'lm', {});
     for (const row of rows.filter((r) => r.runtime === 'wasm')) {
@@ -642,9 +704,24 @@ within tolerance by forward kinematics.
 | --- | --- | --- | ---: | ---: | ---: | --- |
 ${realtimeRows.join('\n')}
 
-## Issue 11's goals
+${
+  jsFace.length
+    ? `## The JS face
 
-${realtimeGoals(rows, realtime)}
+bench/js-face-loop.mjs: the loop a user writes through the package, \`setTargets\` + \`reset()\` + \`solve()\` per target
+(${JS_FACE_SET}, lm's defaults, from the set's seed), after a ${jsFace[0].warmup}-target warm-up on a module that had run
+nothing else; each pass alternates with the in-module loop (\`runBenchmark\`, timed inside the module) on the same
+targets. Per target, the mean of the middle half of the targets' times (robust to the few targets lm restarts on and
+to preemption; it averages Chromium's 5 µs timer steps out); overhead: the same mean of the loop's time minus the
+in-module time, target by target.
+
+${jsFaceTable(jsFace)}
+
+`
+    : ''
+}## Issue 11's goals
+
+${realtimeGoals(rows, realtime, jsFace)}
 
 ## Reachable targets
 

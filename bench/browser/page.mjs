@@ -1,6 +1,7 @@
 // The benchmark page (bench/run.mjs opens it in headless Chromium): the WebAssembly sets through the package's
 // browser entry, and the real-time scenes on the page's thread and in workers. Served from the repository's root.
 import * as entry from '../../wasm_bindings/browser.mjs';
+import { jsFaceLoop } from '../js-face-loop.mjs';
 import { runHundred, runCrowd, runCrowdInPool, crowdTargets } from '../realtime/scenes.mjs';
 
 // The module compiles while the page says it is ready; every call waits for it (a loaded machine may take long).
@@ -61,6 +62,10 @@ window.benchPage = {
     const set = await json(path);
     const run = ik.runBenchmark({ ...set, scene: { ...set.scene, solver: { ...options, method } } });
     return { summary: run.summary, solutions: run.solutions.map(({ status, pose, us }) => ({ status, pose, us })) };
+  },
+  /** The JS face's loop against the in-module one on a set (a URL under build/bench), lm (bench/js-face-loop.mjs). */
+  async jsFace(path) {
+    return jsFaceLoop(ik, await json(path));
   },
   /** `hundred` with the spec's solver section and `method`. */
   async hundred(frames, method) {

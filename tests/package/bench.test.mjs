@@ -1,6 +1,6 @@
 // bench/run.mjs end to end on a tiny run (lm on 3 targets of the three-link set, 2 frames of each real-time scene with
-// a crowd of 20, no browser): the report has rows for lm, KDL and the JavaScript peers, the real-time table and the
-// goals.
+// a crowd of 20, no browser): the report has rows for lm, KDL and the JavaScript peers, the real-time table, the JS
+// face's loop and the goals.
 // The benchmark itself (`npm run bench`) is not part of the tests; no figure here is asserted.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -35,6 +35,10 @@ test('a tiny benchmark run reports lm, KDL, the peers and the real-time scenes',
     ])
       assert.match(report, line);
     assert.match(report, /^- (met|NOT met): threelink lm success /m);
+    // The JS face's loop on UR5's set (written whatever --sets says), five passes in Node.
+    for (const pass of [1, 2, 3, 4, 5])
+      assert.match(report, new RegExp(`^\\| Node \\| ${pass} (\\| -?[\\d.]+ ){3}\\|$`, 'm'));
+    assert.match(report, /^- (met|NOT met): the JS face in Node: -?[\d.]+ µs per target beside the in-module solve/m);
   } finally {
     rmSync(out, { force: true });
   }

@@ -1,7 +1,9 @@
 // How the playground loads a big scene from a Share link (issue 12: "work on big scenes in slices or a worker, never
 // a frozen page"), in headless Chromium as `npm start` serves the page: per scene, the time from navigation to the
 // first animation frame that draws it, to the page's setup being complete (every panel built), the longest
-// main-thread task (PerformanceObserver 'longtask') and the animation frames that ran meanwhile.
+// main-thread task (PerformanceObserver 'longtask') and the animation frames that ran meanwhile; then what the view
+// asks of WebGL (draw calls, triangles, dots, line segments, multisampling) and how many slices the load took, and
+// the longest task while the scene is used (sliders, IK steps, an orbit drag).
 //   node bench/page-load.mjs [--root web/dist] [--runs 1] [chain1000 chain10000 tree10000 ...]
 // Prints one line per scene; figures, not a test (the machine's load, printed first, moves them).
 import { loadavg } from 'node:os';
@@ -109,8 +111,42 @@ for (const name of names) {
       return { firstFrame, longest, longTasks, frames: frameTimes.length, worstGap: Math.max(0, ...gaps) };
     });
     const links = await page.evaluate(() => window.ikplay.scene().links.length);
+    const view = await page.evaluate(() => ({
+      ...document.querySelector('#viewport').dataset,
+      slices: document.body.dataset.loadSlices ?? '1',
+      msaa: document.querySelector('#viewport canvas').getContext('webgl2').getContextAttributes().antialias,
+    }));
     console.log(
       `${name.padEnd(11)} ${links} links: first frame ${(r.firstFrame / 1000).toFixed(2)} s, setup done ${(done / 1000).toFixed(2)} s, longest task ${Math.round(r.longest)} ms (${r.longTasks} long tasks), ${r.frames} frames, worst frame gap ${Math.round(r.worstGap)} ms`,
+    );
+    // A build from before the view reported its draws (data-draw-*) or loaded in slices says so.
+    const draws =
+      view.drawCalls === undefined
+        ? `${view.figureTriangles} triangles`
+        : `${view.drawCalls} draw calls, ${view.drawTriangles} triangles, ${view.drawPoints} dots, ${view.drawLines} line segments`;
+    console.log(
+      `${''.padEnd(11)} ${view.figureDetail} figure: ${draws}, multisampling ${view.msaa ? 'on' : 'off'}; loaded in ${view.slices} slices`,
+    );
+    // Interaction on the loaded scene: three slider moves, IK mode and three solver steps, an orbit drag; the
+    // longest task and the longest frame gap meanwhile.
+    await page.evaluate(() => Object.assign(window.__load, { longest: 0, longTasks: 0, frameTimes: [] }));
+    const frames = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    for (const v of [0.3, -0.2, 0.5]) await page.locator('input[data-joint="0"]').fill(String(v)).then(frames);
+    await page.click('#modes button[data-mode=ik]').then(frames);
+    for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Step', exact: true }).click().then(frames);
+    const box = await page.locator('#viewport canvas').boundingBox();
+    await page.mouse.move(box.x + 300, box.y + 300);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(box.x + 300 + 20 * i, box.y + 300).then(frames);
+    await page.mouse.up();
+    await page.waitForTimeout(300);
+    const u = await page.evaluate(() => {
+      const { longest, longTasks, frameTimes } = window.__load;
+      const gaps = frameTimes.slice(1).map((t, i) => t - frameTimes[i]);
+      return { longest, longTasks, worstGap: Math.max(0, ...gaps) };
+    });
+    console.log(
+      `${''.padEnd(11)} interaction (3 slider moves, IK mode, 3 steps, an orbit drag): longest task ${Math.round(u.longest)} ms (${u.longTasks} long tasks), worst frame gap ${Math.round(u.worstGap)} ms`,
     );
     await page.close();
   }

@@ -69,6 +69,45 @@ export class App extends EventTarget {
   }
 
   /**
+   * loadDocument() for a big document read by `document.readInSlices` (`read`), with the panels' rebuilds each in a
+   * task of its own: while it runs, defer() queues them, and they run one by one with `pause()` (it resolves in a
+   * later task) before each, so no one task holds the page for the whole build (a job may return a promise: it is
+   * awaited). Resolves once all have run.
+   */
+  async loadInSlices(doc, { read, pause, ...options }) {
+    this.#deferred = new Map();
+    let failure = null;
+    try {
+      this.loadDocument(doc, { ...options, read });
+      while (this.#deferred.size) {
+        await pause();
+        const [key, job] = this.#deferred.entries().next().value;
+        this.#deferred.delete(key);
+        try {
+          await job();
+        } catch (error) {
+          failure ??= error; // the other panels are still built
+        }
+      }
+    } finally {
+      this.#deferred = null;
+    }
+    if (failure) throw failure;
+  }
+
+  /**
+   * Runs `job` now, or, while loadInSlices builds a big scene, in a task of its own after the jobs queued before it
+   * (a job queued again under the same `key` replaces the earlier one and runs in its place at the end).
+   */
+  defer(key, job) {
+    if (!this.#deferred) return job();
+    this.#deferred.delete(key);
+    this.#deferred.set(key, job);
+  }
+
+  #deferred = null; // key -> job, while loadInSlices runs
+
+  /**
    * Edits the document through `mutate(draft)`. Consecutive edits with the same `key` within a second are one
    * undo step (typing in a field). Returns whether the edit loaded.
    */

@@ -59,10 +59,10 @@ export class ChainEditor {
       if (typing && !e.detail.structural) markErrors(this.container, null);
       else {
         if (e.detail.structural) this.#treeScroll = 0; // another tree: from its top
-        this.render();
+        app.defer('chain-editor', () => this.render()); // a task of its own while a big scene loads
       }
     });
-    app.addEventListener('select', () => this.render());
+    app.addEventListener('select', () => app.defer('chain-editor', () => this.render()));
     app.addEventListener('error', (e) => this.#revealLink(e.detail) || this.showError(e.detail));
   }
 

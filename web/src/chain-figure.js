@@ -18,6 +18,17 @@ const unitBox = new THREE.BoxGeometry(1, 1, 1);
  * pixel or two across anyway, so hexagonal bones and discs and octahedral spheres (44 triangles a link) look the same.
  */
 export const COARSE_FROM_LINKS = 1000;
+/**
+ * Scenes of at least this many links are drawn as lines and dots (detail 'lines'): the bones one THREE.LineSegments,
+ * the joints one THREE.Points coloured by type (a glyph per joint would be a few pixels of 10,000), each a buffer of
+ * a few floats a link, so the figure is a handful of draw calls and tiny buffers. Coarse meshes still cost software
+ * WebGL 44 triangles a link: the first frame of a 10,000-link tree (440,000 triangles, their shading and the canvas
+ * read back for the compositor) held the page for 1.7 s at load 2 to 5.
+ */
+export const LINES_FROM_LINKS = 2000;
+/** The joints' dots of a 'lines' figure, in CSS pixels across, and the one of the joint the teaching emphasis is on. */
+const DOT_PX = 5;
+const CURRENT_DOT_PX = 11;
 /** The geometry of a figure's bones, joint spheres and revolute discs, by detail. */
 const DETAIL = {
   full: { bone: unitCylinder, sphere: unitSphere, disc: unitCylinder },
@@ -44,6 +55,34 @@ export const COLORS = {
   path: 0xc98a2e,
   current: 0xffd166,
 };
+
+/** A round dot for THREE.Points (made once, on the first 'lines' figure): a white disc on transparent black. */
+let dotTexture = null;
+function dot() {
+  if (dotTexture) return dotTexture;
+  const size = 32;
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = size;
+  const g = canvas.getContext('2d');
+  g.fillStyle = '#fff';
+  g.beginPath();
+  g.arc(size / 2, size / 2, size / 2 - 1, 0, 2 * Math.PI);
+  g.fill();
+  dotTexture = new THREE.CanvasTexture(canvas);
+  return dotTexture;
+}
+
+/** A dynamic buffer geometry of `count` points with positions and colours (for the 'lines' figure). */
+function pointBuffers(count) {
+  const geometry = new THREE.BufferGeometry();
+  for (const name of ['position', 'color']) {
+    const attribute = new THREE.BufferAttribute(new Float32Array(Math.max(1, count) * 3), 3);
+    attribute.setUsage(THREE.DynamicDrawUsage);
+    geometry.setAttribute(name, attribute);
+  }
+  geometry.setDrawRange(0, count);
+  return geometry;
+}
 
 const standard = (color, extra = {}) =>
   new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.1, ...extra });
@@ -156,6 +195,7 @@ const color = new THREE.Color();
 const AXES = new THREE.AxesHelper(1);
 const AXES_POINTS = AXES.geometry.getAttribute('position');
 const AXES_COLORS = AXES.geometry.getAttribute('color').array;
+const AXIS_POINT = new THREE.Vector3();
 
 export class ChainFigure extends THREE.Group {
   /**
@@ -178,9 +218,10 @@ export class ChainFigure extends THREE.Group {
     this.tint = ghost ? tint : COLORS.bone;
     this.radius = ghost ? size.radius * 0.6 : size.radius;
     this.reach = size.reach;
-    this.detail = scene.links.length >= COARSE_FROM_LINKS ? 'coarse' : 'full';
-    this.materials = figureMaterials(ghost, tint, opacity, this.detail === 'coarse');
-    const detail = DETAIL[this.detail];
+    const n = scene.links.length;
+    this.detail = n >= LINES_FROM_LINKS ? 'lines' : n >= COARSE_FROM_LINKS ? 'coarse' : 'full';
+    this.materials = figureMaterials(ghost, tint, opacity, this.detail !== 'full');
+    const detail = DETAIL[this.detail === 'lines' ? 'coarse' : this.detail];
     this.emphasis = { path: new Set(), current: -1 };
     this.atLimit = new Set();
     this.pitches = ghost ? new Map() : helicalPitches(scene);
@@ -194,13 +235,16 @@ export class ChainFigure extends THREE.Group {
       ...scene.links.map((link, i) => ({ from: link.parent, to: i, toEffector: -1, owner: link.parent })),
       ...scene.effectors.map((e, k) => ({ from: e.link, to: -1, toEffector: k, owner: e.link })),
     ];
-    this.boneMesh = instanced(
-      ghost && this.detail === 'full' ? ghostCylinder : detail.bone,
-      this.materials.instanced,
-      this.bones.map((b) => b.owner),
-    );
-    this.add(this.boneMesh);
-    this.pickables = [this.boneMesh];
+    if (this.detail === 'lines') this.#addLines(opacity);
+    else {
+      this.boneMesh = instanced(
+        ghost && this.detail === 'full' ? ghostCylinder : detail.bone,
+        this.materials.instanced,
+        this.bones.map((b) => b.owner),
+      );
+      this.add(this.boneMesh);
+      this.pickables = [this.boneMesh];
+    }
 
     // Joints: a sphere at each frame (not on ghosts: many of them play at once on long chains) and its type's glyph.
     this.joints = scene.links.map((link) => ({
@@ -211,7 +255,7 @@ export class ChainFigure extends THREE.Group {
       quaternion: new THREE.Quaternion(), // the frame's, for a label made later
       glyph: null, // { mesh, instance } of an instanced glyph, or { mesh } of a helical one
     }));
-    if (!ghost) {
+    if (!ghost && this.detail !== 'lines') {
       this.sphereMesh = instanced(
         detail.sphere,
         this.materials.instanced,
@@ -248,6 +292,22 @@ export class ChainFigure extends THREE.Group {
       scene.effectors.map((e) => e.link),
     );
     this.add(this.markMesh);
+    if (this.detail === 'lines') {
+      // The effectors' marks, a bone radius or two, would be lost among 10,000 dots: a larger dot each as well.
+      this.materials.effectorDots = new THREE.PointsMaterial({
+        size: CURRENT_DOT_PX,
+        sizeAttenuation: false,
+        color: ghost ? tint : COLORS.effector,
+        map: dot(),
+        alphaTest: 0.5,
+        transparent: opacity < 1,
+        opacity,
+      });
+      this.effectorDots = new THREE.Points(pointBuffers(scene.effectors.length), this.materials.effectorDots);
+      this.effectorDots.geometry.deleteAttribute('color');
+      this.effectorDots.frustumCulled = false;
+      this.add(this.effectorDots);
+    }
     scene.effectors.forEach(() => {
       const anchor = new THREE.Object3D();
       this.add(anchor);
@@ -268,10 +328,76 @@ export class ChainFigure extends THREE.Group {
     return sum;
   }
 
-  /** The link a raycast hit on one of `pickables` picks. */
+  /**
+   * The link a raycast hit on one of `pickables` picks: a bone's segment (two vertices each) or a joint's dot on a
+   * 'lines' figure, an instance of an instanced mesh, or a helical glyph's mesh.
+   */
   linkOf(hit) {
     const { links } = hit.object.userData;
+    if (hit.object.isLineSegments) return links[Math.floor(hit.index / 2)] ?? -1;
+    if (hit.object.isPoints) return links[hit.index] ?? -1;
     return links ? (links[hit.instanceId] ?? -1) : (hit.object.userData.link ?? -1);
+  }
+
+  /** How near (world units) a ray must pass a bone line or a joint dot of a 'lines' figure to pick it. */
+  get pickRadius() {
+    return this.radius * 2.5;
+  }
+
+  /**
+   * The 'lines' figure (LINES_FROM_LINKS): every bone a segment of one THREE.LineSegments (vertex colours: the
+   * selection), every joint a dot of one THREE.Points coloured by its type (the colours of the glyphs it stands for),
+   * and the joint the teaching emphasis is on a larger dot of its own. No object per link: positions and colours are
+   * written into the buffers by update() and #paint().
+   */
+  #addLines(opacity) {
+    const transparent = opacity < 1;
+    const lineMaterial = new THREE.LineBasicMaterial({
+      vertexColors: true,
+      transparent,
+      opacity,
+      depthWrite: !transparent,
+    });
+    this.materials.lines = lineMaterial;
+    this.boneLines = new THREE.LineSegments(pointBuffers(this.bones.length * 2), lineMaterial);
+    this.boneLines.frustumCulled = false;
+    this.boneLines.userData.links = this.bones.map((b) => b.owner);
+    this.add(this.boneLines);
+    this.pickables = [this.boneLines];
+    if (this.ghost) return;
+    const dots = (px) =>
+      new THREE.PointsMaterial({ size: px, sizeAttenuation: false, vertexColors: true, map: dot(), alphaTest: 0.5 });
+    this.materials.dots = dots(DOT_PX);
+    this.materials.currentDot = dots(CURRENT_DOT_PX);
+    this.jointDots = new THREE.Points(pointBuffers(this.scene.links.length), this.materials.dots);
+    this.jointDots.frustumCulled = false;
+    this.jointDots.userData.links = this.scene.links.map((_, i) => i);
+    this.add(this.jointDots);
+    this.pickables.push(this.jointDots);
+    this.currentDot = new THREE.Points(pointBuffers(1), this.materials.currentDot);
+    this.currentDot.frustumCulled = false;
+    this.currentDot.visible = false;
+    this.add(this.currentDot);
+  }
+
+  /** Writes the bone segments of a 'lines' figure from the packed FK frames. */
+  #placeBoneLines(fk, root) {
+    const attribute = this.boneLines.geometry.getAttribute('position');
+    const out = attribute.array;
+    const copy = (packed, i, o) => {
+      out[o] = packed[i * 7];
+      out[o + 1] = packed[i * 7 + 1];
+      out[o + 2] = packed[i * 7 + 2];
+    };
+    this.bones.forEach(({ from, to, toEffector }, k) => {
+      const o = k * 6;
+      if (from < 0) ((out[o] = root.x), (out[o + 1] = root.y), (out[o + 2] = root.z));
+      else copy(fk.links, from, o);
+      if (toEffector >= 0) copy(fk.effectors, toEffector, o + 3);
+      else copy(fk.links, to, o + 3);
+    });
+    attribute.needsUpdate = true;
+    this.boneLines.geometry.boundingSphere = null; // recomputed by the next raycast
   }
 
   /** The frames K0 (root), K1, ... as axes with their labels, and the effectors' name labels. */
@@ -279,23 +405,12 @@ export class ChainFigure extends THREE.Group {
     const { scene } = this;
     const axesSize = Math.max(reach * 0.07, this.radius * 4);
     this.axesSizes = [axesSize * 1.6, ...scene.links.map(() => axesSize)];
-    const vertices = this.axesSizes.length * 6;
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(vertices * 3), 3));
-    const colors = new Float32Array(vertices * 3);
-    for (let f = 0; f < this.axesSizes.length; f++) colors.set(AXES_COLORS, f * 18);
-    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-    geometry.getAttribute('position').setUsage(THREE.DynamicDrawUsage);
-    this.axesLines = new THREE.LineSegments(geometry, AXES.material);
-    this.axesLines.frustumCulled = false;
-    this.add(this.axesLines);
     const root = new THREE.Group();
     root.position.set(...scene.root.position);
     root.quaternion.set(...scene.root.quaternion);
     root.add(this.#label('K0', 'frame root', 0, undefined, { frame: 0, keep: true }));
     this.add(root);
     this.rootFrame = root;
-    this.#placeAxes(0, root.position, root.quaternion);
     // Frames that always coincide with their parent's (no translation, a joint that never carries its frame along
     // its axis) share one label: per link, the link whose label names its frame, and per such owner its text.
     this.labelOwner = [];
@@ -320,17 +435,52 @@ export class ChainFigure extends THREE.Group {
     scene.effectors.forEach((effector, e) => {
       this.effectorMarks[e].add(this.#label(effector.name, 'effector', 0, undefined, { keep: true }));
     });
+    this.#addAxes();
+    this.#placeAxes(0, root.position, root.quaternion);
   }
+
+  /**
+   * The frames' axes, one set of line segments. A 'lines' figure draws only the axes of the frames it labels (K0,
+   * every labelStride-th, the effectors' links) and of the selected link's (a spare slot, showSpareLabel): 10,000
+   * axes at every joint hid the one-pixel bones under them. `axesSlots[f]`: frame f's six vertices in the buffer, or
+   * -1 for a frame without axes.
+   */
+  #addAxes() {
+    const frames = this.axesSizes.length;
+    if (this.detail === 'lines') {
+      this.axesSlots = new Int32Array(frames).fill(-1);
+      this.axesSlots[0] = 0;
+      let slot = 1;
+      for (const link of this.frameAxes.keys()) this.axesSlots[link + 1] = slot++;
+      this.#spareSlot = slot;
+    } else this.axesSlots = Int32Array.from({ length: frames }, (_, f) => f);
+    const slots = this.detail === 'lines' ? this.#spareSlot + 1 : frames;
+    const vertices = slots * 6;
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(vertices * 3), 3));
+    const colors = new Float32Array(vertices * 3);
+    for (let f = 0; f < slots; f++) colors.set(AXES_COLORS, f * 18);
+    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+    geometry.getAttribute('position').setUsage(THREE.DynamicDrawUsage);
+    this.axesLines = new THREE.LineSegments(geometry, AXES.material);
+    this.axesLines.frustumCulled = false;
+    this.axesLines.visible = this.#framesVisible;
+    this.add(this.axesLines);
+  }
+
+  #spareSlot = -1;
 
   /** Writes frame `f`'s axes (0: the root, i + 1: link i) at `position`, turned by `quaternion`. */
   #placeAxes(f, position, quaternion) {
+    const slot = this.axesSlots[f];
+    if (slot < 0) return;
     const attribute = this.axesLines.geometry.getAttribute('position');
     const out = attribute.array;
     const size = this.axesSizes[f];
-    const v = new THREE.Vector3();
+    const v = AXIS_POINT;
     for (let k = 0; k < 6; k++) {
       v.fromBufferAttribute(AXES_POINTS, k).multiplyScalar(size).applyQuaternion(quaternion).add(position);
-      v.toArray(out, (f * 6 + k) * 3);
+      v.toArray(out, (slot * 6 + k) * 3);
     }
     attribute.needsUpdate = true;
   }
@@ -373,11 +523,21 @@ export class ChainFigure extends THREE.Group {
       this.labels.splice(this.labels.indexOf(label), 1);
       anchor.removeFromParent();
       this.frameAxes.delete(this.#spareShown);
+      if (this.#spareSlot >= 0) {
+        this.axesSlots[this.#spareShown + 1] = -1;
+        this.axesLines.geometry.getAttribute('position').array.fill(0, this.#spareSlot * 18, this.#spareSlot * 18 + 18);
+        this.axesLines.geometry.getAttribute('position').needsUpdate = true;
+      }
       this.#spareShown = -1;
     }
     if (!this.#spares.has(link)) return;
     this.#frameLabel(link);
     this.#spareShown = link;
+    if (this.#spareSlot >= 0) {
+      this.axesSlots[link + 1] = this.#spareSlot;
+      const { position, quaternion } = this.joints[link];
+      this.#placeAxes(link + 1, position, quaternion);
+    }
   }
 
   /** `data.frame`: the K number; `data.link`: the link it names; `data.keep`: never thinned out. */
@@ -400,17 +560,19 @@ export class ChainFigure extends THREE.Group {
     const s = new THREE.Vector3();
     const m = new THREE.Matrix4();
     const root = new THREE.Vector3(...this.scene.root.position);
-    this.bones.forEach(({ from, to, toEffector }, k) => {
-      if (from < 0) a.copy(root);
-      else frameAt(fk.links, from, a);
-      if (toEffector >= 0) frameAt(fk.effectors, toEffector, b);
-      else frameAt(fk.links, to, b);
-      const length = a.distanceTo(b);
-      if (length <= 1e-9) return this.boneMesh.setMatrixAt(k, HIDDEN);
-      q.setFromUnitVectors(Y, b.sub(a).divideScalar(length));
-      a.addScaledVector(b, length / 2);
-      this.boneMesh.setMatrixAt(k, m.compose(a, q, s.set(this.radius, length, this.radius)));
-    });
+    if (this.boneLines) this.#placeBoneLines(fk, root);
+    else
+      this.bones.forEach(({ from, to, toEffector }, k) => {
+        if (from < 0) a.copy(root);
+        else frameAt(fk.links, from, a);
+        if (toEffector >= 0) frameAt(fk.effectors, toEffector, b);
+        else frameAt(fk.links, to, b);
+        const length = a.distanceTo(b);
+        if (length <= 1e-9) return this.boneMesh.setMatrixAt(k, HIDDEN);
+        q.setFromUnitVectors(Y, b.sub(a).divideScalar(length));
+        a.addScaledVector(b, length / 2);
+        this.boneMesh.setMatrixAt(k, m.compose(a, q, s.set(this.radius, length, this.radius)));
+      });
     this.joints.forEach((joint, i) => {
       frameAt(fk.links, i, a, q);
       joint.position.copy(a);
@@ -435,14 +597,29 @@ export class ChainFigure extends THREE.Group {
       frameAt(fk.effectors, e, anchor.position);
       const r = this.radius * (this.ghost ? 1.6 : 1.8);
       this.markMesh.setMatrixAt(e, m.makeScale(r, r, r).setPosition(anchor.position));
+      if (this.effectorDots) anchor.position.toArray(this.effectorDots.geometry.getAttribute('position').array, e * 3);
     });
+    if (this.effectorDots) this.effectorDots.geometry.getAttribute('position').needsUpdate = true;
     this.#changed();
   }
 
   /** The joint spheres at their frames, sized by the teaching emphasis. */
   #placeSpheres() {
-    if (!this.sphereMesh) return;
     const { path, current } = this.emphasis;
+    if (this.jointDots) {
+      const attribute = this.jointDots.geometry.getAttribute('position');
+      this.joints.forEach((joint, i) => joint.position.toArray(attribute.array, i * 3));
+      attribute.needsUpdate = true;
+      this.jointDots.geometry.boundingSphere = null;
+      this.currentDot.visible = current >= 0 && current < this.joints.length;
+      if (this.currentDot.visible) {
+        const at = this.currentDot.geometry.getAttribute('position');
+        this.joints[current].position.toArray(at.array, 0);
+        at.needsUpdate = true;
+      }
+      return;
+    }
+    if (!this.sphereMesh) return;
     const m = new THREE.Matrix4();
     this.joints.forEach((joint, i) => {
       const r = this.radius * (i === current ? 1.9 : path.has(i) ? 1.45 : 1.15);
@@ -480,6 +657,7 @@ export class ChainFigure extends THREE.Group {
     const { path, current } = this.emphasis;
     const index = this.selected;
     const paint = (mesh, i, hex) => mesh.setColorAt(i, color.setHex(hex));
+    if (this.boneLines) return this.#paintLines();
     this.bones.forEach(({ owner }, k) =>
       paint(this.boneMesh, k, owner === index && index >= 0 ? COLORS.selected : this.tint),
     );
@@ -501,6 +679,40 @@ export class ChainFigure extends THREE.Group {
     });
     for (const mesh of [this.boneMesh, this.sphereMesh, this.markMesh, ...Object.values(this.glyphMeshes ?? {})])
       if (mesh?.instanceColor) mesh.instanceColor.needsUpdate = true;
+  }
+
+  /**
+   * The colours of a 'lines' figure: the selected link's bones, and each joint's dot by the rule of the meshes'
+   * spheres and glyphs (emphasis, then selection, then a limit, then the joint type's colour).
+   */
+  #paintLines() {
+    const { path, current } = this.emphasis;
+    const index = this.selected;
+    const write = (attribute, i, hex) => color.setHex(hex).toArray(attribute.array, i * 3);
+    const lines = this.boneLines.geometry.getAttribute('color');
+    this.bones.forEach(({ owner }, k) => {
+      const hex = owner === index && index >= 0 ? COLORS.selected : this.tint;
+      write(lines, 2 * k, hex);
+      write(lines, 2 * k + 1, hex);
+    });
+    lines.needsUpdate = true;
+    this.scene.effectors.forEach((_, e) =>
+      this.markMesh.setColorAt(e, color.setHex(this.ghost ? this.tint : COLORS.effector)),
+    );
+    if (this.markMesh.instanceColor) this.markMesh.instanceColor.needsUpdate = true;
+    if (!this.jointDots) return;
+    const dots = this.jointDots.geometry.getAttribute('color');
+    this.joints.forEach((joint, i) => {
+      let hex = COLORS[joint.type] ?? COLORS.fixed;
+      if (i === current) hex = COLORS.current;
+      else if (path.has(i)) hex = COLORS.path;
+      else if (i === index) hex = COLORS.selected;
+      else if (this.atLimit.has(i)) hex = COLORS.limit;
+      write(dots, i, hex);
+    });
+    dots.needsUpdate = true;
+    write(this.currentDot.geometry.getAttribute('color'), 0, COLORS.current);
+    this.currentDot.geometry.getAttribute('color').needsUpdate = true;
   }
 
   /** Highlights the joints (link indices) that sit at a limit. */
@@ -540,6 +752,8 @@ export class ChainFigure extends THREE.Group {
     for (const mesh of [this.boneMesh, this.sphereMesh, this.markMesh, ...Object.values(this.glyphMeshes ?? {})])
       mesh?.dispose();
     this.axesLines?.geometry.dispose();
+    for (const object of [this.boneLines, this.jointDots, this.currentDot, this.effectorDots])
+      object?.geometry.dispose();
     this.removeFromParent();
   }
 }

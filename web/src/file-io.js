@@ -1,5 +1,6 @@
 // Saving and loading the scene JSON as a file (or opening a URDF), and sharing it as a link.
 import { urlFor } from './url-state.js';
+import { loadOutsideDocument } from './page-start.js';
 
 /** The document with the shown pose written into the joints' values (link scenes), ready to save. */
 export function documentWithPose(app) {
@@ -24,16 +25,18 @@ export function saveFile(app) {
 }
 
 /**
- * Loads what was opened or dropped: a scene (.json), or a URDF with the mesh files it names beside it (drawn by
- * `robots`, a URDFRobotView). `notify(message, kind)` reports errors and how a URDF is drawn.
+ * Loads what was opened or dropped: a scene (.json; a big one behind a notice in `container`, the view, and in
+ * slices, as from a link), or a URDF with the mesh files it names beside it (drawn by `robots`, a URDFRobotView).
+ * `notify(message, kind)` reports errors and how a URDF is drawn.
  */
-export async function openFiles(app, robots, files, notify) {
+export async function openFiles(app, robots, files, notify, container = null) {
   const urdf = files.find((f) => /\.urdf$/i.test(f.name));
   const file = urdf ?? files[0];
   if (!file) return;
   try {
     if (!urdf) {
-      app.loadDocument(JSON.parse(await file.text()), { frame: true });
+      const doc = JSON.parse(await file.text());
+      await loadOutsideDocument(app, container, doc, (n) => `${file.name}, a ${n}-link scene`);
       return;
     }
     const { meshes, missing } = await robots.open(urdf, files);
@@ -45,25 +48,25 @@ export async function openFiles(app, robots, files, notify) {
   }
 }
 
-/** Opens a file picker for a scene, or a URDF with its mesh files (select them together). */
-export function openFile(app, robots, notify) {
+/** Opens a file picker for a scene, or a URDF with its mesh files (select them together); see openFiles. */
+export function openFile(app, robots, notify, container = null) {
   const input = document.createElement('input');
   input.type = 'file';
   input.multiple = true;
   input.accept = 'application/json,.json,.urdf,.stl,.dae,.obj,.glb,.gltf';
-  input.onchange = () => openFiles(app, robots, [...(input.files ?? [])], notify);
+  input.onchange = () => openFiles(app, robots, [...(input.files ?? [])], notify, container);
   input.click();
 }
 
 /** Files dropped on `element` open as with the Open button. */
-export function acceptDrops(element, app, robots, notify) {
+export function acceptDrops(element, app, robots, notify, container = null) {
   element.addEventListener('dragover', (e) => {
     if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
   });
   element.addEventListener('drop', (e) => {
     if (!e.dataTransfer?.files.length) return;
     e.preventDefault();
-    openFiles(app, robots, [...e.dataTransfer.files], notify);
+    openFiles(app, robots, [...e.dataTransfer.files], notify, container);
   });
 }
 

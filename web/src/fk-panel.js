@@ -65,12 +65,13 @@ export class FkPanel {
     this.preview = null; // the factor under the pointer
     this.expanded = false;
     this.walk = null; // { events, at, timer }
+    // While a big scene loads (App.loadInSlices) the rebuild and the refresh are tasks of their own.
     app.addEventListener('scene', (e) => {
       if (e.detail.structural) (this.stopWalk(), (this.expanded = false), (this.pinned = null));
-      this.render();
+      app.defer('fk-panel', () => this.render());
     });
-    app.addEventListener('select', () => ((this.pinned = null), this.render()));
-    app.addEventListener('pose', () => this.refresh());
+    app.addEventListener('select', () => ((this.pinned = null), app.defer('fk-panel', () => this.render())));
+    app.addEventListener('pose', () => app.defer('fk-panel pose', () => this.refresh()));
   }
 
   /** The frame shown: the selected link, else the first effector's link (the free end), else the last link. */

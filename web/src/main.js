@@ -94,8 +94,8 @@ $('undo').addEventListener('click', () => app.undo());
 $('redo').addEventListener('click', () => app.redo());
 $('save').addEventListener('click', () => saveFile(app));
 const robots = new URDFRobotView(app, view);
-$('open').addEventListener('click', () => openFile(app, robots, toast));
-acceptDrops(document.body, app, robots, toast);
+$('open').addEventListener('click', () => openFile(app, robots, toast, $('viewport')));
+acceptDrops(document.body, app, robots, toast, $('viewport'));
 $('share').addEventListener('click', async () => toast(await shareLink(app)));
 for (const tab of document.querySelectorAll('[role=tab]'))
   tab.addEventListener('click', () => selectTab(tab.dataset.tab));

@@ -55,33 +55,60 @@ async function fetchScene(url) {
   }
 }
 
-/** Links above which a scene from the link is loaded behind a notice saying so, in slices (loadWithNotice). */
-const NOTICE_FROM_LINKS = 1000;
+/** Links above which a scene (from the link, a scene URL, a file) is loaded behind a notice saying so, in slices. */
+export const NOTICE_FROM_LINKS = 1000;
 
 /** Resolves in a task after the next frame has been painted. */
 const painted = () => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
 
+/** What the notice says the page is doing at each step of loadWithNotice, in order. */
+const STEPS = {
+  copy: 'copying it',
+  core: 'the core reads and checks it',
+  view: 'building the view and the panels',
+};
+
 /**
- * Loads the big document `doc` behind a notice in `container` saying what the page is doing, in two tasks with a
- * paint between: the core reads the scene (one call that blocks the page), then the view and the panels are built.
- * The notice is painted before each and removed after; `body[data-setup]` is "loading" meanwhile.
+ * Loads the big document `doc` (parsed from JSON text) behind a notice in `container` saying what the page is doing,
+ * in slices with a paint between each (no task holds the page for the whole load, and input is answered in between):
+ * its copy, the core's read (one call), the view, then each panel (App.loadInSlices). The notice names the step and
+ * counts the slices done (`data-slices`); `body[data-load-slices]` keeps the count of the last such load.
  */
 async function loadWithNotice(app, container, doc, what) {
-  const notice = h(
-    'div',
-    { class: 'load-progress', role: 'status' },
-    `Loading ${what}: the core reads and checks it, then the view and the panels are built\u2026`,
-  );
+  const notice = h('div', { class: 'load-progress', role: 'status', dataset: { slices: '0' } });
+  let slices = 0;
+  const say = (step) => {
+    notice.dataset.step = step;
+    notice.textContent = `Loading ${what}: ${STEPS[step]}\u2026 (${slices} slices done)`;
+  };
+  const pause = async (step) => {
+    if (step) say(step);
+    await painted();
+    notice.dataset.slices = String(++slices);
+    if (step) say(step);
+  };
   container?.append(notice);
   try {
-    await painted();
-    const read = app.document.read(doc);
-    notice.textContent = `Loading ${what}: read and checked; building the view and the panels\u2026`;
-    await painted();
-    app.loadDocument(doc, { frame: true, read });
+    await pause('copy');
+    const read = await app.document.readInSlices(doc, pause);
+    await pause('view');
+    await app.loadInSlices(doc, { frame: true, read, pause: () => pause('view') });
   } finally {
     notice.remove();
+    document.body.dataset.loadSlices = String(slices);
   }
+}
+
+/**
+ * Loads a scene document from outside (a link, a scene URL, an opened or dropped file: parsed JSON) with the page's
+ * size check, behind the notice and in slices when it has more than NOTICE_FROM_LINKS links; `what(links)` names it
+ * for the notice ("the link's 10,000-link scene"). Throws when it does not load, with the field first.
+ */
+export async function loadOutsideDocument(app, container, doc, what) {
+  checkPageSize(doc);
+  const links = linkCount(doc);
+  if (links > NOTICE_FROM_LINKS) await loadWithNotice(app, container, doc, what(links.toLocaleString('en')));
+  else app.loadDocument(doc, { frame: true });
 }
 
 const linkCount = (scene) =>
@@ -104,11 +131,7 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset, conta
   let loaded = false;
   if (state) {
     try {
-      checkPageSize(state.scene);
-      const links = linkCount(state.scene);
-      if (links > NOTICE_FROM_LINKS)
-        await loadWithNotice(app, container, state.scene, `the link's ${links.toLocaleString('en')}-link scene`);
-      else app.loadDocument(state.scene, { frame: true });
+      await loadOutsideDocument(app, container, state.scene, (n) => `the link's ${n}-link scene`);
       loaded = true;
       if (params.preset || params.sceneUrl)
         problems.push({
@@ -131,16 +154,7 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset, conta
   if (!loaded && params.sceneUrl) {
     try {
       const fetched = await fetchScene(params.sceneUrl);
-      checkPageSize(fetched);
-      const links = linkCount(fetched);
-      if (links > NOTICE_FROM_LINKS)
-        await loadWithNotice(
-          app,
-          container,
-          fetched,
-          `the ${links.toLocaleString('en')}-link scene from ${params.sceneUrl}`,
-        );
-      else app.loadDocument(fetched, { frame: true });
+      await loadOutsideDocument(app, container, fetched, (n) => `the ${n}-link scene from ${params.sceneUrl}`);
       loaded = true;
     } catch (error) {
       problems.push(asProblem(error, 'scene'));

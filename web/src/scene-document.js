@@ -134,6 +134,23 @@ export class SceneDocument extends EventTarget {
   }
 
   /**
+   * read() in slices, for a big document that came from JSON text (a link, a scene URL, a file), with `pause(step)`
+   * between them (it resolves in a later task, so the page paints and answers input in between): the document's
+   * text, the frozen draft parsed back from it (the copy: no structuredClone, JSON holds nothing else), then the
+   * core's read of the text (one call into the core, its own task; no walk for non-finite numbers, which JSON text
+   * cannot hold). Returns what read() does; throws the core's error when it does not load, and changes nothing.
+   */
+  async readInSlices(doc, pause) {
+    const text = JSON.stringify(doc);
+    await pause('copy');
+    const draft = deepFreeze(JSON.parse(text));
+    await pause('core');
+    const coreOnly = Object.keys(draft).every((k) => this.#coreKeys.has(k));
+    this.loads++;
+    return { doc, draft, scene: this.#ik.loadScene(coreOnly ? text : JSON.stringify(this.#forCore(draft))) };
+  }
+
+  /**
    * Applies `mutate(draft)` to a copy of the draft and loads it; a loaded user edit is an undo step, and edits with
    * the same `key` within a second are one (typing in a field). `record: false` for an edit that completes the
    * change being made (the enclosing step records the result). Returns whether it loaded.
@@ -183,10 +200,13 @@ export class SceneDocument extends EventTarget {
   /** How many drafts this document has handed to the core's loadScene (valid or not). */
   loads = 0;
 
+  #forCore(doc) {
+    return Object.fromEntries(Object.entries(doc).filter(([k]) => this.#coreKeys.has(k)));
+  }
+
   #load(doc) {
-    const forCore = Object.fromEntries(Object.entries(doc).filter(([k]) => this.#coreKeys.has(k)));
     this.loads++;
-    return this.#ik.loadScene(forCore);
+    return this.#ik.loadScene(this.#forCore(doc));
   }
 
   /** Loads `doc` as the document; returns true when it loaded. Listeners may set the document again meanwhile. */

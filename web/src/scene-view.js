@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DRenderer, CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { ChainFigure, measureScene, niceCeil } from './chain-figure.js';
+import { ChainFigure, measureScene, niceCeil, LINES_FROM_LINKS } from './chain-figure.js';
 import './view-labels.css';
 
 export const OVERLAY_COLORS = {
@@ -28,6 +28,40 @@ const STRIDES = [1, 2, 5, 10, 20, 50];
 export const FRAME_LABEL_CAP = 300;
 const EDGE = 4; // px kept between a label and the view's edge
 
+/**
+ * Label positions on screen in square cells of `spacing` px: whether one lies closer than `spacing` to a point looks
+ * at the 3 x 3 cells around it, not at every label shown (300 labels tried against each other at six strides took a
+ * big scene's frames tens of milliseconds).
+ */
+class LabelGrid {
+  constructor(spacing, items = []) {
+    this.spacing = spacing;
+    this.cells = new Map();
+    for (const item of items) this.add(item);
+  }
+
+  #key(cx, cy) {
+    return `${cx},${cy}`;
+  }
+
+  add(item) {
+    const key = this.#key(Math.floor(item.x / this.spacing), Math.floor(item.y / this.spacing));
+    const cell = this.cells.get(key);
+    if (cell) cell.push(item);
+    else this.cells.set(key, [item]);
+  }
+
+  near(a) {
+    const cx = Math.floor(a.x / this.spacing);
+    const cy = Math.floor(a.y / this.spacing);
+    for (let dx = -1; dx <= 1; dx++)
+      for (let dy = -1; dy <= 1; dy++)
+        for (const b of this.cells.get(this.#key(cx + dx, cy + dy)) ?? [])
+          if (Math.hypot(a.x - b.x, a.y - b.y) < this.spacing) return true;
+    return false;
+  }
+}
+
 /** The view's background and grid (the playground's dark theme); a figure on a lesson page passes its own. */
 export const VIEW_COLORS = { background: 0x12161c, gridCenter: 0x3a4656, grid: 0x252c36 };
 
@@ -40,7 +74,8 @@ export class SceneView extends EventTarget {
     super();
     this.container = container;
     this.colors = { ...VIEW_COLORS, ...colors };
-    this.renderer = renderer ?? new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.#ownRenderer = !renderer;
+    this.renderer = renderer ?? this.#makeRenderer(true);
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setClearColor(this.colors.background);
     container.appendChild(this.renderer.domElement);
@@ -113,10 +148,30 @@ export class SceneView extends EventTarget {
     if (!this.#dirty) return false;
     this.#dirty = false;
     this.renderer.render(this.world, this.camera);
+    this.#noteDraws();
     this.labels.render(this.world, this.camera);
     this.#declutter();
     return true;
   }
+
+  /**
+   * What the last render asked of WebGL (three's renderer.info: draw calls, triangles, points, line segments) on the
+   * container's data-draw-* attributes, for the tests and bench/page-load.mjs: a big scene's cost is structural.
+   */
+  #noteDraws() {
+    const info = this.renderer.info?.render;
+    if (!info) return;
+    const draws = `${info.calls} ${info.triangles} ${info.points} ${info.lines}`;
+    if (draws === this.#draws) return;
+    this.#draws = draws;
+    const { dataset } = this.container;
+    dataset.drawCalls = String(info.calls);
+    dataset.drawTriangles = String(info.triangles);
+    dataset.drawPoints = String(info.points);
+    dataset.drawLines = String(info.lines);
+  }
+
+  #draws = '';
 
   /**
    * Keeps the labels readable: on long chains only every k-th frame label is shown (the smallest k of STRIDES
@@ -138,17 +193,16 @@ export class SceneView extends EventTarget {
       if (frame === undefined || keep || keyLinks.has(link)) kept.push(item);
       else frames.push(item);
     });
-    const near = (a, shown) => shown.some((b) => Math.hypot(a.x - b.x, a.y - b.y) < LABEL_SPACING);
     const onScreen = (a) => a.x >= 0 && a.x <= w && a.y >= 0 && a.y <= h;
     let chosen = new Set();
     for (const stride of STRIDES) {
-      const shown = kept.slice();
+      const shown = new LabelGrid(LABEL_SPACING, kept);
       const candidates = frames.filter((f) => f.o.userData.frame % stride === 0 && onScreen(f));
       let dropped = 0;
       chosen = new Set();
       for (const f of candidates) {
-        if (near(f, shown)) dropped++;
-        else (shown.push(f), chosen.add(f.o));
+        if (shown.near(f)) dropped++;
+        else (shown.add(f), chosen.add(f.o));
       }
       // A few collisions (a chain curling back on itself) are hidden one by one rather than thinning everything.
       if (dropped <= Math.max(1, candidates.length * 0.15)) break;
@@ -205,9 +259,37 @@ export class SceneView extends EventTarget {
   }
 
   #labelNote;
+  #ownRenderer;
+
+  #makeRenderer(antialias) {
+    const renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    renderer.setClearColor(this.colors.background);
+    return renderer;
+  }
+
+  /**
+   * Multisampling on or off: a new WebGL context (the canvas is swapped, the controls follow it). A 'lines' figure
+   * (chain-figure.js: LINES_FROM_LINKS) is drawn without it: software WebGL (SwiftShader) rasterizes every sample, and
+   * 10,000 dots and segments took it 80 to 250 ms a frame with 4x multisampling and 2 ms without; one-pixel lines
+   * and dots gain little from it. A view given a renderer keeps it as it is.
+   */
+  #useAntialias(on) {
+    if (!this.#ownRenderer || this.renderer.getContextAttributes()?.antialias === on) return;
+    const old = this.renderer;
+    this.renderer = this.#makeRenderer(on);
+    old.domElement.replaceWith(this.renderer.domElement);
+    this.orbit.connect(this.renderer.domElement);
+    this.gizmo.connect(this.renderer.domElement);
+    old.dispose();
+    old.forceContextLoss();
+    this.#draws = '';
+    this.resize();
+  }
 
   /** Rebuilds the figure for a newly loaded scene; `frame` points the camera at it. */
   setScene(scene, fk, { frame = false } = {}) {
+    this.#useAntialias(scene.links.length < LINES_FROM_LINKS);
     this.figure?.dispose();
     this.clearGhosts();
     for (const key of Object.keys(this.extra)) this.setOverlay(key, null);
@@ -218,7 +300,8 @@ export class SceneView extends EventTarget {
     this.figure.showFrames(this.options.frames);
     this.figure.showLabels(this.options.labels);
     this.#noteLabels(this.figure);
-    // What it costs software WebGL (chain-figure.js: COARSE_FROM_LINKS), for the tests and bench/page-load.mjs.
+    // What it costs software WebGL (chain-figure.js: COARSE_FROM_LINKS, LINES_FROM_LINKS), for the tests and
+    // bench/page-load.mjs.
     this.container.dataset.figureDetail = this.figure.detail;
     this.container.dataset.figureTriangles = String(this.figure.triangles);
     this.#grid();
@@ -433,11 +516,15 @@ export class SceneView extends EventTarget {
   // ---- picking
 
   #pickHandlers() {
-    const el = this.renderer.domElement;
     const ray = new THREE.Raycaster();
     let down = null;
-    el.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
-    el.addEventListener('pointerup', (e) => {
+    // On the view's canvas of the moment (#useAntialias swaps it): the listeners look it up when called.
+    this.container.addEventListener('pointerdown', (e) => {
+      if (e.target === this.renderer.domElement) down = { x: e.clientX, y: e.clientY };
+    });
+    this.container.addEventListener('pointerup', (e) => {
+      const el = this.renderer.domElement;
+      if (e.target !== el) return;
       if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4 || this.gizmo.dragging) return;
       const rect = el.getBoundingClientRect();
       const ndc = new THREE.Vector2(
@@ -445,6 +532,8 @@ export class SceneView extends EventTarget {
         -((e.clientY - rect.top) / rect.height) * 2 + 1,
       );
       ray.setFromCamera(ndc, this.camera);
+      // A 'lines' figure's bones and dots are picked within a few bone radii (three's default is one world unit).
+      ray.params.Line.threshold = ray.params.Points.threshold = this.figure?.pickRadius ?? 1;
       const targetHit = ray.intersectObjects(
         this.targets.filter((t) => t.group.visible).flatMap((t) => [t.ball, t.ring]),
       )[0];

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "ikplay/enum_names.hpp"
 #include "ikplay/goals_json.hpp"
@@ -221,14 +224,118 @@ void addLinks(const std::vector<LinkSpec>& specs, const std::string& path, Model
   }
 }
 
-Json vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
+// Writes JSON text as nlohmann's dump(2) does (the same layout, numbers and escapes), straight into one string, with
+// no document built: a document cannot be given back on a full heap. nlohmann 3.11's destructor of a non-empty
+// array or object allocates (json_value::destroy moves the children to a std::vector so deep documents do not
+// recurse), the destructor is noexcept, and building a document destroys containers all along (copies the
+// initializer lists leave, an object's pairs copied when it grows): an allocation failure there was std::terminate,
+// and the module aborted on the nth toJSON of a big scene on a full heap (issue 12). Here the only allocations are
+// the text's growth and leaf values' copies, whose failure is a bad_alloc thrown where throwing is allowed.
+class SceneWriter {
+ public:
+  explicit SceneWriter(std::string& out)
+      : out_(out), leaf_(nlohmann::detail::output_adapter<char>(out), ' ', Json::error_handler_t::replace) {}
 
-Json xyzRpy(const glm::dvec3& xyz, const glm::dvec3& rpy) { return {{"xyz", vec3(xyz)}, {"rpy", vec3(rpy)}}; }
+  // An object or array member: the key (nullptr inside an array), then its value with the calls below.
+  void key(const char* name) {
+    separate();
+    if (name) {
+      out_ += '"';
+      out_ += name;
+      out_ += "\": ";
+    }
+  }
+  void open(char bracket) {
+    out_ += bracket;
+    first_.push_back(true);
+  }
+  void close(char bracket) {
+    const bool empty = first_.back();
+    first_.pop_back();
+    if (!empty) newline();
+    out_ += bracket;
+  }
+  void number(double v) { leaf(Json(v)); }
+  void number(const char* name, double v) {
+    key(name);
+    number(v);
+  }
+  void integer(int v) { leaf(Json(v)); }
+  void string(const std::string& v) { leaf(Json(v)); }
+  void null() { out_ += "null"; }
+  void vec3(const char* name, const glm::dvec3& v) { numbers(name, {v.x, v.y, v.z}); }
+  void numbers(const char* name, std::initializer_list<double> values) {
+    key(name);
+    open('[');
+    for (double v : values) {
+      number(nullptr, v);
+    }
+    close(']');
+  }
+  void xyzRpy(const char* name, const glm::dvec3& xyz, const glm::dvec3& rpy) {
+    key(name);
+    open('{');
+    vec3("xyz", xyz);
+    vec3("rpy", rpy);
+    close('}');
+  }
+  // A kept section: compact JSON that nlohmann wrote (parseScene), so canonical; re-indented as text rather than
+  // parsed, which only whitespace tells apart from the document's own dump(2).
+  void section(const char* name, const std::string& text) {
+    key(name);
+    char before = ':';  // the last structure outside strings: after '{', '[' or ',' a member or element begins
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+      const char c = text[i];
+      if (inString) {
+        out_ += c;
+        if (c == '\\') {
+          out_ += text[++i];  // an escaped character, never the string's end
+        } else if (c == '"') {
+          inString = false;
+        }
+        continue;
+      }
+      if (c == '}' || c == ']') {
+        close(c);
+        before = c;
+      } else if (c == ',') {
+        before = c;  // separate() writes it before the next member
+      } else if (c == ':') {
+        out_ += ": ";
+        before = c;
+      } else {
+        if (before == '{' || before == '[' || before == ',') key(nullptr);
+        before = 0;
+        if (c == '{' || c == '[') {
+          open(c);
+          before = c;
+        } else {
+          out_ += c;
+          inString = c == '"';
+        }
+      }
+    }
+  }
 
-Json limits(const JointLimits& l) { return Json::array({l.min, l.max}); }
+ private:
+  void leaf(const Json& value) { leaf_.dump(value, false, false, 0); }
+  // Before a member: a comma after the one before, then a new line at the member's depth.
+  void separate() {
+    if (first_.empty()) return;
+    if (!first_.back()) out_ += ',';
+    first_.back() = false;
+    newline();
+  }
+  void newline() {
+    out_ += '\n';
+    out_.append(2 * first_.size(), ' ');
+  }
 
-// A kept section, parsed back from the text parseScene made of it.
-Json section(const std::string& text, const std::string& key) { return parseJson(text, key, key); }
+  std::string& out_;
+  nlohmann::detail::serializer<Json> leaf_;
+  std::vector<bool> first_;  // per open container: no member written yet
+};
 
 }  // namespace
 
@@ -310,48 +417,100 @@ Model buildModel(const Scene& scene, const std::string& path) {
 }
 
 std::string writeScene(const Scene& scene) {
-  Json document = {{"format", "ikplay-scene"}, {"version", 1}, {"name", scene.name}};
+  std::string text;
+  SceneWriter w(text);
+  w.open('{');
+  w.key("format");
+  w.string("ikplay-scene");
+  w.key("version");
+  w.integer(1);
+  w.key("name");
+  w.string(scene.name);
+  w.key("root");
+  w.open('{');
+  w.vec3("position", scene.rootPosition);
   const glm::dquat& q = scene.rootQuaternion;
-  document["root"] = {{"position", vec3(scene.rootPosition)}, {"quaternion", Json::array({q.x, q.y, q.z, q.w})}};
+  w.numbers("quaternion", {q.x, q.y, q.z, q.w});
+  w.close('}');
   if (scene.dh) {
-    Json joints = Json::array();
+    w.key("dh");
+    w.open('{');
+    w.key("convention");
+    w.string(enumName(kDhConventionNames, scene.dh->convention));
+    w.key("joints");
+    w.open('[');
     for (const DhJoint& row : scene.dh->joints) {
-      Json joint = {
-          {"type", jointTypeName(row.type)}, {"a", row.a}, {"alpha", row.alpha}, {"d", row.d}, {"theta", row.theta}};
-      if (row.limits) joint["limits"] = limits(*row.limits);
-      joints.push_back(joint);
+      w.key(nullptr);
+      w.open('{');
+      w.key("type");
+      w.string(jointTypeName(row.type));
+      w.number("a", row.a);
+      w.number("alpha", row.alpha);
+      w.number("d", row.d);
+      w.number("theta", row.theta);
+      if (row.limits) w.numbers("limits", {row.limits->min, row.limits->max});
+      w.close('}');
     }
-    Json dh = {{"convention", enumName(kDhConventionNames, scene.dh->convention)}, {"joints", joints}};
-    if (scene.dh->tool) dh["tool"] = xyzRpy(scene.dh->tool->translation, rpyFromRotation(scene.dh->tool->rotation));
-    document["dh"] = dh;
+    w.close(']');
+    if (scene.dh->tool) {
+      w.xyzRpy("tool", scene.dh->tool->translation, rpyFromRotation(scene.dh->tool->rotation));
+    }
+    w.close('}');
   } else {
-    Json links = Json::array();
+    w.key("links");
+    w.open('[');
     for (const LinkSpec& spec : scene.links) {
-      Json joint = {{"type", spec.complex.empty() ? jointTypeName(spec.type) : spec.complex}};
-      if (spec.complex != "spherical") joint["axis"] = vec3(spec.axis);
-      if (spec.complex == "universal") joint["axis2"] = vec3(spec.axis2);
-      if (spec.type == JointType::Helical) joint["pitch"] = spec.pitch;
-      if (spec.limits) joint["limits"] = limits(*spec.limits);
-      if (spec.value) joint["value"] = *spec.value;
-      if (spec.mimic) {
-        joint["mimic"] = {
-            {"link", spec.mimic->link}, {"multiplier", spec.mimic->multiplier}, {"offset", spec.mimic->offset}};
+      w.key(nullptr);
+      w.open('{');
+      w.key("name");
+      w.string(spec.name);
+      w.key("parent");
+      if (spec.parent.empty()) {
+        w.null();
+      } else {
+        w.string(spec.parent);
       }
-      links.push_back({{"name", spec.name},
-                       {"parent", spec.parent.empty() ? Json(nullptr) : Json(spec.parent)},
-                       {"origin", xyzRpy(spec.xyz, spec.rpy)},
-                       {"joint", joint}});
+      w.xyzRpy("origin", spec.xyz, spec.rpy);
+      w.key("joint");
+      w.open('{');
+      w.key("type");
+      w.string(spec.complex.empty() ? jointTypeName(spec.type) : spec.complex);
+      if (spec.complex != "spherical") w.vec3("axis", spec.axis);
+      if (spec.complex == "universal") w.vec3("axis2", spec.axis2);
+      if (spec.type == JointType::Helical) w.number("pitch", spec.pitch);
+      if (spec.limits) w.numbers("limits", {spec.limits->min, spec.limits->max});
+      if (spec.value) w.number("value", *spec.value);
+      if (spec.mimic) {
+        w.key("mimic");
+        w.open('{');
+        w.key("link");
+        w.string(spec.mimic->link);
+        w.number("multiplier", spec.mimic->multiplier);
+        w.number("offset", spec.mimic->offset);
+        w.close('}');
+      }
+      w.close('}');
+      w.close('}');
     }
-    document["links"] = links;
+    w.close(']');
   }
-  Json effectors = Json::array();
+  w.key("effectors");
+  w.open('[');
   for (const EffectorSpec& spec : scene.effectors) {
-    effectors.push_back({{"name", spec.name}, {"link", spec.link}, {"offset", vec3(spec.offset)}});
+    w.key(nullptr);
+    w.open('{');
+    w.key("name");
+    w.string(spec.name);
+    w.key("link");
+    w.string(spec.link);
+    w.vec3("offset", spec.offset);
+    w.close('}');
   }
-  document["effectors"] = effectors;
-  if (!scene.targetsJson.empty()) document["targets"] = section(scene.targetsJson, "targets");
-  if (!scene.solverJson.empty()) document["solver"] = section(scene.solverJson, "solver");
-  return document.dump(2, ' ', false, Json::error_handler_t::replace);
+  w.close(']');
+  if (!scene.targetsJson.empty()) w.section("targets", scene.targetsJson);
+  if (!scene.solverJson.empty()) w.section("solver", scene.solverJson);
+  w.close('}');
+  return text;
 }
 
 }  // namespace ikplay

@@ -112,6 +112,41 @@ TEST(Scene, WrittenDhSceneReadsBackToTheSameModel) {
   expectSameKinematics(buildModel(scene), model, {0.7, 0.2});
 }
 
+// writeScene writes its text directly (no document: a document's destructor allocates, which on a full heap aborted
+// the module): the text must be what nlohmann's dump(2) makes of the same content, byte for byte, sections included.
+TEST(Scene, WrittenTextIsTheCanonicalPrettyDumpOfItsContent) {
+  Json json = Json::parse(fixtures::kTwoLinkArm);
+  json["name"] = "arm \"\u00e9\\ \n\t\u0001 \u4e2d";
+  json["root"] = {{"position", {1, 2.5, -3}}, {"quaternion", {0, 0, 0.7071067811865476, 0.7071067811865476}}};
+  json["links"][0]["joint"]["value"] = 1e-7;
+  json["links"][1]["joint"] = {{"type", "helical"}, {"axis", {1, 0, 0}}, {"pitch", 0.01}, {"limits", {-1, 1}}};
+  json["links"].push_back(
+      {{"name", "u"}, {"parent", "fore"}, {"joint", {{"type", "universal"}, {"axis2", {0, 0, 1}}}}});
+  json["links"].push_back({{"name", "s"}, {"parent", "u"}, {"joint", {{"type", "spherical"}}}});
+  json["links"].push_back({{"name", "m"},
+                           {"parent", "upper"},
+                           {"origin", {{"xyz", {123456789, 0, 0}}, {"rpy", {0, 1e-300, 3}}}},
+                           {"joint", {{"type", "revolute"}, {"mimic", {{"link", "upper"}, {"multiplier", -2}}}}}});
+  json["effectors"][0]["name"] = "h\"and\\";
+  json["effectors"].push_back({{"name", "tip"}, {"link", "s"}});
+  json["targets"] = Json::parse(R"([{"effector": "h\"and\\", "position": [1, 2, 3], "quaternion": [0, 0, 0, 1]},
+                                    {"effector": "tip", "position": [0.5, 0, 0], "enabled": false}])");
+  json["solver"] = {
+      {"method", "dls"}, {"damping", 0.2}, {"restPose", {0, 0.1, 0, 0, 0, 0, 0}}, {"nullspaceGains", Json::array()}};
+  const Scene scene = parseScene(json.dump());
+  const std::string written = writeScene(scene);
+  EXPECT_EQ(written, Json::parse(written).dump(2));
+  EXPECT_EQ(Json::parse(written)["name"], json["name"]);
+  EXPECT_EQ(Json::parse(written)["targets"], json["targets"]);
+  EXPECT_EQ(Json::parse(written)["solver"], json["solver"]);
+  expectSameKinematics(buildModel(scene), buildModel(parseScene(written)), buildModel(scene).defaultPose());
+
+  Json dh = Json::parse(kDhArm);
+  dh["effectors"] = Json::array();
+  const std::string writtenDh = writeScene(parseScene(dh.dump()));
+  EXPECT_EQ(writtenDh, Json::parse(writtenDh).dump(2));
+}
+
 TEST(Scene, LinksMayComeBeforeTheirParentsAndThePoseKeepsTheScenesOrder) {
   Json json = Json::parse(fixtures::kTwoLinkArm);
   json["links"][1]["joint"]["value"] = -0.5;

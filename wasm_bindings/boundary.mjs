@@ -46,9 +46,10 @@ export function throwingCore(core) {
       }
       for (const p of held) core._free(p);
       const what = TEXT_ARGUMENTS[name] ?? `the text for ${name}`;
+      // >>> (unsigned): a 2 GiB heap's 2^31 bytes shift to -2048 under >>.
       throw new Error(
         `out of memory while passing ${what} (${a.length} characters) to the module (the module's heap is ${
-          core.HEAPU8.length >> 20
+          core.HEAPU8.length >>> 20
         } MiB and could not grow; README, "Reliability", lists the limits of one request)`,
       );
     }

@@ -148,7 +148,11 @@ val SceneModel::describeModel() const {
   return out;
 }
 
-val SceneModel::defaultPose() const { return toFloat64Array(model.defaultPose()); }
+// Guarded like every call that allocates: on a full heap the pose's copy (80 kB for 10,000 links) fails too, and an
+// unguarded bad_alloc reaches JS as a bare WebAssembly.Exception whose exception object is never freed.
+val SceneModel::defaultPose() const {
+  return guarded("copying the default pose", [&] { return toFloat64Array(model.defaultPose()); });
+}
 
 val SceneModel::forwardKinematics(const val& pose) {
   return guarded("computing forward kinematics", [&] {
@@ -283,8 +287,10 @@ val SceneModel::sampleWorkspace(int count, double seed) const {
 }
 
 val SceneModel::planeNormal() const {
-  const std::optional<glm::dvec3> normal = ikplay::planeNormal(model);
-  return normal ? vec3(*normal) : val::null();
+  return guarded("finding the plane of the chain", [&] {
+    const std::optional<glm::dvec3> normal = ikplay::planeNormal(model);  // computes the frames of every link
+    return normal ? vec3(*normal) : val::null();
+  });
 }
 
 val SceneModel::interpolate(const val& from, const val& to, double t) const {

@@ -89,10 +89,31 @@ test('a heap filled to its limit: allocation failures are Errors naming the work
     if (again.value) kept.push(again.value);
     else assert.match(again.error.message, OUT_OF_MEMORY);
   }
-  // toJSON writes the whole scene (about 1.9 MB of text): on the old module its third try aborted the module, and
-  // every call after it threw a bare number. Twice here: a sixth failure in a row still aborts (README,
-  // "Reliability", says so; not found yet).
-  for (let i = 0; i < 2; i++) worksOrOutOfMemory(`toJSON, try ${i + 1}`, () => scene.toJSON());
+  // toJSON writes the whole scene (about 1.9 MB of text). With the emulated exceptions its third try aborted the
+  // module. Written through a JSON document, it aborted the module whenever its first allocation failure fell in one
+  // of the document's destructors (nlohmann's allocate and are noexcept): the sixth try in a row here, and the first
+  // once small scenes fill the room of a disposed solver (the failures then fall elsewhere in the writing).
+  let refused = 0;
+  for (let i = 0; i < 10; i++) {
+    if (worksOrOutOfMemory(`toJSON, try ${i + 1}`, () => scene.toJSON()) === undefined) refused++;
+  }
+  assert.equal(refused, 10, 'every toJSON on the full heap fails (else this part tests nothing)');
+  kept.pop().dispose();
+  const fillers = [];
+  for (;;) {
+    const filler = attempt(() => ik.loadScene(twoLink()));
+    if (filler.error !== undefined) {
+      // Refused in the JS face (its text does not fit) or in the module: either way the heap's size as it is.
+      assert.match(filler.error.message, /^out of memory while .+ \(the module's heap is \d+ MiB and could not grow; /);
+      break;
+    }
+    fillers.push(filler.value);
+  }
+  t.diagnostic(`${fillers.length} small scenes in the room of a disposed solver`);
+  for (let i = 0; i < 10; i++) {
+    if (worksOrOutOfMemory(`toJSON among small scenes, try ${i + 1}`, () => scene.toJSON()) === undefined) refused++;
+  }
+  t.diagnostic(`${refused} of 20 toJSON calls on the full heap failed as Errors, the module usable after each`);
   worksOrOutOfMemory('forwardKinematics', () => scene.forwardKinematics(pose));
   worksOrOutOfMemory('defaultPose', () => scene.defaultPose());
   worksOrOutOfMemory('loadScene', () => ik.loadScene(chainText)?.dispose());
@@ -110,6 +131,7 @@ test('a heap filled to its limit: allocation failures are Errors naming the work
     }
   });
 
+  for (const filler of fillers) filler.dispose();
   for (const solver of kept) solver.dispose();
   assert.equal(ik.liveObjects(), baseline.live + 1);
 

@@ -4,7 +4,7 @@
 // scene loads), so a bad link never leaves a blank or broken page.
 import { h } from './elements.js';
 import { splitError } from './scene-document.js';
-import { readQuery, readHash, checkPageSize, PANELS } from './url-state.js';
+import { readQuery, readHashOffThread, checkPageSize, PANELS } from './url-state.js';
 
 /** The embed layout (no top bar; the view takes the room) and the tabs `panels` lists (all when null). */
 export function applyLayout({ embed, panels }) {
@@ -124,7 +124,7 @@ export async function startFromUrl({ app, api, ik, presets, defaultPreset, conta
     presets: Object.keys(presets),
     methods: ik.solverMethods.map((m) => m.name),
   });
-  const { state, errors: hashErrors } = readHash(location.hash);
+  const { state, errors: hashErrors } = await readHashOffThread(location.hash);
   const problems = [...errors, ...hashErrors];
   const shown = applyLayout(params);
 

@@ -146,18 +146,53 @@ export function readQuery(search, { presets, methods }) {
  * checkPose). An undecodable hash is an error, never silently the default scene.
  */
 export function readHash(hash) {
-  const params = new URLSearchParams(hash.replace(/^#/, ''));
-  const packed = params.get(KEY);
+  const packed = packedState(hash);
+  return stateOf(packed, readable(packed) ? decompress(packed) : null);
+}
+
+/**
+ * readHash() with a long state (a scene of thousands of links: WORKER_FROM_HASH_CHARS) decompressed in a worker
+ * (url-worker.js), not on the page's thread, where lz-string took a 10,000-link link a tenth of a second or more.
+ */
+export async function readHashOffThread(hash) {
+  const packed = packedState(hash);
+  if (!readable(packed) || packed.length < WORKER_FROM_HASH_CHARS || typeof Worker === 'undefined')
+    return readHash(hash);
+  return stateOf(packed, await decompressOffThread(packed));
+}
+
+/** Compressed states longer than this are decompressed in a worker when the page starts from them. */
+const WORKER_FROM_HASH_CHARS = 50_000;
+
+const packedState = (hash) => new URLSearchParams(hash.replace(/^#/, '')).get(KEY);
+const readable = (packed) => packed !== null && packed.length <= MAX_HASH_CHARS;
+
+/** The text of a compressed state, or null when it does not decode. */
+function decompress(packed) {
+  try {
+    return LZString.decompressFromEncodedURIComponent(packed);
+  } catch {
+    return null;
+  }
+}
+
+/** decompress() in a worker of its own, ended once it answers (on the page's thread if the worker fails). */
+function decompressOffThread(packed) {
+  return new Promise((resolve) => {
+    const decoder = new Worker(new URL('./url-worker.js', import.meta.url), { type: 'module' });
+    const done = (text) => (decoder.terminate(), resolve(text));
+    decoder.onmessage = ({ data }) => done(data.text);
+    decoder.onerror = () => done(decompress(packed));
+    decoder.postMessage({ packed });
+  });
+}
+
+/** The state of a link's hash from its compressed form `packed` (null: none) and the text it decoded to. */
+function stateOf(packed, text) {
   if (packed === null) return { state: null, errors: [] };
   const fail = (path, message) => ({ state: null, errors: [{ path, message }] });
   if (packed.length > MAX_HASH_CHARS)
     return fail('#scene', `the link is ${packed.length} characters long, above the page's limit of ${MAX_HASH_CHARS}`);
-  let text;
-  try {
-    text = LZString.decompressFromEncodedURIComponent(packed);
-  } catch {
-    text = null;
-  }
   if (!text) return fail('#scene', 'could not be decoded: the link is truncated or altered');
   let state;
   try {

@@ -79,6 +79,9 @@ export class App extends EventTarget {
     let failure = null;
     try {
       this.loadDocument(doc, { ...options, read });
+      // The view is drawn first, in a slice of its own: the first frame's task is then only its commit, where
+      // software WebGL draws it (a new context making its pipelines), not also the render and the labels' placing.
+      this.#deferred = new Map([['view', () => this.view.renderIfNeeded()], ...this.#deferred]);
       while (this.#deferred.size) {
         await pause();
         const [key, job] = this.#deferred.entries().next().value;

@@ -56,7 +56,8 @@ double median(std::vector<double> values) {
 }  // namespace
 
 BenchmarkSet parseBenchmarkSet(const std::string& json) {
-  const Json document = parseJson(json, "set");
+  const Document parsed(parseJson(json, "set"));
+  const Json& document = *parsed;
   const JsonObject top(document, "", {"scene", "seed", "targets", "positionOnly", "tolerance", "budgetMs"}, "set");
   BenchmarkSet set;
   set.scene = readScene(top.require("scene", "a scene"), "scene");

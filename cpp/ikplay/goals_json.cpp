@@ -127,7 +127,7 @@ std::vector<Goal> readGoals(const Model& model, const Json& value, const std::st
 }
 
 std::vector<Goal> parseGoals(const Model& model, const std::string& json, const std::string& field) {
-  return readGoals(model, parseJson(json, field, field), field);
+  return readGoals(model, *Document(parseJson(json, field, field)), field);
 }
 
 std::string writeGoals(const Model& model, const std::vector<Goal>& goals) {
@@ -162,7 +162,7 @@ SolverOptions readSolverOptions(const Json& value, const std::string& path) {
 }
 
 SolverOptions parseSolverOptions(const std::string& json, const std::string& field) {
-  return readSolverOptions(parseJson(json, field, field), field);
+  return readSolverOptions(*Document(parseJson(json, field, field)), field);
 }
 
 std::string writeSolverOptions(const SolverOptions& options) {

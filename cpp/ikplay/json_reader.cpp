@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "ikplay/limits.hpp"
 
@@ -46,27 +48,83 @@ void checkNesting(const std::string& text, const std::string& name) {
   }
 }
 
-// Builds the tree with the builder Json::parse itself uses (detail::json_sax_dom_parser; parse's callback form was
-// 17 times slower on a 100,000-link scene), keeping the path of the value being read: a repeated key is refused where
-// it stands (nlohmann would keep the last silently), a number too large for a double (which nlohmann refuses while
-// parsing) is reported at its field like any other bad number, and a syntax error by its line and column.
+// Builds the tree as the builder Json::parse itself uses does (detail::json_sax_dom_parser), except that an object
+// grows without copying its members: ordered_json's members are pairs with a const key, so its vector copies them,
+// values and all, when it grows, then destroys the old ones, and destroying a non-empty value allocates (dismantle):
+// on a full heap that was std::terminate. Here the keys are copied first and then the values moved (noexcept).
+class DomBuilder {
+ public:
+  explicit DomBuilder(Json& root) : root_(root) {}
+
+  template <typename Value>
+  bool value(Value&& v) {
+    add(std::forward<Value>(v));
+    return true;
+  }
+  bool start(Json::value_t container) {
+    stack_.push_back(add(container));
+    return true;
+  }
+  bool key(const std::string& key) {
+    Json::object_t& members = stack_.back()->get_ref<Json::object_t&>();
+    if (members.size() == members.capacity()) grow(members);
+    members.emplace_back(key, nullptr);  // no reallocation: there is room
+    member_ = &members.back().second;
+    return true;
+  }
+  bool end() {
+    stack_.pop_back();
+    return true;
+  }
+
+ private:
+  template <typename Value>
+  Json* add(Value&& v) {
+    if (stack_.empty()) {
+      root_ = Json(std::forward<Value>(v));
+      return &root_;
+    }
+    if (stack_.back()->is_array()) {
+      Json::array_t& elements = stack_.back()->get_ref<Json::array_t&>();
+      elements.emplace_back(std::forward<Value>(v));  // a growing array moves its elements (noexcept)
+      return &elements.back();
+    }
+    *member_ = Json(std::forward<Value>(v));
+    return member_;
+  }
+  static void grow(Json::object_t& members) {
+    Json::object_t grown;
+    grown.reserve(std::max<size_t>(4, 2 * members.size()));
+    for (const auto& member : members) grown.emplace_back(member.first, nullptr);  // may throw: nothing moved yet
+    auto to = grown.begin();
+    for (auto& member : members) (to++)->second = std::move(member.second);
+    members.swap(grown);  // the old pairs, their values moved out, go with `grown`
+  }
+
+  Json& root_;
+  std::vector<Json*> stack_;  // the containers being read, innermost last
+  Json* member_ = nullptr;    // the value of the object's member being read
+};
+
+// Builds the tree with DomBuilder (parse's callback form was 17 times slower on a 100,000-link scene), keeping the
+// path of the value being read: a repeated key is refused where it stands (nlohmann would keep the last silently), a
+// number too large for a double (which nlohmann refuses while parsing) is reported at its field like any other bad
+// number, and a syntax error by its line and column.
 class TrackingParser : public nlohmann::json_sax<Json> {
  public:
   TrackingParser(const std::string& text, const std::string& name, const std::string& root, Json& result)
       : text_(text), name_(name), root_(root), dom_(result) {}
 
-  bool null() override { return valueRead() && dom_.null(); }
-  bool boolean(bool value) override { return valueRead() && dom_.boolean(value); }
-  bool number_integer(number_integer_t value) override { return valueRead() && dom_.number_integer(value); }
-  bool number_unsigned(number_unsigned_t value) override { return valueRead() && dom_.number_unsigned(value); }
-  bool number_float(number_float_t value, const string_t& text) override {
-    return valueRead() && dom_.number_float(value, text);
-  }
-  bool string(string_t& value) override { return valueRead() && dom_.string(value); }
-  bool binary(binary_t& value) override { return valueRead() && dom_.binary(value); }
-  bool start_object(std::size_t size) override {
+  bool null() override { return valueRead() && dom_.value(nullptr); }
+  bool boolean(bool value) override { return valueRead() && dom_.value(value); }
+  bool number_integer(number_integer_t value) override { return valueRead() && dom_.value(value); }
+  bool number_unsigned(number_unsigned_t value) override { return valueRead() && dom_.value(value); }
+  bool number_float(number_float_t value, const string_t&) override { return valueRead() && dom_.value(value); }
+  bool string(string_t& value) override { return valueRead() && dom_.value(value); }
+  bool binary(binary_t& value) override { return valueRead() && dom_.value(std::move(value)); }
+  bool start_object(std::size_t) override {
     levels_.push_back({false, 0, "", {}});
-    return dom_.start_object(size);
+    return dom_.start(Json::value_t::object);
   }
   bool key(string_t& key) override {
     Level& level = levels_.back();
@@ -76,15 +134,15 @@ class TrackingParser : public nlohmann::json_sax<Json> {
   }
   bool end_object() override {
     levels_.pop_back();
-    return valueRead() && dom_.end_object();
+    return valueRead() && dom_.end();
   }
-  bool start_array(std::size_t size) override {
+  bool start_array(std::size_t) override {
     levels_.push_back({true, 0, "", {}});
-    return dom_.start_array(size);
+    return dom_.start(Json::value_t::array);
   }
   bool end_array() override {
     levels_.pop_back();
-    return valueRead() && dom_.end_array();
+    return valueRead() && dom_.end();
   }
   bool parse_error(std::size_t byte, const std::string&, const Json::exception& error) override {
     if (error.id == 406) fail(path(), kRangeProblem);  // number overflow: the only range error a parse raises
@@ -120,7 +178,7 @@ class TrackingParser : public nlohmann::json_sax<Json> {
   const std::string& text_;
   const std::string& name_;
   const std::string& root_;
-  nlohmann::detail::json_sax_dom_parser<Json> dom_;
+  DomBuilder dom_;
   std::vector<Level> levels_;
 };
 
@@ -134,9 +192,26 @@ Json parseJson(const std::string& text, const std::string& name, const std::stri
   }
   checkNesting(text, name);
   Json result;
-  TrackingParser parser(text, name, root, result);
-  Json::sax_parse(text, &parser);
+  try {
+    TrackingParser parser(text, name, root, result);
+    Json::sax_parse(text, &parser);
+  } catch (...) {
+    dismantle(result);  // what was read before the error (dismantle says why)
+    throw;
+  }
   return result;
+}
+
+void dismantle(Json& value) noexcept {
+  if (value.is_array()) {
+    Json::array_t& elements = value.get_ref<Json::array_t&>();
+    for (Json& element : elements) dismantle(element);
+    elements.clear();  // leaves and empty containers: their destructors allocate nothing
+  } else if (value.is_object()) {
+    Json::object_t& members = value.get_ref<Json::object_t&>();
+    for (auto& member : members) dismantle(member.second);
+    members.clear();
+  }
 }
 
 void fail(const std::string& path, const std::string& problem) { throw InvalidInput(path + ": " + problem); }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ikplay/enum_names.hpp"
@@ -27,6 +28,25 @@ constexpr int kMaxNesting = 64;
 // "nested deeper than 64 levels", "<path>.<key>: duplicate key" and, for a number too large for a double, "<path>:
 // must be finite and at most 1e9 in magnitude" like any other out-of-range number.
 Json parseJson(const std::string& text, const std::string& name, const std::string& root = "");
+
+// Empties `value` from its leaves up without allocating, so that its destructor has nothing left to move: nlohmann's
+// destructor of a non-empty array or object moves the children to a std::vector (so that deep documents do not
+// recurse), which allocates, and is noexcept, so on a full heap it ended in std::terminate (issue 12). Recurses as
+// deep as the value nests (parseJson's documents: at most kMaxNesting).
+void dismantle(Json& value) noexcept;
+
+// A parsed document, dismantled before it is destroyed (also when a reader's exception unwinds past it).
+class Document {
+ public:
+  explicit Document(Json&& value) noexcept : value_(std::move(value)) {}
+  Document(const Document&) = delete;
+  Document& operator=(const Document&) = delete;
+  ~Document() { dismantle(value_); }
+  const Json& operator*() const noexcept { return value_; }
+
+ private:
+  Json value_;
+};
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem);
 // "path.key" ("key" at a document's top) and "path[3]".

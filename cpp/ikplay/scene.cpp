@@ -339,7 +339,7 @@ class SceneWriter {
 
 }  // namespace
 
-Scene parseScene(const std::string& text) { return readScene(parseJson(text, "scene"), ""); }
+Scene parseScene(const std::string& text) { return readScene(*Document(parseJson(text, "scene")), ""); }
 
 Scene readScene(const Json& value, const std::string& path) {
   const JsonObject top(value, path,

@@ -34,6 +34,27 @@ std::string twoLinkSet() {
              "tolerance": {"position": 1e-5, "orientation": 1e-5}, "budgetMs": 5})";
 }
 
+// parseJson builds the tree itself (objects grow by moving their values, not copying them): the tree must be the one
+// nlohmann's own parser builds, values, types and key order alike; dismantle must leave an empty container.
+TEST(JsonReader, BuildsTheTreeNlohmannsParserBuildsAndDismantlesIt) {
+  std::string text =
+      R"({"k0": {"a": [1, -2, 3.5, "x", null, true, false, [], {}], "b": {"c": {"d": [[1], [2, [3]]]}}})";
+  for (int i = 1; i < 40; ++i)
+    text += ", \"k" + std::to_string(i) + "\": [" + std::to_string(i) + ", {\"v\": " + std::to_string(i) + "}]";
+  text = R"({"first": "\u00e9\"\\", "doc": )" + text + "}, " + R"("big": 18446744073709551615, "last": [])" + "}";
+  Json parsed = json::parseJson(text, "doc");
+  const Json reference = Json::parse(text);
+  EXPECT_EQ(parsed, reference);
+  EXPECT_EQ(parsed.dump(), reference.dump());  // the same key order (== on objects compares them in order too)
+  EXPECT_TRUE(parsed["big"].is_number_unsigned());
+  json::dismantle(parsed);
+  EXPECT_TRUE(parsed.is_object());
+  EXPECT_TRUE(parsed.empty());
+  Json array = Json::parse("[[1, [2]], {\"a\": {\"b\": [3]}}]");
+  json::dismantle(array);
+  EXPECT_EQ(array, Json::array());
+}
+
 TEST(JsonReader, DescribesAnOffendingValueByItsTextOrItsKindAndSize) {
   EXPECT_EQ(json::describe(Json("x")), "\"x\"");
   EXPECT_EQ(json::describe(Json(std::string(50, 'a'))), "\"" + std::string(37, 'a') + "...\"");

@@ -17,14 +17,16 @@ const link = (i) => ({
   origin: { xyz: [i ? 0.01 : 0, 0, 0], rpy: [0, 0, 0.001] },
   joint: { type: 'revolute', axis: [0, 0, 1] },
 });
-const chainText = JSON.stringify({
-  format: 'ikplay-scene',
-  version: 1,
-  name: `${LINKS}-link chain`,
-  links: Array.from({ length: LINKS }, (_, i) => link(i)),
-  effectors: [{ name: 'tip', link: `l${LINKS - 1}` }],
-  targets: [{ effector: 'tip', position: [10, 20, 0] }],
-});
+const chain = (links) =>
+  JSON.stringify({
+    format: 'ikplay-scene',
+    version: 1,
+    name: `${links}-link chain`,
+    links: Array.from({ length: links }, (_, i) => link(i)),
+    effectors: [{ name: 'tip', link: `l${links - 1}` }],
+    targets: [{ effector: 'tip', position: [10, 20, 0] }],
+  });
+const chainText = chain(LINKS);
 // Each ccd solver holds about 4.7 MB (its copy of the model and its workspace): about 450 fill 2 GiB; 2,000 would
 // hold 9 GB, so a heap that never refused would fail the test instead of running on.
 const MOST_SOLVERS = 2000;
@@ -114,6 +116,25 @@ test('a heap filled to its limit: allocation failures are Errors naming the work
     if (worksOrOutOfMemory(`toJSON among small scenes, try ${i + 1}`, () => scene.toJSON()) === undefined) refused++;
   }
   t.diagnostic(`${refused} of 20 toJSON calls on the full heap failed as Errors, the module usable after each`);
+  // Reading on a heap with a little more room each time (25 small scenes disposed before each try): a 2,000-link
+  // chain (240 kB of text) whose text fits and whose document at first does not. While the reader built the document
+  // with nlohmann's builder, an object growing copied its members and destroyed the old ones (those destructors
+  // allocate, as above), and a failure there aborted the module; and so did destroying a big document afterwards.
+  const midText = chain(2000);
+  let refusedLoads = 0;
+  while (fillers.length) {
+    for (const filler of fillers.splice(-25)) filler.dispose();
+    const loaded = worksOrOutOfMemory(`loadScene of 2,000 links, ${fillers.length} small scenes left`, () =>
+      ik.loadScene(midText),
+    );
+    if (loaded === undefined) refusedLoads++;
+    else {
+      loaded.dispose();
+      break;
+    }
+  }
+  t.diagnostic(`${refusedLoads} loadScene calls of 2,000 links refused before one fitted`);
+  assert.ok(refusedLoads > 0, 'the first loadScene of 2,000 links fitted (this part tests nothing)');
   worksOrOutOfMemory('forwardKinematics', () => scene.forwardKinematics(pose));
   worksOrOutOfMemory('defaultPose', () => scene.defaultPose());
   worksOrOutOfMemory('loadScene', () => ik.loadScene(chainText)?.dispose());

@@ -30,7 +30,9 @@ target_link_options(ikplay_wasm PRIVATE
   -sFILESYSTEM=0
   # No eval or new Function in the glue (embind's generated invokers), so the page runs under a CSP without
   # 'unsafe-eval' (README, "Security headers").
-  -sDYNAMIC_EXECUTION=0)
+  -sDYNAMIC_EXECUTION=0
+  # The function names stay in the .wasm for the reordering below, which strips them.
+  --profiling-funcs)
 
 # Emscripten's glue without Closure (it needs Java) keeps its local names: esbuild (a devDependency) minifies it, 15
 # kB of gzip to 12. It renames only locals, so the module's exports and the names embind reads stay as they are.
@@ -41,4 +43,20 @@ endif()
 add_custom_command(TARGET ikplay_wasm POST_BUILD
   COMMAND ${IKPLAY_ESBUILD} $<TARGET_FILE:ikplay_wasm> --minify --format=esm --log-level=warning --allow-overwrite
           --outfile=$<TARGET_FILE:ikplay_wasm>
+  VERBATIM)
+
+# The order of the functions in the code section decides how well gzip compresses it: Emscripten's metadce pass
+# (binaryen 108) leaves them in an order of its own; sorted by name (so the instantiations of one template and the
+# methods of one class sit together, within gzip's 32 kB window) the module gzips 6.6 kB smaller (201.5 to 194.9 kB on
+# 560f12d's source; binaryen's -O2 or -O3 after the sort took off only 0.2 to 0.5 kB more, so none runs): each
+# function's code is what Emscripten emitted, only its place and the indices that call it change, so the speed is the
+# same. binaryen (a devDependency) is the npm build of wasm-opt; --strip-debug then drops the names that
+# --profiling-funcs kept. The features are the ones Emscripten passes its own wasm-opt.
+find_program(IKPLAY_WASM_OPT wasm-opt PATHS ${CMAKE_SOURCE_DIR}/node_modules/.bin NO_DEFAULT_PATH)
+if(NOT IKPLAY_WASM_OPT)
+  message(FATAL_ERROR "wasm-opt (binaryen) not found in ${CMAKE_SOURCE_DIR}/node_modules/.bin: run npm ci (npm run setup) first")
+endif()
+add_custom_command(TARGET ikplay_wasm POST_BUILD
+  COMMAND ${IKPLAY_WASM_OPT} --mvp-features --enable-exception-handling --reorder-functions-by-name --strip-debug
+          ${IKPLAY_WASM_OUTPUT_DIR}/ikplay_core.wasm -o ${IKPLAY_WASM_OUTPUT_DIR}/ikplay_core.wasm
   VERBATIM)

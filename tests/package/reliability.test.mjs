@@ -92,9 +92,15 @@ test('a set refused half-way, in JS or in the core, leaves the targets read back
   solver.setTargets(second); // packed targets held, and a spare buffer the next set packs into
   const refusals = [
     // refused in JS by the second target, after the first is packed
-    [{ effector: 'hand', position: [9, 9, 0] }, { effector: 'hand', position: [1, 'x', 0] }],
+    [
+      { effector: 'hand', position: [9, 9, 0] },
+      { effector: 'hand', position: [1, 'x', 0] },
+    ],
     // packed whole, refused by the core (a zero quaternion cannot be normalised)
-    [{ effector: 'hand', position: [7, 7, 0] }, { effector: 'hand', quaternion: [0, 0, 0, 0] }],
+    [
+      { effector: 'hand', position: [7, 7, 0] },
+      { effector: 'hand', quaternion: [0, 0, 0, 0] },
+    ],
   ];
   for (const targets of refusals) {
     assert.throws(() => solver.setTargets(targets), /^Error: targets\[1\]\./);

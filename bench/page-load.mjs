@@ -50,6 +50,7 @@ export const shareHash = (scene) =>
   `#scene=${LZString.compressToEncodedURIComponent(JSON.stringify({ scene, mode: 'fk' }))}`;
 
 const SCENES = {
+  chain10: () => chainScene(10), // the baseline: what any scene costs the page here
   chain1000: () => chainScene(1000),
   chain10000: () => chainScene(10000),
   tree10000: () => treeScene(10000),

@@ -164,7 +164,7 @@ test('a 10,000-link scene: a notice while it loads, one load, capped labels, sli
   await page.close();
 });
 
-test('below LINES_FROM_LINKS nothing changes: a 1,500-link chain keeps its coarse meshes and multisampling', async () => {
+test('below LINES_FROM_LINKS a big chain keeps its coarse meshes (1,500 links), drawn without multisampling', async () => {
   const n = 1500;
   const scene = {
     ...SCENE,
@@ -185,7 +185,7 @@ test('below LINES_FROM_LINKS nothing changes: a 1,500-link chain keeps its coars
   const antialias = await page.evaluate(
     () => document.querySelector('#viewport canvas').getContext('webgl2').getContextAttributes().antialias,
   );
-  assert.equal(antialias, true);
+  assert.equal(antialias, false, 'big figures are drawn without multisampling (scene-view.js says why)');
   await page.close();
 });
 

@@ -5,7 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { CSS2DRenderer, CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { ChainFigure, measureScene, niceCeil, LINES_FROM_LINKS } from './chain-figure.js';
+import { ChainFigure, measureScene, niceCeil, COARSE_FROM_LINKS } from './chain-figure.js';
 import './view-labels.css';
 
 export const OVERLAY_COLORS = {
@@ -269,10 +269,11 @@ export class SceneView extends EventTarget {
   }
 
   /**
-   * Multisampling on or off: a new WebGL context (the canvas is swapped, the controls follow it). A 'lines' figure
-   * (chain-figure.js: LINES_FROM_LINKS) is drawn without it: software WebGL (SwiftShader) rasterizes every sample, and
-   * 10,000 dots and segments took it 80 to 250 ms a frame with 4x multisampling and 2 ms without; one-pixel lines
-   * and dots gain little from it. A view given a renderer keeps it as it is.
+   * Multisampling on or off: a new WebGL context (the canvas is swapped, the controls follow it). A big scene's figure
+   * (chain-figure.js: COARSE_FROM_LINKS, coarse meshes, then lines and dots) is drawn without it: software WebGL
+   * (SwiftShader) rasterizes every sample, and with 4x multisampling 10,000 dots and segments took it 80 to 250 ms a
+   * frame (2 ms without), a 1,000-link chain's coarse meshes 0.9 s for the first frame; its small bones gain little
+   * from it. A view given a renderer keeps it as it is.
    */
   #useAntialias(on) {
     if (!this.#ownRenderer || this.renderer.getContextAttributes()?.antialias === on) return;
@@ -289,7 +290,7 @@ export class SceneView extends EventTarget {
 
   /** Rebuilds the figure for a newly loaded scene; `frame` points the camera at it. */
   setScene(scene, fk, { frame = false } = {}) {
-    this.#useAntialias(scene.links.length < LINES_FROM_LINKS);
+    this.#useAntialias(scene.links.length < COARSE_FROM_LINKS);
     this.figure?.dispose();
     this.clearGhosts();
     for (const key of Object.keys(this.extra)) this.setOverlay(key, null);

@@ -26,12 +26,10 @@ try {
 }
 const ik = await loadIkplay();
 const run = jsFaceLoop(ik, set, { method, passes, warmup });
-console.log(
-  `${set.scene.name ?? 'set'}, ${method}, ${run.targets} targets after ${warmup} warm-up; µs, medians per target`,
-);
+console.log(`${set.scene.name ?? 'set'}, ${method}, ${run.targets} targets after ${warmup} warm-up; µs per target`);
 run.passes.forEach((p, i) => {
-  const phases = ['setTargets', 'reset', 'solve', 'loop'].map((k) => `${k} ${p[k].toFixed(2)}`).join(', ');
-  console.log(
-    `pass ${i + 1}: ${phases}; in-module ${p.inModule.toFixed(2)}; overhead (loop minus in-module, same target) ${p.overhead.toFixed(2)}`,
-  );
+  const figures = [p.loop, p.inModule, p.overhead].map((v) => v.toFixed(2));
+  console.log(`pass ${i + 1}: loop ${figures[0]}, in-module ${figures[1]}, overhead ${figures[2]} (middle means)`);
 });
+const phases = Object.entries(run.phases).map(([k, v]) => `${k} ${v.toFixed(2)}`);
+console.log(`each call timed alone (medians): ${phases.join(', ')}`);

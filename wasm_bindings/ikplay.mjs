@@ -170,11 +170,13 @@ export function createApi(rawCore) {
       console.warn('ikplay: a scene or solver was garbage-collected without dispose(); its memory has been freed now');
     }
   });
-  let defaults;
-  const solverDefaults = () => (defaults ??= JSON.parse(core.defaultSolverOptions()));
-  let methods;
-  const methodTable = () => (methods ??= JSON.parse(core.solverMethods()));
-  let jointTypes;
+  // Read once, now, while the heap is empty: their writers build small JSON documents (whose destructors allocate),
+  // which a first call on a full heap could not undo.
+  const defaults = JSON.parse(core.defaultSolverOptions());
+  const solverDefaults = () => defaults;
+  const methods = JSON.parse(core.solverMethods());
+  const methodTable = () => methods;
+  const jointTypes = core.jointTypes();
 
   /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
   class Solver {
@@ -713,7 +715,7 @@ export function createApi(rawCore) {
     },
     /** The joint types: { name, values, angular, periodic, defaultRange: [lo, hi], parameters } each. */
     get jointTypes() {
-      return (jointTypes ??= core.jointTypes());
+      return jointTypes;
     },
     /** Every solver parameter with its default. */
     get solverDefaults() {

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/goals_json.hpp"
@@ -173,23 +176,61 @@ BenchmarkSummary summarizeBenchmark(const std::string& solver, const std::vector
   return summary;
 }
 
+namespace {
+
+// The results are written as text, not built as a JSON document: runBenchmark may run on a nearly full heap, and
+// nlohmann's destructor of a non-empty array or object allocates and is noexcept (scene.cpp's SceneWriter says more),
+// so a document cut short there was std::terminate. Here a failure is the text's growth throwing bad_alloc. Numbers
+// with 17 significant digits read back as the same double; the only strings are status and method names (plain
+// ASCII identifiers from the core's tables, nothing to escape).
+void appendNumber(std::string& out, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  out += text;
+}
+
+void appendMember(std::string& out, const char* key, double value) {
+  out += '"';
+  out += key;
+  out += "\":";
+  appendNumber(out, value);
+}
+
+}  // namespace
+
 std::string benchmarkSummaryJson(const BenchmarkSummary& summary) {
-  const Json document = {{"solver", summary.solver},
-                         {"n", summary.n},
-                         {"success", summary.success},
-                         {"median_us", summary.medianUs},
-                         {"mean_us", summary.meanUs},
-                         {"p95_us", summary.p95Us},
-                         {"median_iterations", summary.medianIterations}};
-  return document.dump();
+  std::string out = "{\"solver\":\"" + summary.solver + "\",";
+  appendMember(out, "n", summary.n);
+  for (const auto& [key, value] : {std::pair{",\"success", summary.success},
+                                   {",\"median_us", summary.medianUs},
+                                   {",\"mean_us", summary.meanUs},
+                                   {",\"p95_us", summary.p95Us},
+                                   {",\"median_iterations", summary.medianIterations}}) {
+    out += key;
+    out += "\":";
+    appendNumber(out, value);
+  }
+  out += '}';
+  return out;
 }
 
 std::string benchmarkSolutionsJson(const std::vector<BenchmarkSolution>& solutions) {
-  Json list = Json::array();
-  for (const BenchmarkSolution& solution : solutions) {
-    list.push_back({{"status", statusName(solution.status)}, {"pose", solution.pose}, {"us", solution.us}});
+  std::string out = "{\"solutions\":[";
+  for (size_t i = 0; i < solutions.size(); ++i) {
+    const BenchmarkSolution& solution = solutions[i];
+    out += i ? ",{\"status\":\"" : "{\"status\":\"";
+    out += statusName(solution.status);
+    out += "\",\"pose\":[";
+    for (size_t j = 0; j < solution.pose.size(); ++j) {
+      if (j) out += ',';
+      appendNumber(out, solution.pose[j]);
+    }
+    out += "],";
+    appendMember(out, "us", solution.us);
+    out += '}';
   }
-  return Json({{"solutions", list}}).dump();
+  out += "]}";
+  return out;
 }
 
 }  // namespace ikplay

@@ -125,8 +125,34 @@ TEST(BenchmarkSet, RoundTripsAndScoresSolutionsByForwardKinematics) {
   const BenchmarkSummary summary = summarizeBenchmark("lm", solutions);
   EXPECT_EQ(summary.n, 2);
   EXPECT_EQ(summary.success, 1.0);
-  EXPECT_NE(benchmarkSummaryJson(summary).find("\"median_iterations\""), std::string::npos);
-  EXPECT_NE(benchmarkSolutionsJson(solutions).find("\"converged\""), std::string::npos);
+  // Written as text (no document built): nlohmann reads it back to the very values, in the order it would write them.
+  const nlohmann::ordered_json summaryRead = nlohmann::ordered_json::parse(benchmarkSummaryJson(summary));
+  const nlohmann::ordered_json summaryBuilt = {{"solver", "lm"},
+                                               {"n", 2},
+                                               {"success", 1.0},
+                                               {"median_us", summary.medianUs},
+                                               {"mean_us", summary.meanUs},
+                                               {"p95_us", summary.p95Us},
+                                               {"median_iterations", summary.medianIterations}};
+  ASSERT_EQ(summaryRead.size(), summaryBuilt.size());
+  auto read = summaryRead.begin();
+  for (auto built = summaryBuilt.begin(); built != summaryBuilt.end(); ++built, ++read) {
+    EXPECT_EQ(read.key(), built.key());
+    if (built->is_string()) {
+      EXPECT_EQ(*read, *built);
+    } else {
+      EXPECT_EQ(read->get<double>(), built->get<double>()) << built.key();
+    }
+  }
+  const nlohmann::ordered_json solutionsRead = nlohmann::ordered_json::parse(benchmarkSolutionsJson(solutions));
+  ASSERT_EQ(solutionsRead.at("solutions").size(), 2u);
+  for (size_t i = 0; i < solutions.size(); ++i) {
+    const nlohmann::ordered_json& s = solutionsRead["solutions"][i];
+    EXPECT_EQ(s.at("status"), "converged");
+    EXPECT_EQ(s.at("pose").get<std::vector<double>>(), solutions[i].pose);  // exactly: 17 digits round-trip
+    EXPECT_EQ(s.at("us").get<double>(), solutions[i].us);
+  }
+  EXPECT_EQ(nlohmann::ordered_json::parse(benchmarkSolutionsJson({})).dump(), R"({"solutions":[]})");
   EXPECT_EQ(errorOf([&] { parseBenchmarkSet(R"({"scene": {}, "seed": [], "targets": []})"); }).rfind("scene", 0), 0u);
 }
 

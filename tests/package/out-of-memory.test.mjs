@@ -116,6 +116,27 @@ test('a heap filled to its limit: allocation failures are Errors naming the work
     if (worksOrOutOfMemory(`toJSON among small scenes, try ${i + 1}`, () => scene.toJSON()) === undefined) refused++;
   }
   t.diagnostic(`${refused} of 20 toJSON calls on the full heap failed as Errors, the module usable after each`);
+  // runBenchmark as the room grows (5 small scenes disposed before each try): its results (3,000 solutions) were
+  // built as nlohmann documents, whose destructors allocate (as above); now written as text. Each try fails as an
+  // Error naming the work, until one returns every solution.
+  const set = {
+    scene: twoLink(),
+    seed: [0.1, 0.1],
+    targets: Array.from({ length: 3000 }, (_, i) => ({ position: [1 + 0.0001 * i, 0.5, 0] })),
+    positionOnly: true,
+  };
+  let benchRefused = 0;
+  while (fillers.length > 500) {
+    for (const filler of fillers.splice(-5)) filler.dispose();
+    const run = worksOrOutOfMemory(`runBenchmark, ${fillers.length} small scenes left`, () => ik.runBenchmark(set));
+    if (run === undefined) benchRefused++;
+    else {
+      assert.equal(run.solutions.length, 3000);
+      break;
+    }
+  }
+  t.diagnostic(`${benchRefused} runBenchmark calls of 3,000 targets refused before one fitted`);
+  assert.ok(benchRefused > 0, 'the first runBenchmark fitted (this part tests nothing)');
   // Reading on a heap with a little more room each time (25 small scenes disposed before each try): a 2,000-link
   // chain (240 kB of text) whose text fits and whose document at first does not. While the reader built the document
   // with nlohmann's builder, an object growing copied its members and destroyed the old ones (those destructors

@@ -1,7 +1,11 @@
 # The WebAssembly module: the core plus the embind layer, emitted as an ES module and its .wasm into
 # wasm_bindings/dist/, where the package's JS face loads it.
-# Emscripten's link step runs acorn from Debian's node modules, which the system Node does not search by itself.
-set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs)
+# Emscripten's link step runs acorn from Debian's node modules, which the system Node does not search by itself. Its
+# PATH is the system's alone: under `npm test` or `npm start` node_modules/.bin comes first, and there the binaryen npm
+# package's tools (wasm-opt, wasm-metadce: version 132, a devDependency for the step below) took the place of Debian's
+# 108 in Emscripten's own passes: the glue then expected unminified import and export names from a module that had
+# minified ones ("Import #0 module="a" function="F" error: function import requires a callable").
+set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs PATH=/usr/bin:/bin)
 
 set(IKPLAY_WASM_OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/dist CACHE PATH "Where the module is written (the package loads it from dist/)")
 file(GLOB IKPLAY_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

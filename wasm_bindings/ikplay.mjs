@@ -173,9 +173,7 @@ export function createApi(rawCore) {
   // Read once, now, while the heap is empty: their writers build small JSON documents (whose destructors allocate),
   // which a first call on a full heap could not undo.
   const defaults = JSON.parse(core.defaultSolverOptions());
-  const solverDefaults = () => defaults;
   const methods = JSON.parse(core.solverMethods());
-  const methodTable = () => methods;
   const jointTypes = core.jointTypes();
 
   /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
@@ -241,14 +239,14 @@ export function createApi(rawCore) {
     }
 
     get method() {
-      return this.#options.method ?? solverDefaults().method;
+      return this.#options.method ?? defaults.method;
     }
 
     /** The parameters in force: the method's own defaults (lm's time budget, say) overlaid with what was set. */
     get options() {
-      const method = methodTable().find((m) => m.name === this.method);
+      const method = methods.find((m) => m.name === this.method);
       const own = Object.fromEntries((method?.parameters ?? []).map((p) => [p.name, p.default]));
-      return { ...solverDefaults(), ...own, ...this.#options };
+      return { ...defaults, ...own, ...this.#options };
     }
 
     get targets() {
@@ -711,7 +709,7 @@ export function createApi(rawCore) {
     statusNames: STATUS_NAMES,
     /** The method table: name, label, summary, formulas, supports, parameters with defaults, ranges and docs. */
     get solverMethods() {
-      return methodTable();
+      return methods;
     },
     /** The joint types: { name, values, angular, periodic, defaultRange: [lo, hi], parameters } each. */
     get jointTypes() {
@@ -719,7 +717,7 @@ export function createApi(rawCore) {
     },
     /** Every solver parameter with its default. */
     get solverDefaults() {
-      return solverDefaults();
+      return defaults;
     },
     /** Runs a benchmark set (see README) in the module; returns { summary, solutions } as parsed JSON. */
     runBenchmark(set) {

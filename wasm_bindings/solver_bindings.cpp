@@ -160,19 +160,6 @@ class SolverHandle {
   // This object's address, for the plain exports below (JS keeps it beside the handle).
   unsigned address() const { return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(this)); }
 
-  // New targets; with keepPose the solver continues from where it is (a target dragged while playing), else it
-  // goes back to its start pose. The start pose is not changed either way; a refused set changes nothing.
-  void setGoals(const std::string& goalsJson, bool keepPose) {
-    guarded([&] {
-      std::vector<Goal> goals = parseGoals(solver_.model(), goalsJson);
-      if (keepPose) {
-        solver_.setGoals(std::move(goals), solver_.pose());
-      } else {
-        solver_.setGoals(std::move(goals));
-      }
-    });
-  }
-
   // The scratch area's address in the heap (bytes), with room for at least `size` doubles. Only this call and
   // solveInto move it; memory growth does not (JS reads it through the current HEAPF64).
   unsigned scratch(int size) {
@@ -183,7 +170,9 @@ class SolverHandle {
     });
   }
 
-  // setGoals from `count` packed targets in the scratch area (kGoalStride each).
+  // New targets: `count` packed in the scratch area (kGoalStride each). With keepPose the solver continues from where
+  // it is (a target dragged while playing), else it goes back to its start pose, which is not changed either way; a
+  // refused set changes nothing.
   void setGoalsPacked(int count, bool keepPose) {
     guarded([&] {
       if (count < 0 || static_cast<size_t>(count) * kGoalStride > scratch_.size()) {
@@ -371,11 +360,8 @@ EMSCRIPTEN_BINDINGS(ikplay_solver) {
       .function("report", &SolverHandle::report)
       .function("solve", &SolverHandle::solve)
       .function("reset", &SolverHandle::reset)
-      .function("setGoals", &SolverHandle::setGoals)
       .function("scratch", &SolverHandle::scratch)
       .function("address", &SolverHandle::address)
-      .function("setGoalsPacked", &SolverHandle::setGoalsPacked)
-      .function("solveInto", &SolverHandle::solveInto)
       .function("reasonText", &SolverHandle::reasonText)
       .function("solveMany", &SolverHandle::solveMany)
       .function("pose", &SolverHandle::pose)

@@ -17,8 +17,9 @@ test('every method reaches a reachable two-link target, as forward kinematics of
   const target = [0.9, 0.8, 0];
   const scene = ik.loadScene(withTarget(twoLink(), { effector: 'hand', position: target }));
   for (const { name: method } of ik.solverMethods) {
-    // pinv is started away from the stretched-out (singular) default pose.
-    const solver = scene.createSolver({ method, pose: [0.3, 0.5] });
+    // pinv is started away from the stretched-out (singular) default pose. The time budget is the longest allowed so
+    // the outcome never depends on the machine's speed (a loaded machine timed a slow method out once).
+    const solver = scene.createSolver({ method, pose: [0.3, 0.5], timeBudgetMs: 60000 });
     const result = solver.solve();
     assert.equal(result.status, 'converged', method);
     const hand = scene.frames(result.pose).effectors[0].position;

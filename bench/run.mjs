@@ -710,10 +710,11 @@ ${
 
 bench/js-face-loop.mjs: the loop a user writes through the package, \`setTargets\` + \`reset()\` + \`solve()\` per target
 (${JS_FACE_SET}, lm's defaults, from the set's seed), after a ${jsFace[0].warmup}-target warm-up on a module that had run
-nothing else; each pass alternates with the in-module loop (\`runBenchmark\`, timed inside the module) on the same
-targets. Per target, the mean of the middle half of the targets' times (robust to the few targets lm restarts on and
-to preemption; it averages Chromium's 5 µs timer steps out); overhead: the same mean of the loop's time minus the
-in-module time, target by target.
+nothing else; each pass alternates with the in-module loop (\`runBenchmark\`, timed inside the module: \`reset\` +
+\`solve\`, its \`setGoals\` untimed) on the same targets, in chunks of ${jsFace[0].chunk} targets. Per target, the mean
+of the middle half of the targets' times (robust to the few targets lm restarts on and to preemption; it averages
+Chromium's 5 µs timer steps out); overhead: the same mean of the loop's time minus the in-module time, target by
+target.
 
 ${jsFaceTable(jsFace)}
 

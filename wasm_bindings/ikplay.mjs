@@ -41,6 +41,35 @@ function writeVector(value, n, field, out, at) {
   throw new Error(`${field}: must be ${n} numbers (an array, a typed array or {${COMPONENTS.slice(0, n).join(', ')}})`);
 }
 
+/**
+ * writeVector's per-target fast path for 3 or 4 numbers: writes `value` when it is one of the forms writeVector reads
+ * and says whether it was, building no text (a field's name is made only for an error, by writeVector on the same
+ * value). Straight-line code: the first few hundred targets run before the engine optimises it, at a cost per bytecode.
+ */
+function packVector(value, n, out, at) {
+  if (value === null || typeof value !== 'object') return false;
+  let a, b, c, d;
+  const length = value.length;
+  if (length === undefined) {
+    a = value.x;
+    b = value.y;
+    c = value.z;
+    d = n === 4 ? value.w : 0;
+  } else {
+    if (length !== n) return false;
+    a = value[0];
+    b = value[1];
+    c = value[2];
+    d = n === 4 ? value[3] : 0;
+  }
+  if (typeof a !== 'number' || typeof b !== 'number' || typeof c !== 'number' || typeof d !== 'number') return false;
+  out[at] = a;
+  out[at + 1] = b;
+  out[at + 2] = c;
+  if (n === 4) out[at + 3] = d;
+  return true;
+}
+
 /** An n-vector from any of the forms writeVector reads, as a Float64Array. */
 export function readVector(value, n, field) {
   const out = new Float64Array(n);
@@ -118,40 +147,42 @@ function writePose(pose, dof, field, heap, base) {
   heap.set(pose, base);
 }
 
-/** Packs targets[i] into GOAL_STRIDE numbers at `at`; the core then checks the numbers (checkGoal). */
-function packTarget(target, i, scene, out, at) {
-  const field = `targets[${i}]`;
+/**
+ * Packs targets[i] into GOAL_STRIDE numbers at `at`; the core then checks the numbers (checkGoal). It runs once per
+ * target of every setTargets, so a field's name ("targets[0].position") is built only for the error that needs it.
+ */
+function packTarget(target, i, effectorIndices, out, at) {
   if (target === null || typeof target !== 'object' || Array.isArray(target)) {
-    throw new Error(`${field}: must be an object`);
+    throw new Error(`targets[${i}]: must be an object`);
   }
   for (const key in target) {
-    if (!TARGET_KEYS.has(key)) {
-      throw new Error(`${field}: unknown key "${key}" (allowed: ${[...TARGET_KEYS].join(', ')})`);
+    if (key !== 'effector' && key !== 'position' && key !== 'quaternion' && key !== 'weight' && key !== 'enabled') {
+      throw new Error(`targets[${i}]: unknown key "${key}" (allowed: ${[...TARGET_KEYS].join(', ')})`);
     }
   }
   const { effector, position, quaternion, weight = 1, enabled = true } = target;
   if (effector === undefined) {
-    if (!scene.effectors.length) throw new Error(`${field}: the scene has no effectors`);
+    if (!effectorIndices.size) throw new Error(`targets[${i}]: the scene has no effectors`);
     out[at] = 0;
   } else if (typeof effector !== 'string') {
-    throw new Error(`${field}.effector: must be a string`);
+    throw new Error(`targets[${i}].effector: must be a string`);
   } else {
-    const index = scene.effectorIndex(effector);
-    if (index < 0) throw new Error(`${field}.effector: unknown effector "${effector}"`);
+    const index = effectorIndices.get(effector);
+    if (index === undefined) throw new Error(`targets[${i}].effector: unknown effector "${effector}"`);
     out[at] = index;
   }
   let flags = 0;
   if (position !== undefined) {
-    writeVector(position, 3, `${field}.position`, out, at + 2);
+    if (!packVector(position, 3, out, at + 2)) writeVector(position, 3, `targets[${i}].position`, out, at + 2);
     flags |= HAS_POSITION;
   }
   if (quaternion !== undefined) {
-    writeVector(quaternion, 4, `${field}.quaternion`, out, at + 5);
+    if (!packVector(quaternion, 4, out, at + 5)) writeVector(quaternion, 4, `targets[${i}].quaternion`, out, at + 5);
     flags |= HAS_QUATERNION;
   }
-  if (!flags) throw new Error(`${field}: needs a position or a quaternion`);
-  if (typeof weight !== 'number') throw new Error(`${field}.weight: must be a number`);
-  if (typeof enabled !== 'boolean') throw new Error(`${field}.enabled: must be true or false`);
+  if (!flags) throw new Error(`targets[${i}]: needs a position or a quaternion`);
+  if (typeof weight !== 'number') throw new Error(`targets[${i}].weight: must be a number`);
+  if (typeof enabled !== 'boolean') throw new Error(`targets[${i}].enabled: must be true or false`);
   out[at + 1] = flags | (enabled ? ENABLED : 0);
   out[at + 9] = weight;
 }
@@ -159,6 +190,36 @@ function packTarget(target, i, scene, out, at) {
 export function createApi(rawCore) {
   const core = throwingCore(rawCore);
   const STATUS_NAMES = Object.freeze(core.statusNames());
+  // The per-target calls' path (setTargets, reset, solve: issue 11's goal is at most 3 µs per target beside the solve)
+  // reads no property of the Emscripten module, whose hundreds of properties make each lookup a slow one: the heap's
+  // views are kept here and fetched again only once the memory has grown (growing detaches the old buffer, whose views
+  // then have length 0), the call-error flag is read in place (boundary.mjs throws its Error), and the plain exports
+  // are called as the WebAssembly functions themselves. The glue's export is a stub until its first call, which
+  // replaces it by the function; each entry here is a stub of its own that takes the function after that call.
+  let heapF64 = rawCore.HEAPF64;
+  let heap32 = rawCore.HEAP32;
+  const f64 = () => (heapF64.length ? heapF64 : (heapF64 = rawCore.HEAPF64));
+  const i32 = () => (heap32.length ? heap32 : (heap32 = rawCore.HEAP32));
+  const errorFlag = rawCore.callErrorBlock() >>> 2; // CallError::Block's `pending`, as an index into HEAP32
+  // After a plain export: `if (heap32[errorFlag] !== 0) raiseIfFailed()`, one load on the path of a call that
+  // succeeded (a view the memory's growth detached reads undefined, and this then looks again in the current view).
+  const raiseIfFailed = () => {
+    if (i32()[errorFlag] !== 0) core.raise();
+  };
+  const plain = {};
+  for (const [key, name] of [
+    ['setGoalsPacked', '_ikplay_solver_set_goals_packed'],
+    ['reset', '_ikplay_solver_reset'],
+    ['solveInto', '_ikplay_solver_solve_into'],
+  ]) {
+    plain[key] = (...args) => {
+      try {
+        return rawCore[name](...args);
+      } finally {
+        plain[key] = rawCore[name];
+      }
+    };
+  }
   // The safety net for scenes and solvers dropped without dispose(): their core objects are freed once the garbage
   // collector has taken the JS object (at some later time, or never before exit), said once in development.
   let toldOfDrop = false;
@@ -180,13 +241,18 @@ export function createApi(rawCore) {
   class Solver {
     #scene;
     #handle;
-    #targets; // as given at construction, or null once setTargets has packed new ones into #packedTargets
-    #packedTargets = null;
+    #targets; // as given at construction, or null once setTargets has packed new ones into #packed
+    #packed = null; // the targets in force as setTargets packed them (GOAL_STRIDE numbers each)
     #options;
     #start;
-    // Targets are packed in JS before they are copied into the heap, into the buffer #packedTargets does not hold
-    // (a refused set leaves the targets in force intact; no allocation per set).
-    #buffers = [new Float64Array(GOAL_STRIDE), new Float64Array(GOAL_STRIDE)];
+    // Targets are packed in JS before they are copied into the heap (a getter of a target's vector may call into the
+    // module, which could grow the memory or move this scratch area), into this buffer, which is not #packed: a
+    // refused set leaves the targets in force intact. The two swap on success; a set allocates only when the number of
+    // targets changes.
+    #spare = null;
+    #dof;
+    #effectorNames; // by index, for the errors a solve reports
+    #effectorIndices; // the scene's effector names to their indices, for setTargets
     #self = 0; // the core object's address, for the plain exports of the per-target calls (solver_bindings.cpp)
     #address = 0; // the handle's scratch area (bytes), where packed targets go and results come from
     #capacity = 0; // its size in doubles
@@ -198,6 +264,9 @@ export function createApi(rawCore) {
       this.#targets = structuredClone(targets ?? section.targets ?? []);
       this.#options = { ...(section.solver ?? {}), ...options };
       this.#start = poseArray(pose, 'pose') ?? scene.defaultPose();
+      this.#dof = scene.dof;
+      this.#effectorNames = scene.effectors.map((e) => e.name);
+      this.#effectorIndices = new Map(this.#effectorNames.map((name, i) => [name, i]));
       this.#rebuild();
     }
 
@@ -232,12 +301,6 @@ export function createApi(rawCore) {
       return this.#handle;
     }
 
-    /** The core object's address for the plain exports, once it is known not disposed. */
-    #live() {
-      if (!this.#handle) throw new Error('solver: used after dispose()');
-      return this.#self;
-    }
-
     get method() {
       return this.#options.method ?? defaults.method;
     }
@@ -250,13 +313,13 @@ export function createApi(rawCore) {
     }
 
     get targets() {
-      if (!this.#packedTargets) return structuredClone(this.#targets);
-      const p = this.#packedTargets;
-      const names = this.#scene.effectors;
+      if (!this.#packed) return structuredClone(this.#targets);
+      const p = this.#packed;
+      const names = this.#effectorNames;
       const out = [];
       for (let at = 0; at < p.length; at += GOAL_STRIDE) {
         const flags = p[at + 1];
-        const target = { effector: names[p[at]].name };
+        const target = { effector: names[p[at]] };
         if (flags & HAS_POSITION) target.position = Array.from(p.subarray(at + 2, at + 5));
         if (flags & HAS_QUATERNION) target.quaternion = Array.from(p.subarray(at + 5, at + 9));
         target.weight = p[at + 9];
@@ -286,27 +349,32 @@ export function createApi(rawCore) {
     solve() {
       // One crossing: the binding packs the result into the scratch area, read here from the current heap view.
       // The area only grows, so the capacity known stays a lower bound when it moves.
-      this.#address = core.raise(core._ikplay_solver_solve_into(this.#live()));
-      const base = this.#address / 8;
-      const heap = core.HEAPF64;
-      const dof = this.#scene.dof;
-      const reasonIndex = heap[base + 1];
-      const goals = heap[base + 6];
-      const solutions = heap[base + 7];
+      if (!this.#handle) throw new Error('solver: used after dispose()');
+      const address = plain.solveInto(this.#self);
+      if (heap32[errorFlag] !== 0) raiseIfFailed();
+      this.#address = address;
+      const heap = heapF64.length ? heapF64 : f64();
+      const base = address >>> 3;
+      const dof = this.#dof;
+      // Counts and indices as small integers (`| 0`): read from the heap they are doubles, and an array indexed by a
+      // double, or made with a double length, takes the engine's slow path until it has optimised this code.
+      const goals = heap[base + 6] | 0;
+      const solutions = heap[base + 7] | 0;
       let at = base + RESULT_HEADER;
+      // Copies by the typed arrays' own builtins, which cost the same before the engine has optimised this code.
       const pose = heap.slice(at, at + dof);
       const lastPose = heap.slice(at + dof, at + 2 * dof);
       at += 2 * dof;
-      const names = this.#scene.effectors;
+      const names = this.#effectorNames;
       const errors = new Array(goals);
       for (let g = 0; g < goals; g++, at += 3) {
-        errors[g] = { effector: names[heap[at]].name, position: heap[at + 1], orientation: heap[at + 2] };
+        errors[g] = { effector: names[heap[at] | 0], position: heap[at + 1], orientation: heap[at + 2] };
       }
       const elbows = new Array(solutions);
       for (let k = 0; k < solutions; k++, at += dof) elbows[k] = heap.slice(at, at + dof);
       const result = {
-        status: STATUS_NAMES[heap[base]],
-        reason: this.#reason(reasonIndex),
+        status: STATUS_NAMES[heap[base] | 0],
+        reason: this.#reason(heap[base + 1] | 0),
         iterations: heap[base + 2],
         restarts: heap[base + 3],
         error: heap[base + 4],
@@ -329,7 +397,10 @@ export function createApi(rawCore) {
     /** Back to the start pose (or to `pose`, which becomes the start); iteration 0, trace cleared. */
     reset(pose) {
       if (pose === undefined) {
-        return core.raise(core._ikplay_solver_reset(this.#live())); // the core keeps the start pose
+        if (!this.#handle) throw new Error('solver: used after dispose()');
+        plain.reset(this.#self); // the core keeps the start pose
+        if (heap32[errorFlag] !== 0) raiseIfFailed();
+        return;
       }
       this.#start = poseArray(pose, 'pose');
       this.handle.reset(this.#start);
@@ -352,22 +423,26 @@ export function createApi(rawCore) {
     }
 
     /** New targets; by default the solver goes on from its current pose (a target dragged while playing). */
-    setTargets(targets, { keepPose = true } = {}) {
+    setTargets(targets, options) {
+      let keepPose = true;
+      if (options !== undefined) ({ keepPose = true } = options);
       if (!Array.isArray(targets)) throw new Error('targets: must be an array');
-      const size = targets.length * GOAL_STRIDE;
-      const spare = this.#buffers[0].buffer === this.#packedTargets?.buffer ? 1 : 0;
-      if (this.#buffers[spare].length < size) this.#buffers[spare] = new Float64Array(size);
-      const packed = this.#buffers[spare];
-      for (let i = 0; i < targets.length; i++) packTarget(targets[i], i, this.#scene, packed, i * GOAL_STRIDE);
-      const handle = this.handle;
+      const count = targets.length;
+      const size = count * GOAL_STRIDE;
+      let packed = this.#spare;
+      if (packed === null || packed.length !== size) packed = new Float64Array(size);
+      const indices = this.#effectorIndices;
+      for (let i = 0; i < count; i++) packTarget(targets[i], i, indices, packed, i * GOAL_STRIDE);
+      if (!this.#handle) throw new Error('solver: used after dispose()');
       if (this.#capacity < size) {
-        this.#address = handle.scratch(size);
+        this.#address = this.#handle.scratch(size);
         this.#capacity = size;
       }
-      const used = packed.subarray(0, size);
-      core.HEAPF64.set(used, this.#address / 8);
-      core.raise(core._ikplay_solver_set_goals_packed(this.#live(), targets.length, keepPose ? 1 : 0));
-      this.#packedTargets = used;
+      (heapF64.length ? heapF64 : f64()).set(packed, this.#address >>> 3);
+      plain.setGoalsPacked(this.#self, count, keepPose ? 1 : 0);
+      if (heap32[errorFlag] !== 0) raiseIfFailed();
+      this.#spare = this.#packed;
+      this.#packed = packed;
       this.#targets = null;
     }
 
@@ -769,6 +844,10 @@ function warmUp(api) {
         ...(supports.orientation ? { quaternion: [0, 0, 0, 1] } : {}),
       };
       const solver = scene.createSolver({ method: name, targets: [target], maxIterations: 20, timeBudgetMs: 0 });
+      solver.solve();
+      // The per-target calls once each, so their exports are resolved (createApi's `plain`) before the first loop.
+      solver.setTargets([target]);
+      solver.reset();
       solver.solve();
       solver.dispose();
     }

@@ -80,6 +80,59 @@ TEST(TaskSpaceSteps, LmTrialIsTheTextbookStepWithMoreRowsThanJoints) {
   expectFirstTrialIsTheTextbookStep(model, {positionGoal(0, data.effectors[0].translation + glm::dvec3(0.01))}, pose);
 }
 
+// A tree of revolute joints with random axes: a spine of `spine` joints, then `branches` branches of `branchJoints`
+// joints from its top, each ending in an effector. A branch joint's Jacobian column is non-zero only in its own
+// effector's rows, so J J^T has the block structure the task-space solve exploits.
+Model randomTree(std::mt19937& rng, int spine, int branches, int branchJoints) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto joint = [&] {
+    Joint j;
+    j.type = JointType::Revolute;
+    j.axis = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)));
+    return j;
+  };
+  Model model;
+  int top = -1;
+  for (int i = 0; i < spine; ++i) {
+    top = model.addLink("s" + std::to_string(i), top, translation({0.0, 0.0, i == 0 ? 0.0 : 0.3}), joint());
+  }
+  for (int b = 0; b < branches; ++b) {
+    int parent = top;
+    for (int i = 0; i < branchJoints; ++i) {
+      const glm::dvec3 offset = i == 0 ? glm::dvec3(0.1 * unit(rng), 0.1 * unit(rng), 0.1) : glm::dvec3(0.0, 0.0, 0.2);
+      parent = model.addLink("b" + std::to_string(b) + "j" + std::to_string(i), parent, translation(offset), joint());
+    }
+    model.addEffector("hand" + std::to_string(b), parent, {0.0, 0.0, 0.2});
+  }
+  return model;
+}
+
+// A position goal per effector, each 0.02 from where the pose puts it.
+std::vector<Goal> nearbyGoals(const Model& model, const std::vector<double>& pose) {
+  KinematicsData data;
+  forwardKinematics(model, pose, data);
+  std::vector<Goal> goals;
+  for (int e = 0; e < static_cast<int>(model.effectors.size()); ++e) {
+    goals.push_back(positionGoal(e, data.effectors[e].translation + glm::dvec3(0.02, -0.01, 0.01 * e)));
+  }
+  return goals;
+}
+
+// Four effectors stack 12 rows: with 19 joints the step is solved in task space (a 12 x 12 system of blocks), with
+// 10 in joint space (10 x 10); both against Eigen's solve of the textbook formula.
+TEST(TaskSpaceSteps, LmTrialIsTheTextbookStepForATreeOfFourEffectors) {
+  std::mt19937 rng(21);
+  for (const int branchJoints : {4, 2}) {
+    const Model model = randomTree(rng, branchJoints == 4 ? 3 : 2, 4, branchJoints);
+    ASSERT_EQ(model.dof(), branchJoints == 4 ? 19 : 10);
+    for (int trial = 0; trial < 5; ++trial) {
+      const std::vector<double> pose = fixtures::randomPose(model, rng, 1.0);
+      SCOPED_TRACE("branch joints " + std::to_string(branchJoints) + ", trial " + std::to_string(trial));
+      expectFirstTrialIsTheTextbookStep(model, nearbyGoals(model, pose), pose);
+    }
+  }
+}
+
 // One goal of weight 1 and the same goal twice at weight 1/2 have the same J^T J and J^T e, so the same lm steps;
 // with 5 joints the first has 3 rows (task space) and the second 6 (joint space). Limits make the active set hold
 // joints on the way, in both.

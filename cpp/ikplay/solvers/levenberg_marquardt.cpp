@@ -12,27 +12,39 @@
 namespace ikplay {
 namespace {
 
+// GCC 12 at -O3 vectorizes the few-element loops of choleskySolve (order-keeping reductions, loop copies behind
+// aliasing checks), and they ran slower than the same loops in scalar code at every size lm solves: 73 ns rather
+// than 44 for a 3 x 3 system, 188 rather than 150 for 6 x 6, 251 rather than 190 for 7 x 7, 540 rather than 442 for
+// the 4-effector tree's 12 x 12 (one run, load 5-7). Clang (the WebAssembly build) has no such attribute.
+#if defined(__GNUC__) && !defined(__clang__)
+#define IKPLAY_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
+#else
+#define IKPLAY_SCALAR_LOOPS
+#endif
+
 // Solves a x = b for a symmetric positive definite `a` by Cholesky, a = U^T U, overwriting the upper triangle of `a`
 // with U and `b` with x; false when `a` is not numerically positive definite. Plain loops: at the 6 or 7 joints of an
 // arm, Eigen's dynamic-size LDLT spent more time in its pivoting and block bookkeeping than in arithmetic. The upper
 // factor keeps every inner loop on one column, contiguous in Eigen's column-major storage (the lower factor's loops
-// strode across columns, and were a fifth of a 4-effector tree's solve).
-bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
+// strode across columns, and were a fifth of a 4-effector tree's solve). U's diagonal is stored as its reciprocals:
+// one division per row instead of one per element of the factor and two per row of the solves, on the dependency
+// chain that bounds a small factorization's time.
+IKPLAY_SCALAR_LOOPS bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
   const int n = static_cast<int>(a.rows());
   double* const data = a.data();
   double* const x = b.data();
   for (int j = 0; j < n; ++j) {
-    const double* uj = data + static_cast<Eigen::Index>(j) * n;  // U(0..j-1, j), then a(j.., j)
+    double* uj = data + static_cast<Eigen::Index>(j) * n;  // U(0..j-1, j), then a(j.., j)
     double pivot = uj[j];
     for (int k = 0; k < j; ++k) pivot -= uj[k] * uj[k];
     if (!(pivot > 0.0)) return false;
-    pivot = std::sqrt(pivot);
-    data[static_cast<Eigen::Index>(j) * n + j] = pivot;
+    const double inverse = 1.0 / std::sqrt(pivot);
+    uj[j] = inverse;
     for (int i = j + 1; i < n; ++i) {
       double* ui = data + static_cast<Eigen::Index>(i) * n;
       double sum = ui[j];
       for (int k = 0; k < j; ++k) sum -= uj[k] * ui[k];
-      ui[j] = sum / pivot;
+      ui[j] = sum * inverse;
     }
   }
   // U^T y = b, then U x = y (by columns of U).
@@ -40,11 +52,11 @@ bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
     const double* ui = data + static_cast<Eigen::Index>(i) * n;
     double sum = x[i];
     for (int k = 0; k < i; ++k) sum -= ui[k] * x[k];
-    x[i] = sum / ui[i];
+    x[i] = sum * ui[i];
   }
   for (int i = n - 1; i >= 0; --i) {
     const double* ui = data + static_cast<Eigen::Index>(i) * n;
-    x[i] /= ui[i];
+    x[i] *= ui[i];
     for (int k = 0; k < i; ++k) x[k] -= ui[k] * x[i];
   }
   return true;
@@ -119,23 +131,28 @@ bool LevenbergMarquardt::solveTaskSpace(const SolverPoint& point) {
     system_ = normal_;
   }
   rhs_ = point.error;
+  // Plain loops over each column's non-zero rows (3 of them for one position goal): Eigen's dynamic-size segments
+  // cost more in their bookkeeping than in the few products.
+  const int rows = static_cast<int>(point.jacobian.rows());
+  const double* const jacobian = point.jacobian.data();
+  double* const rhs = rhs_.data();
   for (int i = 0; i < dof; ++i) {
+    const double* column = jacobian + static_cast<Eigen::Index>(i) * rows;
     if (held_[i]) {
-      const int first = first_[i];
-      const int count = end_[i] - first;
-      if (count <= 0) continue;
-      rhs_.segment(first, count).noalias() -= point.jacobian.col(i).segment(first, count) * step_[i];
-      if (!fromFree) addOuterProduct(-1.0, point.jacobian.col(i).data(), first, end_[i], system_);
+      for (int r = first_[i]; r < end_[i]; ++r) rhs[r] -= column[r] * step_[i];
+      if (!fromFree) addOuterProduct(-1.0, column, first_[i], end_[i], system_);
     } else if (fromFree) {
-      addOuterProduct(1.0, point.jacobian.col(i).data(), first_[i], end_[i], system_);
+      addOuterProduct(1.0, column, first_[i], end_[i], system_);
     }
   }
   system_.diagonal().array() += mu_;
   if (!choleskySolve(system_, rhs_)) return false;
   for (int i = 0; i < dof; ++i) {
     if (held_[i]) continue;
-    const int count = end_[i] - first_[i];
-    step_[i] = count > 0 ? point.jacobian.col(i).segment(first_[i], count).dot(rhs_.segment(first_[i], count)) : 0.0;
+    const double* column = jacobian + static_cast<Eigen::Index>(i) * rows;
+    double sum = 0.0;
+    for (int r = first_[i]; r < end_[i]; ++r) sum += column[r] * rhs[r];
+    step_[i] = sum;
   }
   return true;
 }
@@ -147,19 +164,24 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
   if (dof == 0 || point.error.size() == 0) return Outcome::Stalled;
   // A rejected trial leaves the point where it was, so its gradient (and normal equations) still hold.
   if (!gradientCurrent_) {
-    // Column dot products: a dynamic-size product of 7 or more columns went through Eigen's blocked GEMM.
+    // One pass over J's columns with plain loops: a dynamic-size product of 7 or more columns went through Eigen's
+    // blocked GEMM, and its dynamic-size dot products of 3 or 6 rows cost more in dispatch than in arithmetic.
+    const int rows = static_cast<int>(point.jacobian.rows());
+    const double* const jacobian = point.jacobian.data();
+    const double* const error = point.error.data();
     largestDiagonal_ = 0.0;
+    if (taskSpace_) normal_.setZero();
     for (int j = 0; j < dof; ++j) {
-      gradient_[j] = point.jacobian.col(j).dot(point.error);
-      largestDiagonal_ = std::max(largestDiagonal_, point.jacobian.col(j).squaredNorm());
-      if (taskSpace_) continue;
-      for (int i = j; i < dof; ++i) normal_(i, j) = normal_(j, i) = point.jacobian.col(i).dot(point.jacobian.col(j));
-    }
-    if (taskSpace_) {
-      const int rows = static_cast<int>(point.jacobian.rows());
-      normal_.setZero();
-      for (int j = 0; j < dof; ++j) {
-        const double* column = point.jacobian.col(j).data();
+      const double* column = jacobian + static_cast<Eigen::Index>(j) * rows;
+      double gradient = 0.0;
+      double diagonal = 0.0;
+      for (int r = 0; r < rows; ++r) {
+        gradient += column[r] * error[r];
+        diagonal += column[r] * column[r];
+      }
+      gradient_[j] = gradient;
+      largestDiagonal_ = std::max(largestDiagonal_, diagonal);
+      if (taskSpace_) {
         int first = 0;
         int end = rows;
         while (first < end && column[first] == 0.0) ++first;
@@ -167,6 +189,14 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
         first_[j] = first;
         end_[j] = end;
         addOuterProduct(1.0, column, first, end, normal_);
+        continue;
+      }
+      normal_(j, j) = diagonal;
+      for (int i = j + 1; i < dof; ++i) {
+        const double* other = jacobian + static_cast<Eigen::Index>(i) * rows;
+        double sum = 0.0;
+        for (int r = 0; r < rows; ++r) sum += column[r] * other[r];
+        normal_(i, j) = normal_(j, i) = sum;
       }
     }
     gradientCurrent_ = true;
@@ -190,6 +220,11 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
     for (int i = 0; i < dof; ++i) {
       if (held_[i]) continue;
       const double wanted = point.pose[i] + step_[i];
+      // Within the limits (most joints in most trials) there is nothing to project.
+      if (wanted >= bounds.lower[i] && wanted <= bounds.upper[i]) {
+        trial_.pose[i] = wanted;
+        continue;
+      }
       trial_.pose[i] = projectToBounds(bounds, i, wanted);
       if (trial_.pose[i] != wanted && trial_.pose[i] == clampToBounds(bounds, i, wanted)) {
         held_[i] = true;
@@ -211,8 +246,16 @@ LevenbergMarquardt::Outcome LevenbergMarquardt::iterate(const Model& model, cons
   stackedError(trial_.data, goals, trial_.error);
   const double actual = 0.5 * (point.error.squaredNorm() - trial_.error.squaredNorm());
   // Reduction the linear model J h predicts for the projected step: g.h - 1/2 |J h|^2.
-  image_.noalias() = point.jacobian * step_;
-  const double predicted = gradient_.dot(step_) - 0.5 * image_.squaredNorm();
+  image_.setZero();
+  double predicted = 0.0;
+  const int rows = static_cast<int>(point.jacobian.rows());
+  for (int j = 0; j < dof; ++j) {
+    const double* column = point.jacobian.data() + static_cast<Eigen::Index>(j) * rows;
+    const double h = step_[j];
+    predicted += gradient_[j] * h;
+    for (int r = 0; r < rows; ++r) image_[r] += column[r] * h;
+  }
+  predicted -= 0.5 * image_.squaredNorm();
   if (actual > 0.0) {
     // A projection can make the prediction useless; the damping then stays as it is (rho = 1/2).
     const double rho = predicted > 0.0 ? actual / predicted : 0.5;

@@ -12,51 +12,59 @@
 namespace ikplay {
 namespace {
 
-// GCC 12 at -O3 vectorizes the few-element loops of choleskySolve (order-keeping reductions, loop copies behind
-// aliasing checks), and they ran slower than the same loops in scalar code at every size lm solves: 73 ns rather
-// than 44 for a 3 x 3 system, 188 rather than 150 for 6 x 6, 251 rather than 190 for 7 x 7, 540 rather than 442 for
-// the 4-effector tree's 12 x 12 (one run, load 5-7). Clang (the WebAssembly build) has no such attribute.
+// GCC 12 at -O3 vectorizes the few-element loops of ldltSolve (order-keeping reductions, loop copies behind aliasing
+// checks), and they ran slower than the same loops in scalar code at an arm's sizes: 45 ns rather than 33 for a 3 x 3
+// system, 141 rather than 97 for 6 x 6, 162 rather than 122 for 7 x 7; about the same for the 4-effector tree's
+// 12 x 12 (360 and 375; one run, load 4). Clang (the WebAssembly build) has no such attribute.
 #if defined(__GNUC__) && !defined(__clang__)
 #define IKPLAY_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
 #else
 #define IKPLAY_SCALAR_LOOPS
 #endif
 
-// Solves a x = b for a symmetric positive definite `a` by Cholesky, a = U^T U, overwriting the upper triangle of `a`
-// with U and `b` with x; false when `a` is not numerically positive definite. Plain loops: at the 6 or 7 joints of an
-// arm, Eigen's dynamic-size LDLT spent more time in its pivoting and block bookkeeping than in arithmetic. The upper
-// factor keeps every inner loop on one column, contiguous in Eigen's column-major storage (the lower factor's loops
-// strode across columns, and were a fifth of a 4-effector tree's solve). U's diagonal is stored as its reciprocals:
-// one division per row instead of one per element of the factor and two per row of the solves, on the dependency
-// chain that bounds a small factorization's time.
-IKPLAY_SCALAR_LOOPS bool choleskySolve(Eigen::MatrixXd& a, Eigen::VectorXd& b) {
+// Solves a x = b for a symmetric positive definite `a` by a = U^T D U (U unit upper triangular, D diagonal),
+// overwriting the upper triangle of `a` with U and its diagonal with D's reciprocals, and `b` with x; false when `a` is
+// not numerically positive definite. `scratch` holds a column (a's size). Plain loops: at the 6 or 7 joints of an arm,
+// Eigen's dynamic-size LDLT spent more time in its pivoting and block bookkeeping than in arithmetic. The upper factor
+// keeps every inner loop on one column, contiguous in Eigen's column-major storage (the lower factor's loops strode
+// across columns, and were a fifth of a 4-effector tree's solve). Without Cholesky's square roots the chain from one
+// pivot to the next holds one division, not a root and a division: 33 ns rather than 46 for 3 x 3, 97 rather than 145
+// for 6 x 6, 122 rather than 166 for 7 x 7, 375 rather than 393 for 12 x 12 (the same run).
+IKPLAY_SCALAR_LOOPS bool ldltSolve(Eigen::MatrixXd& a, Eigen::VectorXd& b, Eigen::VectorXd& scratch) {
   const int n = static_cast<int>(a.rows());
   double* const data = a.data();
   double* const x = b.data();
+  double* const u = scratch.data();
   for (int j = 0; j < n; ++j) {
-    double* uj = data + static_cast<Eigen::Index>(j) * n;  // U(0..j-1, j), then a(j.., j)
+    // Column j holds d_k U(k, j) for k < j (row k's step left it so); scaled here, the pivot d_j follows.
+    double* uj = data + static_cast<Eigen::Index>(j) * n;
     double pivot = uj[j];
-    for (int k = 0; k < j; ++k) pivot -= uj[k] * uj[k];
+    for (int k = 0; k < j; ++k) {
+      const double scaled = uj[k] * data[static_cast<Eigen::Index>(k) * n + k];
+      pivot -= scaled * uj[k];
+      u[k] = scaled;
+      uj[k] = scaled;
+    }
     if (!(pivot > 0.0)) return false;
-    const double inverse = 1.0 / std::sqrt(pivot);
-    uj[j] = inverse;
+    uj[j] = 1.0 / pivot;
+    // Row j: d_j U(j, i) = a(j, i) - sum over k < j of U(k, j) d_k U(k, i), column i still holding d_k U(k, i).
     for (int i = j + 1; i < n; ++i) {
       double* ui = data + static_cast<Eigen::Index>(i) * n;
       double sum = ui[j];
-      for (int k = 0; k < j; ++k) sum -= uj[k] * ui[k];
-      ui[j] = sum * inverse;
+      for (int k = 0; k < j; ++k) sum -= u[k] * ui[k];
+      ui[j] = sum;
     }
   }
-  // U^T y = b, then U x = y (by columns of U).
+  // U^T y = b, D z = y, U x = z (by columns of U).
   for (int i = 0; i < n; ++i) {
     const double* ui = data + static_cast<Eigen::Index>(i) * n;
     double sum = x[i];
     for (int k = 0; k < i; ++k) sum -= ui[k] * x[k];
-    x[i] = sum * ui[i];
+    x[i] = sum;
   }
+  for (int i = 0; i < n; ++i) x[i] *= data[static_cast<Eigen::Index>(i) * n + i];
   for (int i = n - 1; i >= 0; --i) {
     const double* ui = data + static_cast<Eigen::Index>(i) * n;
-    x[i] *= ui[i];
     for (int k = 0; k < i; ++k) x[k] -= ui[k] * x[i];
   }
   return true;
@@ -85,6 +93,7 @@ void LevenbergMarquardt::resize(int rows, int dof) {
   system_.resize(size, size);
   gradient_.resize(dof);
   rhs_.resize(size);
+  scratch_.resize(size);
   step_.resize(dof);
   image_.resize(rows);
   held_.resize(dof);
@@ -111,7 +120,7 @@ bool LevenbergMarquardt::solveJointSpace() {
     system_(i, i) = 1.0;
     rhs_[i] = step_[i];
   }
-  if (!choleskySolve(system_, rhs_)) return false;
+  if (!ldltSolve(system_, rhs_, scratch_)) return false;
   step_ = rhs_;
   return true;
 }
@@ -146,7 +155,7 @@ bool LevenbergMarquardt::solveTaskSpace(const SolverPoint& point) {
     }
   }
   system_.diagonal().array() += mu_;
-  if (!choleskySolve(system_, rhs_)) return false;
+  if (!ldltSolve(system_, rhs_, scratch_)) return false;
   for (int i = 0; i < dof; ++i) {
     if (held_[i]) continue;
     const double* column = jacobian + static_cast<Eigen::Index>(i) * rows;

@@ -44,8 +44,9 @@ class LevenbergMarquardt {
   Eigen::VectorXd gradient_;      // J^T e at the point
   double largestDiagonal_ = 0.0;  // max diag(J^T J): the scale of the initial damping
   bool gradientCurrent_ = false;
-  Eigen::MatrixXd system_;  // the damped system with the held joints taken out; then its factor
-  Eigen::VectorXd rhs_;     // its right-hand side; then its solution
+  Eigen::MatrixXd system_;   // the damped system with the held joints taken out; then its factor
+  Eigen::VectorXd rhs_;      // its right-hand side; then its solution
+  Eigen::VectorXd scratch_;  // the factorization's column
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
   std::vector<bool> held_;  // joints held at a limit in this trial

@@ -38,6 +38,13 @@ if(EMSCRIPTEN)
   # numeric code skip its destructors (3.4 MB stayed allocated after a heap filled to failure). PUBLIC: the bindings
   # are built with it too.
   target_compile_options(ikplay_core PUBLIC -fwasm-exceptions)
+  # No WebAssembly SIMD: measured at 2a56ade (Node 20, n = 200, two runs of 5 interleaved rounds in one process, load
+  # 4-5), it does not pay for its bytes. -msimd128 (LLVM's autovectorisation only) left the medians within noise (ur5
+  # lm 16.3 -> 15.9 us, iiwa14 pinv 43.4 -> 47.4) at +14 kB gzip (191.7 -> 205.6 kB). -msimd128 -msse2 (Eigen's SSE2
+  # packets through Emscripten's SSE-to-SIMD headers) moved the lm and pinv medians -6 % to +9 % (iiwa14 lm +21 % in
+  # one run, -3 % in the other) at +27 kB (218.5 kB), and Eigen 3.4.0 builds it only with two workarounds: an empty
+  # <mmintrin.h> (Emscripten has no MMX header) and a faked __GNUC_MINOR__ (clang says GCC 4.2, so Eigen takes its
+  # pre-GCC-6.3 inline x86 asm for pmin and pmax). Chromium 156 showed no clearer difference within its noise.
   # The package's size (README, "Package size"): the code that reads, checks, builds and describes (run once per
   # document, scene or call) is optimised for size; the numeric code that runs per iteration (forward kinematics and
   # the joint registry's motions, Jacobians, the solvers' steps, Eigen's decompositions) keeps -O3. Under LTO one copy

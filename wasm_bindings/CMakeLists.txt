@@ -17,9 +17,11 @@ target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
 target_compile_options(ikplay_core PRIVATE -flto)
 target_compile_options(ikplay_wasm PRIVATE -flto)
 target_link_options(ikplay_wasm PRIVATE -flto)
-# The embind layer converts and copies once per call: optimised for size like the core's readers (CMakeLists.txt),
-# except solver_bindings.cpp, whose Jacobian figures run Eigen's products (their kernels must stay the -O3 copies).
-set_property(SOURCE call_error_bindings.cpp scene_bindings.cpp APPEND PROPERTY COMPILE_OPTIONS -Oz)
+# The embind layer converts and copies once per call: optimised for size like the core's readers (CMakeLists.txt).
+# It runs no Eigen product or decomposition of its own (the Jacobian panel's figures are the core's jacobianView):
+# under LTO its -Oz copies of those kernels would replace the solvers' (pinv 2 x, dls 1.6 x slower when the figures
+# were computed here).
+set_property(SOURCE call_error_bindings.cpp scene_bindings.cpp solver_bindings.cpp APPEND PROPERTY COMPILE_OPTIONS -Oz)
 set_target_properties(ikplay_wasm PROPERTIES
   OUTPUT_NAME ikplay_core SUFFIX ".mjs"
   RUNTIME_OUTPUT_DIRECTORY ${IKPLAY_WASM_OUTPUT_DIR})

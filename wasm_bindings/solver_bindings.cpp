@@ -12,10 +12,9 @@
 
 #include "ikplay/benchmark_set.hpp"
 #include "ikplay/goals_json.hpp"
-#include "ikplay/jacobian.hpp"
-#include "ikplay/manipulability_ellipsoid.hpp"
 #include "ikplay/solvers/batch_solve.hpp"
 #include "ikplay/solvers/ik_solver.hpp"
+#include "ikplay/solvers/jacobian_view.hpp"
 #include "js_interop.hpp"
 #include "scene_model.hpp"
 
@@ -258,30 +257,21 @@ class SolverHandle {
   // The stacked Jacobian at the current pose with the inverse the method applies there in its current state.
   val jacobian() {
     return guarded([&] {
-      const Model& model = solver_.model();
-      forwardKinematics(model, solver_.pose(), data_);
-      stackedJacobian(model, data_, solver_.goals(), jacobian_);
-      // Over the task directions: a planar chain's J is its rows in the plane (P J), and the inverse the step applies
-      // maps those rows back (A P^T), so the figures leave out the rows no pose can move.
+      const JacobianView view = jacobianView(solver_, data_, jacobian_);
       const TaskSpace& task = solver_.taskSpace();
-      const Eigen::MatrixXd taskJacobian = task.projection * jacobian_;
-      const AppliedInverse inverse = solver_.appliedInverse(jacobian_);
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rowMajor = taskJacobian;
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverseRowMajor;
-      if (inverse.matrix.size() > 0) inverseRowMajor = inverse.matrix * task.projection.transpose();
       val out = val::object();
-      out.set("rows", static_cast<int>(taskJacobian.rows()));
-      out.set("cols", static_cast<int>(taskJacobian.cols()));
-      out.set("data", toFloat64Array(rowMajor.data(), rowMajor.size()));
+      out.set("rows", view.rows);
+      out.set("cols", view.cols);
+      out.set("data", toFloat64Array(view.data));
       out.set("rowLabels", toStringArray(task.labels));
       out.set("planar", task.planar);
       out.set("space", task.description);
-      out.set("inverse", toFloat64Array(inverseRowMajor.data(), inverseRowMajor.size()));
-      out.set("inverseKind", inverse.kind);
-      out.set("singularValues", toFloat64(singularValues(taskJacobian)));
-      out.set("manipulability", manipulability(taskJacobian));
-      out.set("condition", conditionNumber(taskJacobian));
-      out.set("ellipsoid", ellipsoid(model));
+      out.set("inverse", toFloat64Array(view.inverse));
+      out.set("inverseKind", view.inverseKind);
+      out.set("singularValues", toFloat64(view.singularValues));
+      out.set("manipulability", view.manipulability);
+      out.set("condition", view.condition);
+      out.set("ellipsoid", view.ellipsoid ? ellipsoidToJs(*view.ellipsoid) : val::null());
       return out;
     });
   }
@@ -303,23 +293,15 @@ class SolverHandle {
   }
 
  private:
-  // The velocity ellipsoid of the first enabled goal with a position, from its effector's own (unweighted) J_v.
-  val ellipsoid(const Model& model) const {
-    for (const Goal& goal : solver_.goals()) {
-      if (!goal.enabled || !goal.position) continue;
-      const ManipulabilityEllipsoid e =
-          manipulabilityEllipsoid(effectorJacobian(model, data_, goal.effector).topRows(3));
-      val out = val::object();
-      out.set("effector", model.effectors[goal.effector].name);
-      out.set("center", toFloat64Array({data_.effectors[goal.effector].translation.x,
-                                        data_.effectors[goal.effector].translation.y,
-                                        data_.effectors[goal.effector].translation.z}));
-      out.set("radii", toFloat64Array({e.radii.x, e.radii.y, e.radii.z}));
-      out.set("axes", toFloat64Array({e.axes[0].x, e.axes[0].y, e.axes[0].z, e.axes[1].x, e.axes[1].y, e.axes[1].z,
-                                      e.axes[2].x, e.axes[2].y, e.axes[2].z}));
-      return out;
-    }
-    return val::null();
+  val ellipsoidToJs(const JacobianView::Ellipsoid& e) const {
+    const glm::dvec3& r = e.shape.radii;
+    const glm::dmat3& a = e.shape.axes;
+    val out = val::object();
+    out.set("effector", solver_.model().effectors[e.effector].name);
+    out.set("center", toFloat64Array({e.center.x, e.center.y, e.center.z}));
+    out.set("radii", toFloat64Array({r.x, r.y, r.z}));
+    out.set("axes", toFloat64Array({a[0].x, a[0].y, a[0].z, a[1].x, a[1].y, a[1].z, a[2].x, a[2].y, a[2].z}));
+    return out;
   }
 
   double reasonIndex(const std::string& reason) {

@@ -1,7 +1,11 @@
 // The playground's frame times in headless Chromium (issue 11.8): per preset, the 95th percentile of the intervals
 // between animation frames while idle (paused in IK mode) and while playing its solver, as `npm start` serves the page.
 //   node bench/page-frames.mjs [--seconds 3] [--root web/dist] [preset ...]
-// Prints one line per preset; figures, not a test (the machine's load moves them).
+// Then, after the play, the render alone (the median of 7 renders of the view with its ghosts, each waited for by a
+// one-pixel read-back) at rest and in motion: on a software renderer the view draws its frames in motion at half
+// resolution with lighter shapes (web/src/scene-view.js, MOVING_PIXEL_RATIO); on a GPU the two are the same.
+// Prints one line per preset and the load average; figures, not a test (the machine's load moves them).
+import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { startBrowser } from '../tests/browser/harness.mjs';
 
@@ -15,6 +19,13 @@ const root = rootAt >= 0 ? args.splice(rootAt, 2)[1] : fileURLToPath(new URL('..
 const browser = await startBrowser({ root });
 const page = await browser.open();
 const presets = args.length ? args : await page.evaluate(() => window.ikplay.presets());
+const load = () =>
+  loadavg()
+    .map((l) => l.toFixed(2))
+    .join(' ');
+console.log(
+  `load average ${load()}; WebGL renderer: ${await page.locator('#viewport').evaluate((el) => ({ true: 'software', false: 'hardware' })[el.dataset.softwareRenderer] ?? 'not said by this build')}`,
+);
 
 /** p95 of the frame intervals (ms) over `ms` of animation frames, and the frame count. */
 const sample = (ms) =>
@@ -48,12 +59,21 @@ for (const id of presets) {
   const playing = await sample(seconds * 1000);
   const state = await page.evaluate(() => window.ikplay.state());
   await page.evaluate(() => window.ikplay.pause());
-  rows.push({ id, idle, playing, status: state.status, iteration: state.iteration });
+  // (A page built before renderTime existed, given as --root, has no render figures.)
+  const render = await page.evaluate(() => ({
+    still: window.ikplay.renderTime?.() ?? NaN,
+    moving: window.ikplay.renderTime?.({ moving: true }) ?? NaN,
+  }));
+  rows.push({ id, idle, playing, status: state.status, iteration: state.iteration, render });
   const ratio = playing.p95 / idle.p95;
+  const ms = (x) => x.toFixed(1).padStart(6);
+  const renders = Number.isNaN(render.still)
+    ? ''
+    : `  render ${render.still.toFixed(1)} ms still, ${render.moving.toFixed(1)} in motion`;
   console.log(
-    `${id.padEnd(11)} idle p95 ${idle.p95.toFixed(1).padStart(6)} ms (${idle.frames} frames)  playing p95 ${playing.p95
-      .toFixed(1)
-      .padStart(6)} ms (${playing.frames} frames)  ratio ${ratio.toFixed(2)}  ${state.status} after ${state.iteration}`,
+    `${id.padEnd(11)} idle p95 ${ms(idle.p95)} ms (${idle.frames} frames)  playing p95 ${ms(playing.p95)} ms ` +
+      `(${playing.frames} frames)  ratio ${ratio.toFixed(2)}  ${state.status} after ${state.iteration}${renders}`,
   );
 }
+console.log(`load average ${load()}`);
 await browser.close();

@@ -100,6 +100,11 @@ export function automationApi({ app, session, panel, plot, presets }) {
       if (typeof point === 'string' && !target?.position) throw new Error(`target: none for "${point}"`);
       return session.view.screenOf(target ? target.position : point);
     },
+    /**
+     * Median ms of a render of the view as it stands, waited for (`moving`: at the quality of a view in motion, which
+     * differs on a software renderer only): for bench/page-frames.mjs. Null when the view shares a renderer.
+     */
+    renderTime: ({ moving = false, samples = 7 } = {}) => session.view.measureRender({ moving, samples }),
   };
   return api;
 }

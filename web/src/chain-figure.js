@@ -42,6 +42,26 @@ const DETAIL = {
 // Ghosts are thin and faint: coarser tubes and dots (software WebGL pays per triangle and per shaded pixel).
 const ghostCylinder = new THREE.CylinderGeometry(1, 1, 1, 8, 1);
 const ghostSphere = new THREE.SphereGeometry(1, 10, 6);
+/**
+ * The lighter shapes a 'full' figure's instanced parts take while the view moves on a software renderer
+ * (ChainFigure.setMoving, scene-view.js: MOVING_PIXEL_RATIO): software WebGL pays per vertex and per triangle set up,
+ * however few pixels it covers: a humanoid with its ghosts at half resolution took 33 ms a render with the figure's
+ * 16 x 10 spheres and 16-sided tubes, 25 with these. At half resolution an 8-sided tube and a 10 x 6 sphere look the
+ * same; the still image is drawn with the full shapes again. A ghost's thin faint tubes become lines: its bones,
+ * faded figures blended over the figure, took 11 of a humanoid's 26 ms even as open hexagonal tubes.
+ */
+const MOVING_SHAPES = {
+  bone: ghostCylinder,
+  sphere: ghostSphere,
+  disc: new THREE.CylinderGeometry(1, 1, 1, 10, 1),
+  ghostMark: new THREE.SphereGeometry(1, 6, 4),
+};
+/**
+ * From this many links a figure in motion takes the coarse shapes (DETAIL.coarse: hexagonal tubes and discs,
+ * octahedra) instead: its bones are a few pixels across at half resolution, and the 100-joint figure's render in
+ * motion was still 23 ms with the shapes above.
+ */
+const MOVING_COARSE_FROM_LINKS = 60;
 
 export const COLORS = {
   bone: 0x9aa9bb,
@@ -315,6 +335,50 @@ export class ChainFigure extends THREE.Group {
     });
     if (!ghost) this.#addFrames(size.reach, labelCap);
     this.#paint();
+    // What setMoving swaps: [mesh, its full shape, its shape in motion] ('full' detail only: the others are light).
+    if (this.detail === 'full') {
+      const pairs = ghost
+        ? [[this.markMesh, MOVING_SHAPES.ghostMark]]
+        : n >= MOVING_COARSE_FROM_LINKS
+          ? [
+              [this.boneMesh, DETAIL.coarse.bone],
+              [this.sphereMesh, DETAIL.coarse.sphere],
+              [this.glyphMeshes.revolute, DETAIL.coarse.disc],
+              [this.markMesh, MOVING_SHAPES.sphere],
+            ]
+          : [
+              [this.boneMesh, MOVING_SHAPES.bone],
+              [this.sphereMesh, MOVING_SHAPES.sphere],
+              [this.glyphMeshes.revolute, MOVING_SHAPES.disc],
+              [this.markMesh, MOVING_SHAPES.sphere],
+            ];
+      this.#shapes = pairs.filter(([mesh]) => mesh).map(([mesh, light]) => [mesh, mesh.geometry, light]);
+      if (ghost) {
+        // A ghost in motion: its bones as lines (MOVING_SHAPES says why), a little less faint for being thinner.
+        this.materials.motionLines = new THREE.LineBasicMaterial({
+          color: tint,
+          transparent: true,
+          opacity: Math.min(1, opacity * 2),
+          depthWrite: false,
+        });
+        this.motionLines = new THREE.LineSegments(pointBuffers(this.bones.length * 2), this.materials.motionLines);
+        this.motionLines.geometry.deleteAttribute('color');
+        this.motionLines.frustumCulled = false;
+        this.motionLines.visible = false;
+        this.add(this.motionLines);
+      }
+    }
+  }
+
+  #shapes = [];
+
+  /**
+   * Lighter shapes while the view moves on a software renderer (MOVING_SHAPES), the full ones for the still image.
+   * The same draw calls either way.
+   */
+  setMoving(on) {
+    for (const [mesh, full, light] of this.#shapes) mesh.geometry = on ? light : full;
+    if (this.motionLines) ((this.motionLines.visible = on), (this.boneMesh.visible = !on));
   }
 
   /** The triangles the figure's meshes draw (instances included): what software WebGL pays for per frame. */
@@ -381,8 +445,8 @@ export class ChainFigure extends THREE.Group {
   }
 
   /** Writes the bone segments of a 'lines' figure from the packed FK frames. */
-  #placeBoneLines(fk, root) {
-    const attribute = this.boneLines.geometry.getAttribute('position');
+  #placeBoneLines(fk, root, lines = this.boneLines) {
+    const attribute = lines.geometry.getAttribute('position');
     const out = attribute.array;
     const copy = (packed, i, o) => {
       out[o] = packed[i * 7];
@@ -397,7 +461,7 @@ export class ChainFigure extends THREE.Group {
       else copy(fk.links, to, o + 3);
     });
     attribute.needsUpdate = true;
-    this.boneLines.geometry.boundingSphere = null; // recomputed by the next raycast
+    lines.geometry.boundingSphere = null; // recomputed by the next raycast
   }
 
   /** The frames K0 (root), K1, ... as axes with their labels, and the effectors' name labels. */
@@ -561,7 +625,8 @@ export class ChainFigure extends THREE.Group {
     const m = new THREE.Matrix4();
     const root = new THREE.Vector3(...this.scene.root.position);
     if (this.boneLines) this.#placeBoneLines(fk, root);
-    else
+    else {
+      if (this.motionLines) this.#placeBoneLines(fk, root, this.motionLines);
       this.bones.forEach(({ from, to, toEffector }, k) => {
         if (from < 0) a.copy(root);
         else frameAt(fk.links, from, a);
@@ -573,6 +638,7 @@ export class ChainFigure extends THREE.Group {
         a.addScaledVector(b, length / 2);
         this.boneMesh.setMatrixAt(k, m.compose(a, q, s.set(this.radius, length, this.radius)));
       });
+    }
     this.joints.forEach((joint, i) => {
       frameAt(fk.links, i, a, q);
       joint.position.copy(a);
@@ -752,7 +818,7 @@ export class ChainFigure extends THREE.Group {
     for (const mesh of [this.boneMesh, this.sphereMesh, this.markMesh, ...Object.values(this.glyphMeshes ?? {})])
       mesh?.dispose();
     this.axesLines?.geometry.dispose();
-    for (const object of [this.boneLines, this.jointDots, this.currentDot, this.effectorDots])
+    for (const object of [this.boneLines, this.motionLines, this.jointDots, this.currentDot, this.effectorDots])
       object?.geometry.dispose();
     this.removeFromParent();
   }

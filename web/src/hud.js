@@ -29,6 +29,12 @@ export class Hud {
     }
   }
 
+  /** A line under the fields, as wide as they are: the view's drawing quality on a software renderer (qualityNote). */
+  setNote(text) {
+    this.note ??= this.container.appendChild(h('div', { class: 'hud-note' }));
+    this.note.textContent = text;
+  }
+
   /** `status`: the solver's status (it colours the field); `word`: what to show for it (the status itself if absent). */
   set({ mode, status, word, iteration, error, ms, solutions }) {
     const f = this.fields;

@@ -148,6 +148,9 @@ export class IkSession {
    */
   tick(now) {
     this.runner.tick(now);
+    // While the solvers play or solve, a software renderer draws the view's frames lighter (scene-view.js); the step
+    // that stops them is drawn in full.
+    this.view.setMoving('solver', (this.runner.playing && !this.runner.done) || this.runner.solving);
     if (this.dirty) this.display(now);
     else if (this.#analysisDue && (now - this.#jacobianTime > 100 || !this.runner.playing)) this.#analyze(now);
   }

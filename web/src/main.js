@@ -61,6 +61,7 @@ const app = new App(ik, view);
 view.addEventListener('pick', (e) => e.detail >= 0 && app.select(e.detail));
 const scrubber = new Scrubber($('scrubber'));
 const hud = new Hud($('hud'));
+if (view.qualityNote) hud.setNote(view.qualityNote);
 const posePanel = new PosePanel($('pose-sliders'), app);
 const fkPanel = new FkPanel($('fk-product'), app, view);
 const interpolation = new Interpolation($('interpolation'), app, scrubber);

@@ -29,6 +29,27 @@ export const FRAME_LABEL_CAP = 300;
 const EDGE = 4; // px kept between a label and the view's edge
 
 /**
+ * The drawing buffer's scale, against the device's pixels, while the view moves (a solver plays or solves, the camera
+ * or a target is dragged) on a software renderer. Software WebGL (SwiftShader in headless Chromium, llvmpipe on a Linux
+ * machine without a GPU driver) shades every pixel on the CPU: a humanoid with its ghosts took 55 to 60 ms a render
+ * without multisampling at 840 x 712 (115 with 4x) at a load of 7 to 10, so every solver step missed a 60 Hz frame. A common
+ * real-time technique, as in CAD viewers and map renderers: draw the frames in motion cheaper (here a quarter of the
+ * pixels and lighter shapes, ChainFigure.setMoving) and the still image in full once the motion stops. A hardware GPU
+ * keeps full quality throughout.
+ */
+export const MOVING_PIXEL_RATIO = 0.5;
+/** What UNMASKED_RENDERER (or RENDERER) says of a renderer that draws on the CPU. */
+const SOFTWARE_RENDERER = /SwiftShader|llvmpipe|softpipe|Software/i;
+
+/** The WebGL context's renderer string (unmasked where the browser tells it), or '' if it says none. */
+export function rendererName(gl) {
+  const plain = String(gl.getParameter(gl.RENDERER) ?? '');
+  if (plain && plain !== 'WebKit WebGL') return plain; // unmasked already (Firefox, newer Chromium)
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? '') : plain;
+}
+
+/**
  * Label positions on screen in square cells of `spacing` px: whether one lies closer than `spacing` to a point looks
  * at the 3 x 3 cells around it, not at every label shown (300 labels tried against each other at six strides took a
  * big scene's frames tens of milliseconds).
@@ -79,6 +100,11 @@ export class SceneView extends EventTarget {
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setClearColor(this.colors.background);
     container.appendChild(this.renderer.domElement);
+    // A software renderer (MOVING_PIXEL_RATIO says why): the view's own renderer draws without multisampling, and at
+    // a reduced scale while it moves; qualityNote says so. A view given a renderer keeps it as it is.
+    this.rendererName = this.renderer.getContext ? rendererName(this.renderer.getContext()) : '';
+    this.software = this.#ownRenderer && SOFTWARE_RENDERER.test(this.rendererName);
+    container.dataset.softwareRenderer = String(this.software);
     this.labels = new CSS2DRenderer();
     this.labels.domElement.className = 'labels-layer';
     container.appendChild(this.labels.domElement);
@@ -87,6 +113,9 @@ export class SceneView extends EventTarget {
     this.#labelNote.className = 'label-note';
     this.#labelNote.hidden = true;
     container.appendChild(this.#labelNote);
+    // What the page says of it (main.js puts it in the view's status box).
+    const kind = /SwiftShader|llvmpipe|softpipe/i.exec(this.rendererName)?.[0] ?? this.rendererName;
+    this.qualityNote = this.software ? `Software WebGL (${kind}): no antialiasing; half resolution in motion` : null;
 
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 500);
     this.camera.up.set(0, 0, 1);
@@ -99,13 +128,22 @@ export class SceneView extends EventTarget {
 
     this.orbit = new OrbitControls(this.camera, this.renderer.domElement);
     this.orbit.enableDamping = false;
-    this.orbit.addEventListener('change', () => this.requestRender());
+    // A drag of the camera moves the view from its first change on (a click that moves nothing does not); a wheel
+    // turn starts and ends in one event, so it draws in full.
+    let orbiting = false;
+    this.orbit.addEventListener('start', () => (orbiting = true));
+    this.orbit.addEventListener('end', () => ((orbiting = false), this.setMoving('camera', false)));
+    this.orbit.addEventListener('change', () => {
+      if (orbiting) this.setMoving('camera', true);
+      this.requestRender();
+    });
 
     this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
     this.gizmo.setSize(0.8);
     this.gizmo.addEventListener('change', () => this.requestRender());
     this.gizmo.addEventListener('dragging-changed', (e) => {
       this.orbit.enabled = !e.value;
+      this.setMoving('target', e.value);
       if (!e.value) this.dispatchEvent(new CustomEvent('target-commit', { detail: this.#activeTargetIndex() }));
     });
     this.gizmo.addEventListener('objectChange', () => {
@@ -113,6 +151,7 @@ export class SceneView extends EventTarget {
       if (index >= 0) this.dispatchEvent(new CustomEvent('target-move', { detail: this.#targetValue(index) }));
     });
     this.world.add(this.gizmo.getHelper());
+    if (this.software) this.#useAntialias(false); // a hardware GPU keeps its multisampling
 
     this.figure = null;
     this.overlays = new THREE.Group();
@@ -133,6 +172,50 @@ export class SceneView extends EventTarget {
     this.#dirty = true;
   }
 
+  /**
+   * Whether the view is in motion for `reason` ('solver': playing or solving, 'camera', 'target': dragged). On a
+   * software renderer the frames in motion draw at MOVING_PIXEL_RATIO with lighter shapes, and the first frame after
+   * the last motion stops draws the still image in full. Changes nothing elsewhere (and draws nothing by itself until
+   * the quality it asks for differs from the last render's).
+   */
+  setMoving(reason, on) {
+    if (!this.software || this.#motion.has(reason) === on) return;
+    if (on) this.#motion.add(reason);
+    else this.#motion.delete(reason);
+    if (this.#moving !== this.#motion.size > 0) this.requestRender();
+  }
+
+  /** Whether the view draws its frames in motion (a software renderer, and something moves it). */
+  get moving() {
+    return this.#motion.size > 0;
+  }
+
+  #motion = new Set();
+  #moving = false; // the quality the figures and the drawing buffer are set to
+
+  /** The device pixel ratio the view draws at (capped at 2), or MOVING_PIXEL_RATIO of it while it moves. */
+  #pixelRatio() {
+    return Math.min(window.devicePixelRatio, 2) * (this.#moving ? MOVING_PIXEL_RATIO : 1);
+  }
+
+  /** The drawing buffer and the figures at the quality asked for: a resize clears the canvas, so the caller renders. */
+  #applyMotion() {
+    const moving = this.moving;
+    if (moving === this.#moving) return;
+    this.#moving = moving;
+    if (this.#ownRenderer) this.renderer.setPixelRatio(this.#pixelRatio());
+    this.container.dataset.drawnMoving = String(moving);
+    this.figure?.setMoving(moving);
+    for (const figure of this.#chainFigures()) figure.setMoving(moving);
+    for (const { shapes } of this.targets)
+      for (const [mesh, full, light] of shapes) mesh.geometry = moving ? light : full;
+  }
+
+  /** The overlays' chain figures (ghosts, race competitor, elbow solutions). */
+  #chainFigures() {
+    return this.overlays.children.filter((o) => o instanceof ChainFigure);
+  }
+
   resize() {
     const { clientWidth: w, clientHeight: h } = this.container;
     if (!w || !h) return;
@@ -147,11 +230,36 @@ export class SceneView extends EventTarget {
   renderIfNeeded() {
     if (!this.#dirty) return false;
     this.#dirty = false;
+    this.#applyMotion();
     this.renderer.render(this.world, this.camera);
     this.#noteDraws();
     this.labels.render(this.world, this.camera);
     this.#declutter();
     return true;
+  }
+
+  /**
+   * The median time (ms) of `samples` renders of the view as it stands, each waited for by a one-pixel read-back, at
+   * the quality of a view in motion or at rest (`moving`; the same on a hardware GPU): what drawing costs apart from
+   * the rest of the page's frame, for bench/page-frames.mjs. Null for a view given a renderer.
+   */
+  measureRender({ moving = false, samples = 7 } = {}) {
+    if (!this.#ownRenderer) return null;
+    const was = this.#motion.has('measure');
+    this.setMoving('measure', moving);
+    this.#applyMotion();
+    const gl = this.renderer.getContext();
+    const pixel = new Uint8Array(4);
+    const times = [];
+    for (let i = 0; i <= samples; i++) {
+      const t0 = performance.now();
+      this.renderer.render(this.world, this.camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      if (i) times.push(performance.now() - t0); // the first one warms up (a new drawing buffer, new shapes)
+    }
+    this.setMoving('measure', was);
+    this.requestRender();
+    return times.sort((a, b) => a - b)[samples >> 1];
   }
 
   /**
@@ -263,7 +371,7 @@ export class SceneView extends EventTarget {
 
   #makeRenderer(antialias) {
     const renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
-    renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    renderer.setPixelRatio(this.#pixelRatio());
     renderer.setClearColor(this.colors.background);
     return renderer;
   }
@@ -276,6 +384,7 @@ export class SceneView extends EventTarget {
    * from it. A view given a renderer keeps it as it is.
    */
   #useAntialias(on) {
+    if (this.software) on = false;
     if (!this.#ownRenderer || this.renderer.getContextAttributes()?.antialias === on) return;
     const old = this.renderer;
     this.renderer = this.#makeRenderer(on);
@@ -297,6 +406,7 @@ export class SceneView extends EventTarget {
     this.size = measureScene(scene, fk);
     this.scene = scene;
     this.figure = new ChainFigure(scene, this.size, { labelCap: FRAME_LABEL_CAP });
+    this.figure.setMoving(this.#moving);
     this.world.add(this.figure);
     this.figure.showFrames(this.options.frames);
     this.figure.showLabels(this.options.labels);
@@ -375,6 +485,7 @@ export class SceneView extends EventTarget {
     while (this.ghosts.length > fks.length) this.ghosts.pop().dispose();
     while (this.ghosts.length < fks.length) {
       const ghost = new ChainFigure(this.scene, this.size, { ghost: true, color: OVERLAY_COLORS.ghost, opacity: 0.22 });
+      ghost.setMoving(this.#moving);
       this.overlays.add(ghost);
       this.ghosts.push(ghost);
     }
@@ -396,6 +507,7 @@ export class SceneView extends EventTarget {
     let figure = this.extra[key];
     if (!(figure instanceof ChainFigure) || figure.scene !== this.scene) {
       figure = new ChainFigure(this.scene, this.size, { ghost: true, color, opacity: 0.55 });
+      figure.setMoving(this.#moving);
       if (text) {
         const el = document.createElement('div');
         el.className = 'label tag';
@@ -447,6 +559,7 @@ export class SceneView extends EventTarget {
     for (const t of this.targets) {
       t.group.removeFromParent();
       t.group.traverse((o) => o.element?.remove());
+      for (const [, full, light] of t.shapes) (full.dispose(), light.dispose());
     }
     const r = this.size.radius;
     this.targets = targets.map((spec, i) => {
@@ -474,7 +587,14 @@ export class SceneView extends EventTarget {
       group.add(tag);
       group.visible = visible && spec.enabled !== false;
       this.world.add(group);
-      return { group, ball, ring, spec };
+      // In motion on a software renderer, lighter shapes (as the figures', ChainFigure.setMoving): the ball and ring
+      // of a few targets were as many triangles as a small arm.
+      const shapes = [
+        [ball, ball.geometry, new THREE.SphereGeometry(r * 2.6, 12, 8)],
+        [ring, ring.geometry, new THREE.TorusGeometry(r * 3.6, r * 0.35, 6, 24)],
+      ];
+      for (const [mesh, full, light] of shapes) mesh.geometry = this.#moving ? light : full;
+      return { group, ball, ring, spec, shapes };
     });
     this.activeTarget = Math.min(active, targets.length - 1);
     this.#attachGizmo(visible);

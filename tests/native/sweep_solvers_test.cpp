@@ -30,6 +30,21 @@ double limitedChange(double change, double maxStep) {
   return maxStep > 0.0 ? std::min(std::max(change, -maxStep), maxStep) : change;
 }
 
+// A hinge's new value from q: q + best (the unconstrained best change) when within [lower, upper], else a whole turn
+// from it when that is, else the end nearer q + best around the circle (the objective A cos(phi - best) falls off with
+// that distance); turned past it by the over-relaxation factor (kSharedOverRelaxation) when several goals' effectors
+// hang from the joint, clamped.
+double hingeValue(double q, double best, double lower, double upper, bool shared) {
+  constexpr double kTwoPi = 6.283185307179586;
+  const auto around = [&](double value) { return std::abs(std::remainder(value - (q + best), kTwoPi)); };
+  double value = around(lower) <= around(upper) ? lower : upper;
+  for (double turns : {1.0, -1.0, 0.0}) {  // the best change, or a whole turn from it (the same configuration)
+    if (q + best + turns * kTwoPi >= lower && q + best + turns * kTwoPi <= upper) value = q + best + turns * kTwoPi;
+  }
+  if (shared) value = std::clamp(q + kSharedOverRelaxation * (value - q), lower, upper);
+  return value;
+}
+
 // CCD as its definition reads: leaf to root, each joint set from forward kinematics of the pose so far.
 std::vector<double> referenceCcdSweep(const Model& model, const std::vector<Goal>& goals, double maxStep,
                                       std::vector<double> pose) {
@@ -59,13 +74,21 @@ std::vector<double> referenceCcdSweep(const Model& model, const std::vector<Goal
         for (int k = 0; k < 3; ++k) alignment.add(axis, effector.rotation[k], target[k], goal.weight);
       }
     }
-    double change = 0.0;
-    if (jointTypeInfo(arc.joint.type).angular) {
-      change = alignment.angle(arc.joint.pitch);
-    } else if (weight > 0.0) {
-      change = slide / weight;
+    int carried = 0;
+    for (const Goal& goal : goals) carried += goal.enabled && carries(model, link, goal.effector) ? 1 : 0;
+    double& q = pose[arc.poseIndex];
+    if (jointTypeInfo(arc.joint.type).angular && arc.joint.pitch == 0.0) {
+      const double lower =
+          maxStep > 0.0 ? std::max(bounds.lower[arc.poseIndex], q - maxStep) : bounds.lower[arc.poseIndex];
+      const double upper =
+          maxStep > 0.0 ? std::min(bounds.upper[arc.poseIndex], q + maxStep) : bounds.upper[arc.poseIndex];
+      q = hingeValue(q, alignment.angle(), lower, upper, carried > 1);
+    } else {
+      const double change = jointTypeInfo(arc.joint.type).angular ? alignment.angle(arc.joint.pitch)
+                            : weight > 0.0                        ? slide / weight
+                                                                  : 0.0;
+      q = clampToBounds(bounds, arc.poseIndex, q + limitedChange(change, maxStep));
     }
-    pose[arc.poseIndex] = clampToBounds(bounds, arc.poseIndex, pose[arc.poseIndex] + limitedChange(change, maxStep));
     forwardKinematics(model, pose, data);
   }
   return pose;
@@ -164,8 +187,13 @@ std::vector<double> referenceFabrikIteration(const Model& model, const std::vect
       alignment.add(axis, from, to, 3.0 * goals[goal].weight);
       alignment.addAxial(glm::dot(to - from, axis), 3.0 * goals[goal].weight);
     }
-    const double change = turns ? alignment.angle(arc.joint.pitch) : alignment.axialGap / alignment.axialWeight;
-    pose[arc.poseIndex] = clampToBounds(bounds, arc.poseIndex, pose[arc.poseIndex] + change);
+    double& q = pose[arc.poseIndex];
+    if (turns && arc.joint.pitch == 0.0) {
+      q = hingeValue(q, alignment.angle(), bounds.lower[arc.poseIndex], bounds.upper[arc.poseIndex], false);
+    } else {
+      const double change = turns ? alignment.angle(arc.joint.pitch) : alignment.axialGap / alignment.axialWeight;
+      q = clampToBounds(bounds, arc.poseIndex, q + change);
+    }
     forwardKinematics(model, pose, data);
   }
   return pose;
@@ -307,6 +335,29 @@ TEST(SweepSolvers, ReachableTargetsOnATreeWithFourEffectorsConverge) {
       EXPECT_EQ(result.status, SolveStatus::Converged) << method << " trial " << trial << ": " << result.reason;
       EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5)) << method << " trial " << trial;
     }
+  }
+}
+
+// Issue 11: far from the targets (the benchmark's start, the middle of the limits), one search each with the default
+// options and no time budget (deterministic: no restarts), on targets that forward kinematics of random poses within
+// the limits puts in reach, success judged by forward kinematics. Before ccd over-relaxed its shared joints
+// (kSharedOverRelaxation) it reached 33 of these 100, after 47 (of 300: 106 -> 142); fabrik, which does not
+// (fabrik.hpp), 46. The rest stop stalled, most in local minima at the limits, which a budget's restarts then leave.
+TEST(SweepSolvers, TreeTargetsFromFarConvergeInFewerIterations) {
+  const Model model = fixtures::loadRobot("tree4.json");
+  const std::vector<double> start = midLimitPose(model);
+  for (const auto& [method, least] : {std::pair<const char*, int>{"ccd", 45}, {"fabrik", 44}}) {
+    std::mt19937 rng(43);
+    int reached = 0;
+    for (int trial = 0; trial < 100; ++trial) {
+      const std::vector<Goal> goals = fixtures::goalsAt(model, fixtures::randomPose(model, rng), false);
+      const SolveResult result = IkSolver(model, goals, defaultSolverOptions(method), start).solve();
+      const bool ok = poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5);
+      EXPECT_EQ(ok, result.status == SolveStatus::Converged) << method << " trial " << trial << ": " << result.reason;
+      EXPECT_NE(result.status, SolveStatus::Unreachable) << method << " trial " << trial << ": " << result.reason;
+      reached += ok ? 1 : 0;
+    }
+    EXPECT_GE(reached, least) << method;
   }
 }
 

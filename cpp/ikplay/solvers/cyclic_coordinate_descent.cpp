@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "ikplay/joints/joint_type.hpp"
@@ -36,6 +37,33 @@ double AxisAlignment::angle(double pitch) const {
     if (std::abs(change) < 1e-14) break;
   }
   return phi;
+}
+
+double AxisAlignment::bestWithin(double q, double lower, double upper, double pitch) const {
+  if (pitch != 0.0) return std::min(std::max(q + angle(pitch), lower), upper);
+  const double best = std::atan2(sine, cosine);
+  constexpr double kTurn = 6.283185307179586;
+  // The optimum or a whole turn from it, when inside; else the better end. Staying counts only from inside (a start
+  // outside the limits must move in).
+  double chosen = std::min(std::max(q, lower), upper);
+  double value = chosen == q ? cosine : -std::numeric_limits<double>::infinity();
+  auto consider = [&](double candidate) {
+    if (!(candidate >= lower && candidate <= upper)) return;
+    const double objective = cosine * std::cos(candidate - q) + sine * std::sin(candidate - q);
+    if (objective > value || (objective == value && std::abs(candidate - q) < std::abs(chosen - q))) {
+      chosen = candidate;
+      value = objective;
+    }
+  };
+  for (double turns : {0.0, -kTurn, kTurn}) consider(q + best + turns);
+  if (chosen == q + best) return chosen;  // the unconstrained optimum
+  consider(lower);
+  consider(upper);
+  return chosen;
+}
+
+double overRelaxed(double before, double best, double lower, double upper) {
+  return std::min(std::max(before + kSharedOverRelaxation * (best - before), lower), upper);
 }
 
 namespace {
@@ -85,14 +113,21 @@ void sweepJoints(SolverContext& c, const std::vector<std::vector<int>>& goalsBel
     }
     double& q = c.point.pose[arc.poseIndex];
     const double before = q;
-    double change = 0.0;
     if (jointTypeInfo(arc.joint.type).angular) {
-      change = alignment.angle(arc.joint.pitch);
+      // The best angle within the limits and the max joint step (an interval around q).
+      double lower = c.bounds.lower[arc.poseIndex];
+      double upper = c.bounds.upper[arc.poseIndex];
+      if (maxStep > 0.0 && q >= lower && q <= upper) {
+        lower = std::max(lower, q - maxStep);
+        upper = std::min(upper, q + maxStep);
+      }
+      q = alignment.bestWithin(q, lower, upper, arc.joint.pitch);
+      if (goalsBelow[link].size() > 1 && arc.joint.pitch == 0.0) q = overRelaxed(before, q, lower, upper);
     } else if (slideWeight > 0.0) {
-      change = slide / slideWeight;
+      double change = slide / slideWeight;
+      if (maxStep > 0.0) change = std::min(std::max(change, -maxStep), maxStep);
+      q = clampToBounds(c.bounds, arc.poseIndex, q + change);
     }
-    if (maxStep > 0.0) change = std::min(std::max(change, -maxStep), maxStep);
-    q = clampToBounds(c.bounds, arc.poseIndex, q + change);
     if (q == before) continue;
     if (model.hasMimics()) {
       // A coupled joint anywhere may follow this one: forward kinematics places everything (O(n) per joint).
@@ -122,7 +157,8 @@ extern const SolverMethodInfo kCyclicCoordinateDescentMethod{
     "ccd",
     "Cyclic coordinate descent",
     "One joint at a time, leaf to root, each turned (or slid) toward its best alignment of the effectors with their "
-    "targets, by at most the max joint step.",
+    "targets, by at most the max joint step; a joint that several effectors hang from turns 1.6 times as far "
+    "(over-relaxation), within its limits.",
     {},
     {false, true, true, true, false, false},
     {"limits", "maxJointStep"},

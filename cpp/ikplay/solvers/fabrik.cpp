@@ -188,7 +188,9 @@ class FabrikStep final : public SweepStep {
       }
       const double before = q;
       if (turns) {
-        q = clampToBounds(c.bounds, arc.poseIndex, q + alignment.angle(arc.joint.pitch));
+        const double lower = c.bounds.lower[arc.poseIndex];
+        const double upper = c.bounds.upper[arc.poseIndex];
+        q = alignment.bestWithin(q, lower, upper, arc.joint.pitch);
       } else if (alignment.axialWeight > 0.0) {
         // A slide moves every point alike: by their weighted mean gap along the axis.
         q = clampToBounds(c.bounds, arc.poseIndex, q + alignment.axialGap / alignment.axialWeight);

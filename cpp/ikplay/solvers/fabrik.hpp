@@ -13,6 +13,11 @@
 //    turn on to the points below it. The joint also turns the effectors it carries toward their targets (see
 //    kEffectorWeight), without which a branch whose sub-base had to move was outvoted by its sibling branches.
 //    Each joint's frame follows from its parent's new one, so the pass yields joint values within the limits
-//    directly.
+//    directly. The angle is the best within the limits (AxisAlignment::bestWithin), not the best clamped.
+//    (Issue 11, measured on the 4-effector tree: the targets FABRIK misses stall at fixed points of these passes that
+//    are no minimum of the error, joints at their limits, and would need restarts; over-relaxing the joints shared by
+//    branches as ccd does (kSharedOverRelaxation) raised its 5 ms success from 82 to 92 %, but warm-started on the
+//    100-joint scene, whose 20 spine joints all carry several effectors, it reached 61 of 120 frames (1.25: 77)
+//    against 93, so FABRIK does not.)
 // Both passes and the final forward kinematics cost O(links + joints x goals below them) per iteration.
 #pragma once

@@ -1,5 +1,5 @@
 // Saving and loading the scene JSON as a file (or opening a URDF), and sharing it as a link.
-import { urlFor } from './url-state.js';
+import { writeUrlStateNow } from './url-state.js';
 import { loadOutsideDocument } from './page-start.js';
 
 /** The document with the shown pose written into the joints' values (link scenes), ready to save. */
@@ -71,8 +71,7 @@ export function acceptDrops(element, app, robots, notify, container = null) {
 }
 
 export async function shareLink(app) {
-  const url = urlFor(app.shareState());
-  history.replaceState(null, '', url);
+  const url = writeUrlStateNow(app.shareState());
   try {
     await navigator.clipboard.writeText(url);
     return 'Link copied to the clipboard';

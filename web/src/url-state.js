@@ -246,6 +246,19 @@ function urlWithPacked(packed) {
 }
 
 /**
+ * Writes `state` into the address bar now (the Share button) and returns its URL: a write that writeUrlState still
+ * holds back (a scene changed less than its 250 ms ago) or a big state still in the worker is older, and would
+ * otherwise replace this one in the address bar after it was shared.
+ */
+export function writeUrlStateNow(state) {
+  clearTimeout(pending);
+  latest++;
+  const url = urlFor(state);
+  history.replaceState(null, '', url);
+  return url;
+}
+
+/**
  * Writes `state` into the address bar (replacing the entry), at most a few times a second. A big state (a scene of
  * thousands of links) is compressed in a worker, so that showing a pose never waits for it.
  */

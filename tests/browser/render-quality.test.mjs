@@ -120,3 +120,32 @@ test('a renderer that names a GPU keeps multisampling and full resolution while 
   assert.deepEqual(page.consoleErrors, []);
   await page.close();
 });
+
+test('on a software renderer the real-time motion and the interpolation draw in motion, and in full once stopped', async () => {
+  const page = await browser.open('?preset=hundred');
+  await frames(page);
+  assert.equal((await canvas(page)).moving, 'false');
+  await page.click('[data-realtime] button');
+  await page.waitForFunction(() => document.querySelector('[data-realtime]').dataset.clock !== undefined);
+  await frames(page);
+  const playing = await canvas(page);
+  assert.equal(playing.moving, 'true', 'the real-time motion plays in motion');
+  assert.equal(playing.width, Math.floor(playing.cssWidth / 2));
+  await page.click('[data-realtime] button');
+  await frames(page);
+  const paused = await canvas(page);
+  assert.deepEqual([paused.moving, paused.width], ['false', paused.cssWidth], 'paused: drawn in full');
+
+  await page.evaluate(() => window.ikplay.setMode('interp'));
+  await frames(page);
+  await page.click('#scrubber button[aria-label=play]');
+  await frames(page);
+  const interpolating = await canvas(page);
+  assert.equal(interpolating.moving, 'true', 'the interpolation plays in motion');
+  await page.click('#scrubber button[aria-label=play]');
+  await frames(page);
+  const stopped = await canvas(page);
+  assert.deepEqual([stopped.moving, stopped.width], ['false', stopped.cssWidth], 'stopped: drawn in full');
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});

@@ -266,6 +266,10 @@ function frame(now) {
   session.tick(now);
   realtime.tick(now);
   interpolation.tick(now);
+  // The real-time motion and the interpolation redraw every frame: on a software renderer they draw in motion too
+  // (scene-view.js setMoving), and the frame after they stop in full.
+  view.setMoving('realtime', realtime.playing);
+  view.setMoving('interpolation', interpolation.playing && app.mode === 'interp');
   view.renderIfNeeded();
   requestAnimationFrame(frame);
 }

@@ -8,7 +8,8 @@
 //                          --n 300) [--method lm] [--passes P] [--warmup W] [--chunk C]
 import { readFile } from 'node:fs/promises';
 import createIkplayCore from '../wasm_bindings/dist/ikplay_core.mjs';
-import { createApi } from '../wasm_bindings/ikplay.mjs';
+import { throwingCore } from '../wasm_bindings/boundary.mjs';
+import { createApi, ENABLED, GOAL_STRIDE, HAS_POSITION, HAS_QUATERNION } from '../wasm_bindings/ikplay.mjs';
 import { jsFaceLoop } from './js-face-loop.mjs';
 import { readStrictJson } from './strict-json.mjs';
 
@@ -37,16 +38,15 @@ const wasm = await readFile(new URL('../wasm_bindings/dist/ikplay_core.wasm', im
 const core = await createIkplayCore({ wasmBinary: wasm });
 const ik = createApi(core);
 
-// The packed target layout wasm_bindings/ikplay.mjs writes (solver_bindings.cpp reads): [effector, flags (1 position,
-// 2 quaternion, 4 enabled), px, py, pz, qx, qy, qz, qw, weight] per target.
-const GOAL_STRIDE = 10;
+// Targets packed as wasm_bindings/ikplay.mjs packs them (its layout constants; solver_bindings.cpp reads them).
 function bare(solver, scene, targets) {
   const packed = targets.map((goals) => {
     const p = new Float64Array(goals.length * GOAL_STRIDE);
     goals.forEach((g, k) => {
       const at = k * GOAL_STRIDE;
       p[at] = g.effector === undefined ? 0 : scene.effectorIndex(g.effector);
-      p[at + 1] = (g.position ? 1 : 0) | (g.quaternion ? 2 : 0) | (g.enabled === false ? 0 : 4);
+      p[at + 1] =
+        (g.position ? HAS_POSITION : 0) | (g.quaternion ? HAS_QUATERNION : 0) | (g.enabled === false ? 0 : ENABLED);
       if (g.position) p.set(g.position, at + 2);
       if (g.quaternion) p.set(g.quaternion, at + 5);
       p[at + 9] = g.weight ?? 1;
@@ -55,6 +55,7 @@ function bare(solver, scene, targets) {
   });
   const self = solver.handle.address();
   const flag = core.callErrorBlock() >>> 2;
+  const checked = throwingCore(core); // its raise() throws the refused call's own message
   let address = solver.handle.scratch(GOAL_STRIDE); // where the last solve left the scratch area (bytes)
   let f64 = core.HEAPF64;
   let i32 = core.HEAP32;
@@ -66,7 +67,7 @@ function bare(solver, scene, targets) {
     setGoals(self, goals.length, 1);
     reset(self);
     address = solveInto(self);
-    if (i32[flag]) throw new Error(`bare loop: target ${i} refused (${core.UTF8ToString?.(4 * flag + 8) ?? ''})`);
+    if (i32[flag]) checked.raise();
   };
 }
 

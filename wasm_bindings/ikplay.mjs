@@ -6,10 +6,10 @@ const FRAME = 7; // position xyz + quaternion xyzw per frame in the packed array
 // The packed layouts the binding reads and writes in a solver's scratch area (solver_bindings.cpp says them too):
 // a target is GOAL_STRIDE numbers [effector, flags, px, py, pz, qx, qy, qz, qw, weight]; a solve's result starts with
 // RESULT_HEADER numbers [status, reason index, iterations, restarts, error, closestError, goals, solutions, nearest].
-const GOAL_STRIDE = 10;
-const HAS_POSITION = 1;
-const HAS_QUATERNION = 2;
-const ENABLED = 4;
+export const GOAL_STRIDE = 10;
+export const HAS_POSITION = 1;
+export const HAS_QUATERNION = 2;
+export const ENABLED = 4;
 const RESULT_HEADER = 9;
 const TARGET_KEYS = new Set(['effector', 'position', 'quaternion', 'weight', 'enabled']);
 const COMPONENTS = ['x', 'y', 'z', 'w'];

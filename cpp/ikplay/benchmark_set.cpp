@@ -4,13 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/goals_json.hpp"
 #include "ikplay/json_reader.hpp"
+#include "ikplay/number_text.hpp"
 
 namespace ikplay {
 
@@ -183,12 +183,9 @@ namespace {
 // so a document cut short there was std::terminate. Here a failure is the text's growth throwing bad_alloc. Numbers
 // with 17 significant digits read back as the same double; the only strings are status and method names (plain
 // ASCII identifiers from the core's tables, nothing to escape).
-void appendNumber(std::string& out, double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  out += text;
-}
+void appendNumber(std::string& out, double value) { out += numberText(value, 17); }
 
+// `"key":value`.
 void appendMember(std::string& out, const char* key, double value) {
   out += '"';
   out += key;
@@ -199,16 +196,15 @@ void appendMember(std::string& out, const char* key, double value) {
 }  // namespace
 
 std::string benchmarkSummaryJson(const BenchmarkSummary& summary) {
-  std::string out = "{\"solver\":\"" + summary.solver + "\",";
-  appendMember(out, "n", summary.n);
-  for (const auto& [key, value] : {std::pair{",\"success", summary.success},
-                                   {",\"median_us", summary.medianUs},
-                                   {",\"mean_us", summary.meanUs},
-                                   {",\"p95_us", summary.p95Us},
-                                   {",\"median_iterations", summary.medianIterations}}) {
-    out += key;
-    out += "\":";
-    appendNumber(out, value);
+  std::string out = "{\"solver\":\"" + summary.solver + '"';
+  for (const auto& [key, value] : {std::pair{"n", static_cast<double>(summary.n)},
+                                   {"success", summary.success},
+                                   {"median_us", summary.medianUs},
+                                   {"mean_us", summary.meanUs},
+                                   {"p95_us", summary.p95Us},
+                                   {"median_iterations", summary.medianIterations}}) {
+    out += ',';
+    appendMember(out, key, value);
   }
   out += '}';
   return out;

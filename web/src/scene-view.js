@@ -211,6 +211,13 @@ export class SceneView extends EventTarget {
       for (const [mesh, full, light] of shapes) mesh.geometry = moving ? light : full;
   }
 
+  /** A figure of the view's scene, at the quality the view draws at now (setMoving). */
+  #newFigure(options) {
+    const figure = new ChainFigure(this.scene, this.size, options);
+    figure.setMoving(this.#moving);
+    return figure;
+  }
+
   /** The overlays' chain figures (ghosts, race competitor, elbow solutions). */
   #chainFigures() {
     return this.overlays.children.filter((o) => o instanceof ChainFigure);
@@ -405,8 +412,7 @@ export class SceneView extends EventTarget {
     for (const key of Object.keys(this.extra)) this.setOverlay(key, null);
     this.size = measureScene(scene, fk);
     this.scene = scene;
-    this.figure = new ChainFigure(scene, this.size, { labelCap: FRAME_LABEL_CAP });
-    this.figure.setMoving(this.#moving);
+    this.figure = this.#newFigure({ labelCap: FRAME_LABEL_CAP });
     this.world.add(this.figure);
     this.figure.showFrames(this.options.frames);
     this.figure.showLabels(this.options.labels);
@@ -484,8 +490,7 @@ export class SceneView extends EventTarget {
   setGhosts(fks) {
     while (this.ghosts.length > fks.length) this.ghosts.pop().dispose();
     while (this.ghosts.length < fks.length) {
-      const ghost = new ChainFigure(this.scene, this.size, { ghost: true, color: OVERLAY_COLORS.ghost, opacity: 0.22 });
-      ghost.setMoving(this.#moving);
+      const ghost = this.#newFigure({ ghost: true, color: OVERLAY_COLORS.ghost, opacity: 0.22 });
       this.overlays.add(ghost);
       this.ghosts.push(ghost);
     }
@@ -506,8 +511,7 @@ export class SceneView extends EventTarget {
     if (!fk) return this.setOverlay(key, null);
     let figure = this.extra[key];
     if (!(figure instanceof ChainFigure) || figure.scene !== this.scene) {
-      figure = new ChainFigure(this.scene, this.size, { ghost: true, color, opacity: 0.55 });
-      figure.setMoving(this.#moving);
+      figure = this.#newFigure({ ghost: true, color, opacity: 0.55 });
       if (text) {
         const el = document.createElement('div');
         el.className = 'label tag';

@@ -53,10 +53,10 @@ function bare(solver, scene, targets) {
     });
     return p;
   });
-  const self = solver.handle.address();
-  const flag = core.callErrorBlock() >>> 2;
+  const self = solver.handle; // the core object's address
+  const flag = core._ikplay_call_error_block() >>> 2;
   const checked = throwingCore(core); // its raise() throws the refused call's own message
-  let address = solver.handle.scratch(GOAL_STRIDE); // where the last solve left the scratch area (bytes)
+  let address = checked.raise(core._ikplay_solver_scratch(self, GOAL_STRIDE)); // where the last solve left the scratch area (bytes)
   let f64 = core.HEAPF64;
   let i32 = core.HEAP32;
   const { _ikplay_solver_set_goals_packed: setGoals, _ikplay_solver_reset: reset } = core;

@@ -1,5 +1,5 @@
-# The WebAssembly module: the core plus the embind layer, emitted as an ES module and its .wasm into
-# wasm_bindings/dist/, where the package's JS face loads it.
+# The WebAssembly module: the core plus its bindings (plain `extern "C"` exports, no embind), emitted as an ES module
+# and its .wasm into wasm_bindings/dist/, where the package's JS face loads it.
 # Emscripten's link step runs acorn from Debian's node modules, which the system Node does not search by itself. Its
 # PATH is the system's alone: under `npm test` or `npm start` node_modules/.bin comes first, and there the binaryen npm
 # package's tools (wasm-opt, wasm-metadce: version 132, a devDependency for the step below) took the place of Debian's
@@ -17,7 +17,7 @@ target_link_libraries(ikplay_wasm PRIVATE ikplay_core ikplay_json)
 target_compile_options(ikplay_core PRIVATE -flto)
 target_compile_options(ikplay_wasm PRIVATE -flto)
 target_link_options(ikplay_wasm PRIVATE -flto)
-# The embind layer converts and copies once per call: optimised for size like the core's readers (CMakeLists.txt).
+# The bindings convert and copy once per call: optimised for size like the core's readers (CMakeLists.txt).
 # It runs no Eigen product or decomposition of its own (the Jacobian panel's figures are the core's jacobianView):
 # under LTO its -Oz copies of those kernels would replace the solvers' (pinv 2 x, dls 1.6 x slower when the figures
 # were computed here).
@@ -27,21 +27,25 @@ set_target_properties(ikplay_wasm PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${IKPLAY_WASM_OUTPUT_DIR})
 target_link_options(ikplay_wasm PRIVATE
   # WebAssembly exceptions (CMakeLists.txt says why): the bindings catch every C++ exception at the boundary.
-  --bind -fwasm-exceptions
+  -fwasm-exceptions
+  # No embind (--bind): its runtime (about 6.5 kB gzip of wasm) and its JS in the glue (about 7 kB gzip) cost more
+  # than the exports it made, which boundary.mjs now calls directly with numbers and heap addresses. JS writes texts
+  # into memory it mallocs and frees.
+  -sEXPORTED_FUNCTIONS=_malloc,_free
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createIkplayCore
   # Node gets the .wasm bytes from node.mjs; the glue's own Node paths break under ES modules in 3.1.6.
   -sENVIRONMENT=web,worker
   -sALLOW_MEMORY_GROWTH=1
   -sNODEJS_CATCH_EXIT=0 -sNODEJS_CATCH_REJECTION=0
   -sFILESYSTEM=0
-  # No eval or new Function in the glue (embind's generated invokers), so the page runs under a CSP without
-  # 'unsafe-eval' (README, "Security headers").
+  # No eval or new Function in the glue, so the page runs under a CSP without 'unsafe-eval' (README, "Security
+  # headers"): the glue without embind makes none, and this keeps a later option from bringing one back.
   -sDYNAMIC_EXECUTION=0
   # The function names stay in the .wasm for the reordering below, which strips them.
   --profiling-funcs)
 
 # Emscripten's glue without Closure (it needs Java) keeps its local names: esbuild (a devDependency) minifies it, 15
-# kB of gzip to 12. It renames only locals, so the module's exports and the names embind reads stay as they are.
+# kB of gzip to 12. It renames only locals, so the module's exports stay as they are.
 find_program(IKPLAY_ESBUILD esbuild PATHS ${CMAKE_SOURCE_DIR}/node_modules/.bin NO_DEFAULT_PATH)
 if(NOT IKPLAY_ESBUILD)
   message(FATAL_ERROR "esbuild not found in ${CMAKE_SOURCE_DIR}/node_modules/.bin: run npm ci (npm run setup) first")

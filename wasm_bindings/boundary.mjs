@@ -2,85 +2,98 @@
 // message (js_interop.hpp, CallError) instead of throwing through C++, which would skip the cleanup of its arguments
 // and frames and leak on every error; here, after the call has returned and freed everything, the flag becomes a JS
 // Error. The message is read from the heap as it stands (a static block): reading it allocates nothing in the module,
-// whose heap may be full when the error is an allocation failure.
-
-// Methods embind puts on every class' prototype, which never fail in the core.
-const HANDLE_METHODS = new Set(['constructor', 'clone', 'delete', 'deleteLater', 'isAliasOf', 'isDeleted']);
-
-/** What a call's text arguments are, for the message when they do not fit the heap. */
-const TEXT_ARGUMENTS = {
-  SceneModel: "the scene's text",
-  SolverHandle: "the solver's targets and options",
-  runBenchmark: "the benchmark set's text",
-};
+// whose heap may be full when the error is an allocation failure. Results cross as numbers, addresses and the
+// module's JSON text: the module is built without embind (wasm_bindings/CMakeLists.txt says why).
 
 const utf8 = new TextDecoder();
+const encoder = new TextEncoder();
 
-/** The core with every call that can fail throwing its Error. */
-export function throwingCore(core) {
-  const block = core.callErrorBlock(); // CallError::Block: int pending, int length, then the UTF-8 text
+// JSON text from the module writes NaN as this string (a lone surrogate, which no UTF-8 text decodes to:
+// json_text.hpp); JSON has no literal for it.
+const NAN_MARK = '\ud800';
+const reviveNaN = (key, value) => (value === NAN_MARK ? NaN : value);
+
+/** The module's JSON text as a value (the NaN mark read back only when the text has one). */
+const parseJson = (text) => (text.includes('"\\ud800"') ? JSON.parse(text, reviveNaN) : JSON.parse(text));
+
+/**
+ * The core's plain exports (wasm_bindings/*.cpp) with every call that can fail throwing its Error: `raise(result)`
+ * after a call, `text`, `json` and `numbers` for a call that leaves a structured result in the module's output block
+ * (copied out, then freed in the module), and `withArgs` for the texts and number arrays a call reads from the heap.
+ */
+export function throwingCore(raw) {
+  const block = raw._ikplay_call_error_block(); // CallError::Block: int pending, int length, then the UTF-8 text
+  const output = raw._ikplay_output_block() >>> 2; // Output::Block: text, its length, numbers, their count
   const raise = (result) => {
-    if (core.HEAP32[block >> 2] !== 0) {
-      const length = core.HEAP32[(block >> 2) + 1];
-      core.HEAP32[block >> 2] = 0;
-      throw new Error(utf8.decode(core.HEAPU8.subarray(block + 8, block + 8 + length)));
+    if (raw.HEAP32[block >> 2] !== 0) {
+      const length = raw.HEAP32[(block >> 2) + 1];
+      raw.HEAP32[block >> 2] = 0;
+      throw new Error(utf8.decode(raw.HEAPU8.subarray(block + 8, block + 8 + length)));
     }
     return result;
   };
-  /**
-   * Makes sure the heap has room for the copies embind makes of the string arguments before it makes them: its
-   * malloc for each is not checked, and on a full heap a string written through the null pointer would corrupt the
-   * module for good. Each is held until all fit, then freed; embind's own allocations, made next with no other in
-   * between, get the same room.
-   */
-  const roomForText = (args, name) => {
-    let held = null;
-    for (const a of args) {
-      if (typeof a !== 'string') continue;
-      const bytes = 3 * a.length + 5; // the most UTF-8 bytes a JS string takes, with embind's length and terminator
-      const address = core._malloc(bytes);
-      held ??= [];
-      if (address) {
-        held.push(address);
-        continue;
-      }
-      for (const p of held) core._free(p);
-      const what = TEXT_ARGUMENTS[name] ?? `the text for ${name}`;
-      // >>> (unsigned): a 2 GiB heap's 2^31 bytes shift to -2048 under >>.
-      throw new Error(
-        `out of memory while passing ${what} (${a.length} characters) to the module (the module's heap is ${
-          core.HEAPU8.length >>> 20
-        } MiB and could not grow; README, "Reliability", lists the limits of one request)`,
-      );
-    }
-    if (held) for (const p of held) core._free(p);
+  // >>> (unsigned): a 2 GiB heap's 2^31 bytes shift to -2048 under >>.
+  const outOfMemory = (work) =>
+    new Error(
+      `out of memory while ${work} (the module's heap is ${
+        raw.HEAPU8.length >>> 20
+      } MiB and could not grow; README, "Reliability", lists the limits of one request)`,
+    );
+  /** The text the call `run` left in the output block (a failed call throws its Error and leaves none). */
+  const text = (run) => {
+    run();
+    raise();
+    const heap = raw.HEAP32;
+    const at = heap[output] >>> 0;
+    const value = utf8.decode(raw.HEAPU8.subarray(at, at + (heap[output + 1] >>> 0)));
+    raw._ikplay_output_release();
+    return value;
   };
-  const checked = (call, name) =>
-    function (...args) {
-      roomForText(args, name);
-      return raise(call.apply(this, args));
-    };
-  const isClass = (value) => typeof value === 'function' && typeof value.prototype?.delete === 'function';
-  const wrapped = {};
-  for (const key of Object.keys(core)) {
-    const value = core[key];
-    if (key.startsWith('_') || typeof value !== 'function') continue;
-    if (!isClass(value)) {
-      wrapped[key] = checked(value, key);
-      continue;
+  /** The numbers the call `run` left in the output block, as a Float64Array of their own. */
+  const numbers = (run) => {
+    run();
+    raise();
+    const heap = raw.HEAP32;
+    const at = (heap[output + 2] >>> 0) >>> 3;
+    const value = raw.HEAPF64.slice(at, at + (heap[output + 3] >>> 0));
+    raw._ikplay_output_release();
+    return value;
+  };
+  /**
+   * Calls `call` with an address and a count for each of `args`: a string's UTF-8 bytes, a Float64Array's numbers,
+   * or (for undefined) 0 and -1; each is in memory malloc'd for the call and freed after it. When the heap has no room
+   * for one, the call is not made: the Error names the work (`work`, or for a text `passing <texts> (<n> characters)
+   * to the module`).
+   */
+  const withArgs = (args, work, texts, call) => {
+    const held = [];
+    let result;
+    try {
+      const passed = [];
+      for (const a of args) {
+        if (a === undefined) {
+          passed.push(0, -1);
+          continue;
+        }
+        const isText = typeof a === 'string';
+        const bytes = isText ? encoder.encode(a) : a;
+        const size = isText ? bytes.length : 8 * bytes.length;
+        const address = size ? raw._malloc(size) : 0;
+        if (size && !address) {
+          throw outOfMemory(isText ? `passing ${texts} (${a.length} characters) to the module` : work);
+        }
+        if (address) held.push(address);
+        if (isText) raw.HEAPU8.set(bytes, address);
+        else raw.HEAPF64.set(bytes, address >>> 3);
+        passed.push(address, bytes.length);
+      }
+      result = call(...passed);
+    } finally {
+      for (const p of held) raw._free(p);
     }
-    const proto = value.prototype;
-    for (const name of Object.getOwnPropertyNames(proto)) {
-      if (!HANDLE_METHODS.has(name) && typeof proto[name] === 'function') proto[name] = checked(proto[name], name);
-    }
-    // A refused construction returns no object: the flag is read before anything uses it.
-    wrapped[key] = function (...args) {
-      roomForText(args, key);
-      return raise(new value(...args));
-    };
-  }
-  // `raise` checks a plain export's call (solver_bindings.cpp: the per-target calls) the way every call here is checked.
-  return Object.assign(Object.create(core), wrapped, { raise });
+    return raise(result);
+  };
+  return { raw, raise, text, json: (run) => parseJson(text(run)), numbers, withArgs };
 }
 
 /**

@@ -1,5 +1,6 @@
-// embind layer for the error channel (js_interop.hpp, CallError) and the heap figures leak tests read.
-#include <emscripten/bind.h>
+// The error channel (js_interop.hpp, CallError), the output block structured results wait in, and the figures leak
+// tests read, as plain exports.
+#include <emscripten/emscripten.h>
 #include <emscripten/heap.h>
 #include <malloc.h>
 
@@ -7,6 +8,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <exception>
 #include <new>
 
 #include "js_interop.hpp"
@@ -49,14 +52,45 @@ void raiseInternalError(const char* what) noexcept {
   CallError::block.pending = 1;
 }
 
-EMSCRIPTEN_BINDINGS(ikplay_call_error) {
-  // The block's byte address (CallError::Block): JS reads the flag from HEAP32 after every call, and the message from
-  // HEAPU8 when it is set, without a call of its own.
-  emscripten::function(
-      "callErrorBlock", +[] { return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(&CallError::block)); });
-  // Bytes malloc has handed out and not had back: flat over repeated failed calls when nothing leaks.
-  emscripten::function(
-      "heapBytes", +[] { return static_cast<double>(mallinfo().uordblks); });
+void raiseCaught(const char* what) noexcept {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
+    raiseOutOfMemory(what);
+  } catch (const std::exception& e) {
+    CallError::set(e.what(), std::strlen(e.what()));
+  } catch (...) {
+    raiseInternalError(what);
+  }
+}
+
+void outputFrom(const char* what, void (*write)(void*), void* context) noexcept {
+  Output::release();
+  guarded(what, [&] {
+    write(context);
+    Output::publish();
+  });
+  if (CallError::block.pending) Output::release();
 }
 
 }  // namespace ikplay::wasm
+
+using ikplay::wasm::CallError;
+using ikplay::wasm::LiveObject;
+using ikplay::wasm::Output;
+extern "C" {
+// The blocks' byte addresses (CallError::Block, Output::Block): JS reads the error flag from HEAP32 after every call,
+// and the message from HEAPU8 when it is set, without a call of its own; a structured result's place from the other.
+EMSCRIPTEN_KEEPALIVE unsigned ikplay_call_error_block() {
+  return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(&CallError::block));
+}
+EMSCRIPTEN_KEEPALIVE unsigned ikplay_output_block() {
+  return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(&Output::block));
+}
+// Called once JS has copied the result out.
+EMSCRIPTEN_KEEPALIVE void ikplay_output_release() { Output::release(); }
+// Bytes malloc has handed out and not had back: flat over repeated failed calls when nothing leaks.
+EMSCRIPTEN_KEEPALIVE double ikplay_heap_bytes() { return static_cast<double>(mallinfo().uordblks); }
+// Scenes and solvers alive, so tests can check that dispose() frees all.
+EMSCRIPTEN_KEEPALIVE int ikplay_live_objects() { return LiveObject::count; }
+}

@@ -128,8 +128,14 @@ export function unpackFrames(packed, names) {
   }));
 }
 
+const f64 = (numbers) => Float64Array.from(numbers);
+
+/** A step report as the module's JSON has it, with its vectors as the Float64Arrays the API gives. */
 function reportToJs(report) {
-  return { ...report, atLimit: Array.from(report.atLimit ?? []) };
+  report.delta = f64(report.delta);
+  report.singularValues = f64(report.singularValues);
+  report.pose = f64(report.pose);
+  return report;
 }
 
 // Development builds say once when the safety net frees something (bundlers replace process.env.NODE_ENV).
@@ -189,18 +195,18 @@ function packTarget(target, i, effectorIndices, out, at) {
 
 export function createApi(rawCore) {
   const core = throwingCore(rawCore);
-  const STATUS_NAMES = Object.freeze(core.statusNames());
+  const STATUS_NAMES = Object.freeze(core.json(() => rawCore._ikplay_status_names()));
   // The per-target calls' path (setTargets, reset, solve: issue 11's goal is at most 3 µs per target beside the solve)
-  // reads no property of the Emscripten module, whose hundreds of properties make each lookup a slow one: the heap's
-  // views are kept here and fetched again only once the memory has grown (growing detaches the old buffer, whose views
-  // then have length 0), the call-error flag is read in place (boundary.mjs throws its Error), and the plain exports
-  // are called as the WebAssembly functions themselves. The glue's export is a stub until its first call, which
+  // reads no property of the Emscripten module, whose dozens of properties (added one by one) make each lookup a slow
+  // one: the heap's views are kept here and fetched again only once the memory has grown (growing detaches the old
+  // buffer, whose views then have length 0), the call-error flag is read in place (boundary.mjs throws its Error), and
+  // the plain exports are called as the WebAssembly functions themselves. The glue's export is a stub until its first call, which
   // replaces it by the function; each entry here is a stub of its own that takes the function after that call.
   let heapF64 = rawCore.HEAPF64;
   let heap32 = rawCore.HEAP32;
-  const f64 = () => (heapF64.length ? heapF64 : (heapF64 = rawCore.HEAPF64));
+  const currentF64 = () => (heapF64.length ? heapF64 : (heapF64 = rawCore.HEAPF64));
   const i32 = () => (heap32.length ? heap32 : (heap32 = rawCore.HEAP32));
-  const errorFlag = rawCore.callErrorBlock() >>> 2; // CallError::Block's `pending`, as an index into HEAP32
+  const errorFlag = rawCore._ikplay_call_error_block() >>> 2; // CallError::Block's `pending`, as an index into HEAP32
   // After a plain export: `if (heap32[errorFlag] !== 0) raiseIfFailed()`, one load on the path of a call that
   // succeeded (a view the memory's growth detached reads undefined, and this then looks again in the current view).
   const raiseIfFailed = () => {
@@ -220,12 +226,19 @@ export function createApi(rawCore) {
       }
     };
   }
+  // A core object as the JS face holds it: its address (0 once freed) and the export that frees it.
+  const held = (address, free) => ({ address, free });
+  const release = (handle) => {
+    if (!handle.address) return false;
+    handle.free(handle.address);
+    handle.address = 0;
+    return true;
+  };
   // The safety net for scenes and solvers dropped without dispose(): their core objects are freed once the garbage
   // collector has taken the JS object (at some later time, or never before exit), said once in development.
   let toldOfDrop = false;
   const dropped = new FinalizationRegistry((handle) => {
-    if (handle.isDeleted()) return;
-    handle.delete();
+    if (!release(handle)) return;
     if (!toldOfDrop && DEVELOPMENT) {
       toldOfDrop = true;
       console.warn('ikplay: a scene or solver was garbage-collected without dispose(); its memory has been freed now');
@@ -233,14 +246,39 @@ export function createApi(rawCore) {
   });
   // Read once, now, while the heap is empty: their writers build small JSON documents (whose destructors allocate),
   // which a first call on a full heap could not undo.
-  const defaults = JSON.parse(core.defaultSolverOptions());
-  const methods = JSON.parse(core.solverMethods());
-  const jointTypes = core.jointTypes();
+  const defaults = core.json(() => rawCore._ikplay_default_solver_options());
+  const methods = core.json(() => rawCore._ikplay_solver_methods());
+  const jointTypes = core.json(() => rawCore._ikplay_joint_types());
+
+  /** solveMany's batch on the solver at `self` (Scene.solveMany checks it): typed arrays of its results. */
+  function solveBatch(self, indices, positions, quaternions, starts, warmStart) {
+    const n = core.withArgs(
+      [Float64Array.from(indices), positions, quaternions, starts],
+      'answering the call',
+      '',
+      (...args) => core.numbers(() => rawCore._ikplay_solver_solve_many(self, ...args, warmStart ? 1 : 0)),
+    );
+    let at = 7;
+    const take = (i, Type) => {
+      const part = n.subarray(at, at + n[i]);
+      at += n[i];
+      return Type === Float64Array ? part.slice() : Type.from(part);
+    };
+    return {
+      count: n[0],
+      poses: take(1, Float64Array),
+      statuses: take(2, Uint8Array),
+      errors: take(3, Float64Array),
+      iterations: take(4, Int32Array),
+      positionErrors: take(5, Float64Array),
+      orientationErrors: take(6, Float64Array),
+    };
+  }
 
   /** An IK problem over a scene: targets, a method with its parameters, and the pose it iterates from. */
   class Solver {
     #scene;
-    #handle;
+    #handle; // held(): the core object (solver_bindings.cpp, SolverHandle)
     #targets; // as given at construction, or null once setTargets has packed new ones into #packed
     #packed = null; // the targets in force as setTargets packed them (GOAL_STRIDE numbers each)
     #options;
@@ -253,7 +291,7 @@ export function createApi(rawCore) {
     #dof;
     #effectorNames; // by index, for the errors a solve reports
     #effectorIndices; // the scene's effector names to their indices, for setTargets
-    #self = 0; // the core object's address, for the plain exports of the per-target calls (solver_bindings.cpp)
+    #self = 0; // the core object's address, for the per-target calls
     #address = 0; // the handle's scratch area (bytes), where packed targets go and results come from
     #capacity = 0; // its size in doubles
     #reasons = []; // reason texts by the index a solve reports, fetched once each
@@ -271,34 +309,36 @@ export function createApi(rawCore) {
     }
 
     #rebuild() {
-      const handle = new core.SolverHandle(
-        this.#scene.handle,
-        jsonText(this.targets, 'targets'),
-        jsonText(this.#options, 'solver'),
-        this.#start,
+      const self = core.withArgs(
+        [jsonText(this.targets, 'targets'), jsonText(this.#options, 'solver'), this.#start],
+        'building the solver',
+        "the solver's targets and options",
+        (...args) => rawCore._ikplay_solver_create(this.#scene.handle, ...args),
       );
+      const handle = held(self, rawCore._ikplay_solver_delete);
       let address;
       try {
-        address = handle.scratch(GOAL_STRIDE);
+        address = core.raise(rawCore._ikplay_solver_scratch(self, GOAL_STRIDE));
       } catch (error) {
-        handle.delete(); // a full heap: the new solver goes at once (not when it is collected), the old one stays
+        release(handle); // a full heap: the new solver goes at once (not when it is collected), the old one stays
         throw error;
       }
       if (this.#handle) {
-        this.#handle.delete();
+        release(this.#handle);
         dropped.unregister(this);
       }
       this.#handle = handle;
-      this.#self = handle.address();
+      this.#self = self;
       dropped.register(this, handle, this);
       this.#address = address;
       this.#capacity = GOAL_STRIDE;
       this.#reasons = [];
     }
 
+    /** The core object's address (what the plain exports take). */
     get handle() {
       if (!this.#handle) throw new Error('solver: used after dispose()');
-      return this.#handle;
+      return this.#self;
     }
 
     get method() {
@@ -331,7 +371,8 @@ export function createApi(rawCore) {
 
     /** Exactly one iteration: what it did (errors, step, damping, singular values, joints at limits, status). */
     step() {
-      return reportToJs(this.handle.step());
+      const self = this.handle;
+      return reportToJs(core.json(() => rawCore._ikplay_solver_step(self)));
     }
 
     /**
@@ -339,7 +380,8 @@ export function createApi(rawCore) {
      * current pose, on the same weighted scale as step()'s reports.
      */
     report() {
-      return reportToJs(this.handle.report());
+      const self = this.handle;
+      return reportToJs(core.json(() => rawCore._ikplay_solver_report(self)));
     }
 
     /**
@@ -353,7 +395,7 @@ export function createApi(rawCore) {
       const address = plain.solveInto(this.#self);
       if (heap32[errorFlag] !== 0) raiseIfFailed();
       this.#address = address;
-      const heap = heapF64.length ? heapF64 : f64();
+      const heap = heapF64.length ? heapF64 : currentF64();
       const base = address >>> 3;
       const dof = this.#dof;
       // Counts and indices as small integers (`| 0`): read from the heap they are doubles, and an array indexed by a
@@ -390,8 +432,12 @@ export function createApi(rawCore) {
     }
 
     #reason(index) {
-      if (index < 0) return this.handle.reasonText(index);
-      return (this.#reasons[index] ??= this.handle.reasonText(index));
+      if (index < 0) return this.#reasonText(index);
+      return (this.#reasons[index] ??= this.#reasonText(index));
+    }
+
+    #reasonText(index) {
+      return core.text(() => rawCore._ikplay_solver_reason_text(this.#self, index));
     }
 
     /** Back to the start pose (or to `pose`, which becomes the start); iteration 0, trace cleared. */
@@ -403,23 +449,28 @@ export function createApi(rawCore) {
         return;
       }
       this.#start = poseArray(pose, 'pose');
-      this.handle.reset(this.#start);
+      const self = this.handle;
+      core.withArgs([this.#start], 'answering the call', '', (at, count) =>
+        rawCore._ikplay_solver_reset_to(self, at, count),
+      );
     }
 
     pose() {
-      return this.handle.pose();
+      const self = this.handle;
+      return core.numbers(() => rawCore._ikplay_solver_pose(self));
     }
 
     get status() {
-      return this.handle.status();
+      return STATUS_NAMES[rawCore._ikplay_solver_status(this.handle)];
     }
 
     get iteration() {
-      return this.handle.iteration();
+      return rawCore._ikplay_solver_iteration(this.handle);
     }
 
     errors() {
-      return this.handle.errors();
+      const self = this.handle;
+      return core.json(() => rawCore._ikplay_solver_errors(self));
     }
 
     /** New targets; by default the solver goes on from its current pose (a target dragged while playing). */
@@ -435,10 +486,10 @@ export function createApi(rawCore) {
       for (let i = 0; i < count; i++) packTarget(targets[i], i, indices, packed, i * GOAL_STRIDE);
       if (!this.#handle) throw new Error('solver: used after dispose()');
       if (this.#capacity < size) {
-        this.#address = this.#handle.scratch(size);
+        this.#address = core.raise(rawCore._ikplay_solver_scratch(this.#self, size));
         this.#capacity = size;
       }
-      (heapF64.length ? heapF64 : f64()).set(packed, this.#address >>> 3);
+      (heapF64.length ? heapF64 : currentF64()).set(packed, this.#address >>> 3);
       plain.setGoalsPacked(this.#self, count, keepPose ? 1 : 0);
       if (heap32[errorFlag] !== 0) raiseIfFailed();
       this.#spare = this.#packed;
@@ -476,16 +527,29 @@ export function createApi(rawCore) {
      * ellipsoid of the first position target's effector.
      */
     jacobian() {
-      return this.handle.jacobian();
+      const self = this.handle;
+      const j = core.json(() => rawCore._ikplay_solver_jacobian(self));
+      j.data = f64(j.data);
+      j.inverse = f64(j.inverse);
+      j.singularValues = f64(j.singularValues);
+      if (j.ellipsoid) {
+        j.ellipsoid.center = f64(j.ellipsoid.center);
+        j.ellipsoid.radii = f64(j.ellipsoid.radii);
+        j.ellipsoid.axes = f64(j.ellipsoid.axes);
+      }
+      return j;
     }
 
     /** Every iteration so far: { iteration, error, stepNorm, pose, errors }. */
     trace() {
-      return this.handle.trace();
+      const self = this.handle;
+      const trace = core.json(() => rawCore._ikplay_solver_trace(self));
+      for (const entry of trace) entry.pose = f64(entry.pose);
+      return trace;
     }
 
     dispose() {
-      this.#handle?.delete();
+      if (this.#handle) release(this.#handle);
       this.#handle = null;
       dropped.unregister(this);
     }
@@ -502,9 +566,12 @@ export function createApi(rawCore) {
 
     constructor(json) {
       if (json === undefined) throw new Error('scene: new Scene(json) needs the scene (a JSON object or its text)');
-      this.#handle = new core.SceneModel(sceneText(json));
+      const self = core.withArgs([sceneText(json)], 'building the scene', "the scene's text", (text, length) =>
+        rawCore._ikplay_scene_create(text, length),
+      );
+      this.#handle = held(self, rawCore._ikplay_scene_delete);
       dropped.register(this, this.#handle, this);
-      const d = this.#handle.describe();
+      const d = core.json(() => rawCore._ikplay_scene_describe(self));
       this.name = d.name;
       this.dof = d.dof;
       this.isDh = d.isDh;
@@ -512,12 +579,12 @@ export function createApi(rawCore) {
         name,
         parent: d.linkParents[i],
         origin: {
-          position: Array.from(d.linkOrigins.subarray(i * FRAME, i * FRAME + 3)),
-          quaternion: Array.from(d.linkOrigins.subarray(i * FRAME + 3, i * FRAME + 7)),
+          position: d.linkOrigins.slice(i * FRAME, i * FRAME + 3),
+          quaternion: d.linkOrigins.slice(i * FRAME + 3, i * FRAME + 7),
         },
         joint: {
           type: d.jointTypes[i],
-          axis: Array.from(d.jointAxes.subarray(i * 3, i * 3 + 3)),
+          axis: d.jointAxes.slice(i * 3, i * 3 + 3),
           poseIndex: d.jointPoseIndex[i],
         },
       }));
@@ -530,10 +597,10 @@ export function createApi(rawCore) {
       this.effectors = d.effectorNames.map((name, i) => ({
         name,
         link: d.effectorLinks[i],
-        offset: Array.from(d.effectorOffsets.subarray(i * 3, i * 3 + 3)),
+        offset: d.effectorOffsets.slice(i * 3, i * 3 + 3),
       }));
-      this.root = { position: Array.from(d.root.subarray(0, 3)), quaternion: Array.from(d.root.subarray(3, 7)) };
-      this.complexJoints = d.complexJoints.map((c) => ({ name: c.name, kind: c.kind, links: Array.from(c.links) }));
+      this.root = { position: d.root.slice(0, 3), quaternion: d.root.slice(3, 7) };
+      this.complexJoints = d.complexJoints.map((c) => ({ name: c.name, kind: c.kind, links: c.links }));
     }
 
     #effectorIndex(effector = 0) {
@@ -554,18 +621,21 @@ export function createApi(rawCore) {
 
     /** The scene's `targets` and `solver` sections (parsed once; solvers copy what they keep). */
     sections() {
-      this.#sections ??= JSON.parse(this.handle.sectionsJson());
+      const self = this.handle;
+      this.#sections ??= core.json(() => rawCore._ikplay_scene_sections_json(self));
       return this.#sections;
     }
 
+    /** The core object's address (what the plain exports take). */
     get handle() {
       if (!this.#handle) throw new Error('scene: used after dispose()');
-      return this.#handle;
+      return this.#handle.address;
     }
 
     /** The joints' `value`s from the scene (0 where absent), one per non-fixed joint in scene order. */
     defaultPose() {
-      return this.handle.defaultPose();
+      const self = this.handle;
+      return core.numbers(() => rawCore._ikplay_scene_default_pose(self));
     }
 
     /** World frames of every link and effector: Float64Arrays of 7 numbers per frame (x, y, z, qx, qy, qz, qw). */
@@ -575,16 +645,16 @@ export function createApi(rawCore) {
       const links = 7 * this.links.length;
       const size = dof + links + 7 * this.effectors.length;
       if (this.#capacity < size) {
-        this.#address = handle.scratch(size);
+        this.#address = core.raise(rawCore._ikplay_scene_scratch(handle, size));
         this.#capacity = size;
       }
       if (pose === undefined) {
-        core.HEAPF64.set(this.defaultPose(), this.#address / 8);
+        rawCore.HEAPF64.set(this.defaultPose(), this.#address / 8);
       } else {
-        writePose(pose, dof, 'pose', core.HEAPF64, this.#address / 8);
+        writePose(pose, dof, 'pose', rawCore.HEAPF64, this.#address / 8);
       }
-      const base = handle.forwardKinematicsInto() / 8 + dof;
-      const heap = core.HEAPF64;
+      const base = core.raise(rawCore._ikplay_scene_forward_kinematics_into(handle)) / 8 + dof;
+      const heap = rawCore.HEAPF64;
       if (out === undefined) {
         return { links: heap.slice(base, base + links), effectors: heap.slice(base + links, base + size - dof) };
       }
@@ -620,12 +690,26 @@ export function createApi(rawCore) {
      * joint's motion), `arcs` (A·J) and world `frames`.
      */
     arcs(pose = this.defaultPose()) {
-      return this.handle.arcs(poseArray(pose, 'pose'));
+      const self = this.handle;
+      const n = core.withArgs([poseArray(pose, 'pose')], 'answering the call', '', (at, count) =>
+        core.numbers(() => rawCore._ikplay_scene_arcs(self, at, count)),
+      );
+      const arcs = n[0];
+      let at = 2;
+      const take = (matrices) => n.slice(at, (at += 16 * matrices));
+      return {
+        root: take(1),
+        attachments: take(arcs),
+        articulations: take(arcs),
+        arcs: take(arcs),
+        frames: take(n[1]),
+      };
     }
 
     /** The core's depth-first walk of the tree: [{ kind: 'push' | 'pop', link }], every link pushed and popped once. */
     traversalEvents() {
-      return this.handle.traversalEvents();
+      const self = this.handle;
+      return core.json(() => rawCore._ikplay_scene_traversal_events(self));
     }
 
     /**
@@ -633,7 +717,11 @@ export function createApi(rawCore) {
      * xAxis, l1, l2, inner, outer }, or null when the scene is not one.
      */
     twoLinkArm(effector) {
-      return this.handle.twoLinkArm(this.#effectorIndex(effector));
+      const self = this.handle;
+      const index = this.#effectorIndex(effector);
+      const arm = core.json(() => rawCore._ikplay_scene_two_link_arm(self, index));
+      if (arm) for (const key of ['origin', 'axis', 'xAxis']) arm[key] = f64(arm[key]);
+      return arm;
     }
 
     /**
@@ -644,7 +732,16 @@ export function createApi(rawCore) {
       // Arrays and typed arrays cross as they are (the core checks them); a {x, y, z} object is read here.
       const point = typeof target?.length === 'number' || target === null ? target : readVector(target, 3, 'target');
       if (!Array.isArray(point) && !ArrayBuffer.isView(point)) throw new Error('target: must be 3 numbers');
-      return this.handle.twoLinkSolutions(Float64Array.from(point), this.#effectorIndex(effector));
+      const self = this.handle;
+      const index = this.#effectorIndex(effector);
+      const n = core.withArgs([Float64Array.from(point)], 'answering the call', '', (at, count) =>
+        core.json(() => rawCore._ikplay_scene_two_link_solutions(self, at, count, index)),
+      );
+      if (n) {
+        n.poses = n.poses.map(f64);
+        n.reached = f64(n.reached);
+      }
+      return n;
     }
 
     /**
@@ -655,7 +752,14 @@ export function createApi(rawCore) {
     sampleWorkspace(count, seed = 1) {
       if (!Number.isInteger(count)) throw new Error('count: must be an integer');
       if (!Number.isInteger(seed)) throw new Error('seed: must be an integer');
-      return this.handle.sampleWorkspace(count, seed);
+      const self = this.handle;
+      const n = core.numbers(() => rawCore._ikplay_scene_sample_workspace(self, count, seed));
+      const points = 3 * n[0];
+      return {
+        points: n.slice(2, 2 + points),
+        directions: n.slice(2 + points, 2 + 2 * points),
+        dextrous: Uint8Array.from(n.subarray(2 + 2 * points, 2 + 2 * points + n[1])),
+      };
     }
 
     /**
@@ -663,13 +767,18 @@ export function createApi(rawCore) {
      * or prismatic within the plane, every link and effector in the plane.
      */
     planeNormal() {
-      return this.handle.planeNormal();
+      const self = this.handle;
+      const normal = core.numbers(() => rawCore._ikplay_scene_plane_normal(self));
+      return normal.length ? normal : null;
     }
 
     /** Joint-space interpolation; continuous revolute joints take the short way round. */
     interpolatePose(from, to, t) {
       if (typeof t !== 'number') throw new Error('t: must be a number');
-      return this.handle.interpolate(poseArray(from, 'from'), poseArray(to, 'to'), t);
+      const self = this.handle;
+      return core.withArgs([poseArray(from, 'from'), poseArray(to, 'to')], 'answering the call', '', (...args) =>
+        core.numbers(() => rawCore._ikplay_scene_interpolate(self, ...args, t)),
+      );
     }
 
     /** An IK solver; targets and parameters default to the scene's `targets` and `solver` sections. */
@@ -704,7 +813,7 @@ export function createApi(rawCore) {
       }
       const { solver } = this.#batch;
       try {
-        const r = solver.handle.solveMany(batch.indices, batch.positions, batch.quaternions, batch.starts, warmStart);
+        const r = solveBatch(solver.handle, batch.indices, batch.positions, batch.quaternions, batch.starts, warmStart);
         return { ...r, ...out };
       } catch (error) {
         // A refused batch keeps nothing allocated.
@@ -716,13 +825,14 @@ export function createApi(rawCore) {
 
     /** The scene as JSON (an object); `JSON.stringify` of it reloads to the same tree. */
     toJSON() {
-      return JSON.parse(this.handle.toJson());
+      const self = this.handle;
+      return JSON.parse(core.text(() => rawCore._ikplay_scene_to_json(self)));
     }
 
     dispose() {
       this.#batch?.solver.dispose();
       this.#batch = null;
-      if (this.#handle) this.#handle.delete();
+      if (this.#handle) release(this.#handle);
       this.#handle = null;
       dropped.unregister(this);
     }
@@ -796,15 +906,17 @@ export function createApi(rawCore) {
     },
     /** Runs a benchmark set (see README) in the module; returns { summary, solutions } as parsed JSON. */
     runBenchmark(set) {
-      const result = core.runBenchmark(sceneText(set));
-      return { summary: JSON.parse(result.summary), solutions: JSON.parse(result.solutions).solutions };
+      const result = core.withArgs([sceneText(set)], 'answering the call', "the benchmark set's text", (text, length) =>
+        core.json(() => rawCore._ikplay_run_benchmark(text, length)),
+      );
+      return { summary: result.summary, solutions: result.solutions.solutions };
     },
     /** Parses and validates a scene (JSON text or object); throws an Error naming the offending field. */
     loadScene: (json) => new Scene(json),
     /** Number of core objects not yet disposed (for leak checks). */
-    liveObjects: () => core.liveObjects(),
+    liveObjects: () => rawCore._ikplay_live_objects(),
     /** Bytes of the module's heap in use (malloc's count): flat over repeated calls when nothing leaks. */
-    heapBytes: () => core.heapBytes(),
+    heapBytes: () => rawCore._ikplay_heap_bytes(),
   };
   warmUp(api);
   loadedApi = api;

@@ -1,7 +1,6 @@
-// Shared pieces of the embind layer: C++ exceptions become JS Errors without leaking, typed arrays cross in one copy.
+// Shared pieces of the bindings (plain WebAssembly exports): C++ exceptions become JS Errors without leaking, results
+// wait in the heap for JS to copy.
 #pragma once
-
-#include <emscripten/val.h>
 
 #include <cstdint>
 #include <cstring>
@@ -23,12 +22,12 @@ struct LiveObject {
   static inline int count = 0;
 };
 
-// How an error crosses to JS: never as a throw. A JS exception thrown through C++ (val::throw_) skips embind's
-// cleanup of the call's arguments and the destructors of every C++ frame it passes (about 1.2 kB a call; a refused
-// solver's whole state). So a failed call returns a default value and leaves its message here, with `pending` set; the
-// JS face (boundary.mjs) reads the block after every call and throws the Error once the call has returned and freed
-// everything. The block is static and raising or reading an error allocates nothing: after an allocation failed, the
-// heap may not have the few hundred bytes a message string would take either.
+// How an error crosses to JS: never as a throw. A JS exception thrown through C++ skips the destructors of every C++
+// frame it passes (with embind, about 1.2 kB a call; a refused solver's whole state). So a failed call returns a
+// default value and leaves its message here, with `pending` set; the JS face (boundary.mjs) reads the block after
+// every call and throws the Error once the call has returned and freed everything. The block is static and raising
+// or reading an error allocates nothing: after an allocation failed, the heap may not have the few hundred bytes a
+// message string would take either.
 struct CallError {
   // Messages name a field and say what is wrong; one that echoes a huge input is cut to this many bytes.
   static constexpr size_t kLongest = 1000;
@@ -72,6 +71,11 @@ void raiseOutOfMemory(const char* what) noexcept;
 // Raises "internal error while <what>" (an exception that is no std::exception).
 void raiseInternalError(const char* what) noexcept;
 
+// Called inside a catch block: the exception being handled as CallError (a bad_alloc as raiseOutOfMemory, another
+// std::exception by its message, anything else as raiseInternalError). One function for every guarded call, so each
+// of them holds one handler instead of three.
+void raiseCaught(const char* what) noexcept;
+
 // Runs `body`; a C++ exception becomes CallError (see there) and a default value, so the module stays usable. `what`
 // names the work for an allocation failure: "out of memory while building the solver (...)".
 template <typename Body>
@@ -80,18 +84,10 @@ auto guarded(const char* what, Body&& body) noexcept -> decltype(body()) {
   if (!MemoryReserve::block) MemoryReserve::refill();
   try {
     return body();
-  } catch (const std::bad_alloc&) {
-    raiseOutOfMemory(what);
-  } catch (const std::exception& e) {
-    CallError::set(e.what(), std::strlen(e.what()));
   } catch (...) {
-    raiseInternalError(what);
+    raiseCaught(what);
   }
-  if constexpr (std::is_same_v<Result, emscripten::val>) {
-    return emscripten::val::undefined();
-  } else if constexpr (!std::is_void_v<Result>) {
-    return Result{};
-  }
+  if constexpr (!std::is_void_v<Result>) return Result{};
 }
 
 template <typename Body>
@@ -99,43 +95,47 @@ auto guarded(Body&& body) noexcept -> decltype(body()) {
   return guarded("answering the call", std::forward<Body>(body));
 }
 
-// A JS array or typed array of numbers as a vector. Non-numbers become NaN, which the core rejects by field name.
-inline std::vector<double> toVector(const emscripten::val& array) { return emscripten::vecFromJSArray<double>(array); }
+// Where a structured result waits for JS (the plain exports return no objects): JSON text (json_text.hpp) or numbers,
+// which JS reads through `block` (its address is fixed, known to JS once) and copies out, then frees with
+// ikplay_output_release. Freed after every read, not kept: a scene's text (1.9 MB for 10,000 links) held until the
+// next call would stay allocated for as long as the module is idle.
+struct Output {
+  struct Block {
+    unsigned text;  // byte address of the UTF-8 text
+    unsigned textLength;
+    unsigned numbers;  // byte address of the doubles
+    unsigned numberCount;
+  };
+  static inline Block block{};
+  static inline std::string text;
+  static inline std::vector<double> numbers;
+  // Points the block at what the call wrote.
+  static void publish() noexcept {
+    block = {static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(text.data())), static_cast<unsigned>(text.size()),
+             static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(numbers.data())),
+             static_cast<unsigned>(numbers.size())};
+  }
+  static void release() noexcept {
+    std::string().swap(text);
+    std::vector<double>().swap(numbers);
+    block = {};
+  }
+};
 
-inline emscripten::val toFloat64Array(const double* data, size_t size) {
-  emscripten::val out = emscripten::val::global("Float64Array").new_(size);
-  out.call<void>("set", emscripten::val(emscripten::typed_memory_view(size, data)));
-  return out;
+// Runs `write(context)`, which writes the result into Output, under `guarded`: a failure (a full heap, say) frees what
+// was written and leaves the CallError for JS.
+void outputFrom(const char* what, void (*write)(void*), void* context) noexcept;
+
+// outputFrom for a lambda (one guarded body for every call with a structured result).
+template <typename Write>
+void output(const char* what, Write&& write) noexcept {
+  outputFrom(
+      what, [](void* context) { (*static_cast<std::remove_reference_t<Write>*>(context))(); }, &write);
 }
 
-inline emscripten::val toFloat64Array(const std::vector<double>& values) {
-  return toFloat64Array(values.data(), values.size());
-}
-
-// A JS string of UTF-8 `text`, decoded from the heap where it stands: embind's copy of a returned std::string (or a
-// val made from one) mallocs without checking for failure, and a large text may not fit a full heap.
-inline emscripten::val toJsString(const std::string& text) {
-  static const emscripten::val decoder = emscripten::val::global("TextDecoder").new_(emscripten::val("utf-8"));
-  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-  return decoder.call<emscripten::val>("decode", emscripten::val(emscripten::typed_memory_view(text.size(), bytes)));
-}
-
-inline emscripten::val toInt32Array(const std::vector<int>& values) {
-  emscripten::val out = emscripten::val::global("Int32Array").new_(values.size());
-  out.call<void>("set", emscripten::val(emscripten::typed_memory_view(values.size(), values.data())));
-  return out;
-}
-
-inline emscripten::val toUint8Array(const std::vector<std::uint8_t>& values) {
-  emscripten::val out = emscripten::val::global("Uint8Array").new_(values.size());
-  out.call<void>("set", emscripten::val(emscripten::typed_memory_view(values.size(), values.data())));
-  return out;
-}
-
-inline emscripten::val toStringArray(const std::vector<std::string>& values) {
-  emscripten::val out = emscripten::val::array();
-  for (const std::string& v : values) out.call<void>("push", emscripten::val(v));
-  return out;
+// A pointer and a count from JS as the vector the core reads.
+inline std::vector<double> numbersArgument(const double* values, int count) {
+  return count > 0 ? std::vector<double>(values, values + count) : std::vector<double>();
 }
 
 }  // namespace ikplay::wasm

@@ -1,7 +1,9 @@
-// embind layer for scenes: parse and validate a scene, describe its tree, run forward kinematics in bulk, and the
-// quantities the playground's lessons show (arcs, traversal, two-link cases, workspace, plane).
-#include <emscripten/bind.h>
+// Plain exports for scenes: parse and validate a scene, describe its tree, run forward kinematics in bulk, and the
+// quantities the playground's lessons show (arcs, traversal, two-link cases, workspace, plane). Texts come in as
+// UTF-8 bytes in the heap; structured results go out through Output (js_interop.hpp) as JSON text or numbers.
+#include <emscripten/emscripten.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -19,43 +21,34 @@
 #include "ikplay/two_link_solution_count.hpp"
 #include "ikplay/workspace.hpp"
 #include "js_interop.hpp"
+#include "json_text.hpp"
 #include "scene_model.hpp"
 
 namespace ikplay::wasm {
+namespace {
 
-using emscripten::val;
-
-val packTransforms(const std::vector<Transform>& transforms) {
-  std::vector<double> packed;
-  packed.reserve(transforms.size() * 7);
-  for (const Transform& t : transforms) {
-    const glm::dquat q = quaternionFromRotation(t.rotation);
-    packed.insert(packed.end(), {t.translation.x, t.translation.y, t.translation.z, q.x, q.y, q.z, q.w});
-  }
-  return toFloat64Array(packed);
+// Position then quaternion [x, y, z, w]: the 7 numbers per frame the JS face documents.
+template <typename Sink>
+void transformNumbers(const Transform& t, Sink&& sink) {
+  const glm::dquat q = quaternionFromRotation(t.rotation);
+  for (double v : {t.translation.x, t.translation.y, t.translation.z, q.x, q.y, q.z, q.w}) sink(v);
 }
 
 // Column-major 4x4 homogeneous matrices, 16 numbers apiece: what three.js Matrix4.fromArray reads.
-val packMatrices(const std::vector<Transform>& transforms) {
-  std::vector<double> packed;
-  packed.reserve(transforms.size() * 16);
-  for (const Transform& t : transforms) {
-    for (int c = 0; c < 3; ++c) packed.insert(packed.end(), {t.rotation[c].x, t.rotation[c].y, t.rotation[c].z, 0.0});
-    packed.insert(packed.end(), {t.translation.x, t.translation.y, t.translation.z, 1.0});
-  }
-  return toFloat64Array(packed);
+void appendMatrix(const Transform& t, std::vector<double>& out) {
+  for (int c = 0; c < 3; ++c) out.insert(out.end(), {t.rotation[c].x, t.rotation[c].y, t.rotation[c].z, 0.0});
+  out.insert(out.end(), {t.translation.x, t.translation.y, t.translation.z, 1.0});
 }
 
-namespace {
+JsonText& vec3(JsonText& json, const glm::dvec3& v) {
+  return json.numbers(std::initializer_list<double>{v.x, v.y, v.z});
+}
 
-val vec3(const glm::dvec3& v) { return toFloat64Array({v.x, v.y, v.z}); }
-
-glm::dvec3 pointArgument(const val& point, const char* field) {
-  const std::vector<double> v = toVector(point);
-  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+glm::dvec3 pointArgument(const double* values, int count, const char* field) {
+  if (count != 3 || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2])) {
     throw InvalidInput(std::string(field) + ": must be 3 finite numbers");
   }
-  return {v[0], v[1], v[2]};
+  return {values[0], values[1], values[2]};
 }
 
 void checkEffector(const Model& model, int effector) {
@@ -64,284 +57,292 @@ void checkEffector(const Model& model, int effector) {
   }
 }
 
+void describeModel(const SceneModel& s, JsonText& json) {
+  const Model& model = s.model;
+  json.open('{');
+  json.key("name").string(s.scene.name);
+  json.key("dof").integer(model.dof());
+  json.key("linkNames").open('[');
+  for (const Link& link : model.links) json.string(link.name);
+  json.close(']');
+  json.key("linkParents").open('[');
+  for (const Link& link : model.links) json.integer(link.parent);
+  json.close(']');
+  json.key("linkOrigins").open('[');
+  for (const Link& link : model.links) transformNumbers(link.origin, [&](double v) { json.number(v); });
+  json.close(']');
+  json.key("jointTypes").open('[');
+  for (const Link& link : model.links) json.string(jointTypeName(link.joint.type));
+  json.close(']');
+  json.key("jointAxes").open('[');
+  for (const Link& link : model.links)
+    json.number(link.joint.axis.x).number(link.joint.axis.y).number(link.joint.axis.z);
+  json.close(']');
+  json.key("jointPoseIndex").open('[');
+  for (const Link& link : model.links) json.integer(link.poseIndex);
+  json.close(']');
+  json.key("poseLinks").integers(model.poseLinks());
+  json.key("limits").open('[');
+  for (int linkIndex : model.poseLinks()) {
+    const auto& jointLimits = model.links[linkIndex].joint.limits;
+    const double inf = std::numeric_limits<double>::infinity();
+    json.number(jointLimits ? jointLimits->min : -inf).number(jointLimits ? jointLimits->max : inf);
+  }
+  json.close(']');
+  json.key("effectorNames").open('[');
+  for (const Effector& e : model.effectors) json.string(e.name);
+  json.close(']');
+  json.key("effectorLinks").open('[');
+  for (const Effector& e : model.effectors) json.integer(e.link);
+  json.close(']');
+  json.key("effectorOffsets").open('[');
+  for (const Effector& e : model.effectors) json.number(e.offset.x).number(e.offset.y).number(e.offset.z);
+  json.close(']');
+  json.key("root").open('[');
+  transformNumbers(model.root, [&](double v) { json.number(v); });
+  json.close(']');
+  json.key("isDh").boolean(s.scene.dh.has_value());
+  json.key("complexJoints").open('[');
+  for (const ComplexJoint& joint : model.complexJoints) {
+    json.open('{');
+    json.key("name").string(joint.name);
+    json.key("kind").string(joint.kind);
+    json.key("links").integers(joint.links);
+    json.close('}');
+  }
+  json.close(']');
+  json.close('}');
+}
+
 }  // namespace
 
-std::vector<double> poseArgument(const Model& model, const val& pose, const char* field) {
-  std::vector<double> values = emscripten::convertJSArrayToNumberVector<double>(pose);
-  model.checkPose(values, field);
-  return values;
+std::vector<double> poseArgument(const Model& model, const double* values, int count, const char* field) {
+  std::vector<double> pose = numbersArgument(values, count);
+  model.checkPose(pose, field);
+  return pose;
 }
 
 SceneModel::SceneModel(const std::string& json) : scene(parseScene(json)), model(buildModel(scene)) {}
 
-SceneModel* SceneModel::create(const std::string& json) {
-  return guarded("building the scene", [&] { return new SceneModel(json); });
-}
+}  // namespace ikplay::wasm
 
-// A JS string made here (toJsString): a scene's text may be too large for embind's unchecked copy on a full heap.
-val SceneModel::toJson() const {
-  return guarded("writing the scene", [&] { return toJsString(writeScene(scene)); });
-}
+using namespace ikplay;
+using namespace ikplay::wasm;
 
-val SceneModel::sectionsJson() const {
-  return guarded("writing the scene's sections", [&] {
-    std::string text = "{";
-    if (!scene.targetsJson.empty()) text += "\"targets\":" + scene.targetsJson;
-    if (!scene.solverJson.empty()) text += (text.size() > 1 ? ",\"solver\":" : "\"solver\":") + scene.solverJson;
-    return toJsString(text + "}");
+extern "C" {
+
+// nullptr and the CallError when the scene is refused (js_interop.hpp), so nothing leaks.
+EMSCRIPTEN_KEEPALIVE SceneModel* ikplay_scene_create(const char* text, int length) {
+  return guarded("building the scene", [&] {
+    return new SceneModel(length > 0 ? std::string(text, static_cast<size_t>(length)) : std::string());
   });
 }
 
-val SceneModel::describe() const {
-  return guarded("describing the scene", [&] { return describeModel(); });
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_delete(SceneModel* s) { delete s; }
+
+// Written as text straight into the output (writeScene): a scene's text may be too large for a full heap twice.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_to_json(const SceneModel* s) {
+  output("writing the scene", [&] { Output::text = writeScene(s->scene); });
 }
 
-val SceneModel::describeModel() const {
-  val out = val::object();
-  std::vector<std::string> linkNames, jointTypes, effectorNames;
-  std::vector<int> parents, poseIndices, effectorLinks;
-  std::vector<double> axes, origins, effectorOffsets, limits;
-  for (const Link& link : model.links) {
-    linkNames.push_back(link.name);
-    jointTypes.push_back(jointTypeName(link.joint.type));
-    parents.push_back(link.parent);
-    poseIndices.push_back(link.poseIndex);
-    axes.insert(axes.end(), {link.joint.axis.x, link.joint.axis.y, link.joint.axis.z});
-  }
-  for (int linkIndex : model.poseLinks()) {
-    const auto& jointLimits = model.links[linkIndex].joint.limits;
-    const double inf = std::numeric_limits<double>::infinity();
-    limits.push_back(jointLimits ? jointLimits->min : -inf);
-    limits.push_back(jointLimits ? jointLimits->max : inf);
-  }
-  for (const Effector& e : model.effectors) {
-    effectorNames.push_back(e.name);
-    effectorLinks.push_back(e.link);
-    effectorOffsets.insert(effectorOffsets.end(), {e.offset.x, e.offset.y, e.offset.z});
-  }
-  std::vector<Transform> originTransforms;
-  for (const Link& link : model.links) originTransforms.push_back(link.origin);
-  out.set("name", scene.name);
-  out.set("dof", model.dof());
-  out.set("linkNames", toStringArray(linkNames));
-  out.set("linkParents", toInt32Array(parents));
-  out.set("linkOrigins", packTransforms(originTransforms));
-  out.set("jointTypes", toStringArray(jointTypes));
-  out.set("jointAxes", toFloat64Array(axes));
-  out.set("jointPoseIndex", toInt32Array(poseIndices));
-  out.set("poseLinks", toInt32Array(model.poseLinks()));
-  out.set("limits", toFloat64Array(limits));
-  out.set("effectorNames", toStringArray(effectorNames));
-  out.set("effectorLinks", toInt32Array(effectorLinks));
-  out.set("effectorOffsets", toFloat64Array(effectorOffsets));
-  out.set("root", packTransforms({model.root}));
-  out.set("isDh", scene.dh.has_value());
-  val complexJoints = val::array();
-  for (const ComplexJoint& joint : model.complexJoints) {
-    val c = val::object();
-    c.set("name", joint.name);
-    c.set("kind", joint.kind);
-    c.set("links", toInt32Array(joint.links));
-    complexJoints.call<void>("push", c);
-  }
-  out.set("complexJoints", complexJoints);
-  return out;
-}
-
-// Guarded like every call that allocates: on a full heap the pose's copy (80 kB for 10,000 links) fails too, and an
-// unguarded bad_alloc reaches JS as a bare WebAssembly.Exception whose exception object is never freed.
-val SceneModel::defaultPose() const {
-  return guarded("copying the default pose", [&] { return toFloat64Array(model.defaultPose()); });
-}
-
-val SceneModel::forwardKinematics(const val& pose) {
-  return guarded("computing forward kinematics", [&] {
-    ikplay::forwardKinematics(model, poseArgument(model, pose, "pose"), data);
-    val out = val::object();
-    out.set("links", packTransforms(data.links));
-    out.set("effectors", packTransforms(data.effectors));
-    return out;
+// The targets and solver sections alone, as one object's JSON text: what a solver defaults to, without writing the
+// whole scene (about 1.3 MB of text for 10,000 links, a third of a second of the playground's setup).
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_sections_json(const SceneModel* s) {
+  output("writing the scene's sections", [&] {
+    std::string& text = Output::text;
+    text = "{";
+    if (!s->scene.targetsJson.empty()) text += "\"targets\":" + s->scene.targetsJson;
+    if (!s->scene.solverJson.empty()) text += (text.size() > 1 ? ",\"solver\":" : "\"solver\":") + s->scene.solverJson;
+    text += "}";
   });
 }
 
-unsigned SceneModel::scratch(int size) {
-  // Growing it can fail on a full heap: an exception thrown through embind would reach JS as a bare number.
+// { name, dof, linkNames, linkParents, linkOrigins (7 per link), jointTypes, jointAxes, jointPoseIndex, poseLinks,
+// limits (lo, hi per pose value; +-infinity unlimited), effectorNames, effectorLinks, effectorOffsets, root, isDh,
+// complexJoints }.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_describe(const SceneModel* s) {
+  output("describing the scene", [&] {
+    JsonText json(Output::text);
+    describeModel(*s, json);
+  });
+}
+
+// Guarded like every call that allocates: on a full heap the pose's copy (80 kB for 10,000 links) fails too.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_default_pose(const SceneModel* s) {
+  output("copying the default pose", [&] { Output::numbers = s->model.defaultPose(); });
+}
+
+// The scratch area's address (bytes) with room for `size` doubles: JS writes a pose there for
+// ikplay_scene_forward_kinematics_into.
+EMSCRIPTEN_KEEPALIVE unsigned ikplay_scene_scratch(SceneModel* s, int size) {
   return guarded("making room for a pose and its frames", [&] {
-    if (size > static_cast<int>(scratchArea.size())) scratchArea.resize(static_cast<size_t>(size));
-    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratchArea.data()));
+    if (size > static_cast<int>(s->scratchArea.size())) s->scratchArea.resize(static_cast<size_t>(size));
+    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(s->scratchArea.data()));
   });
 }
 
-unsigned SceneModel::forwardKinematicsInto() {
+// Forward kinematics of the pose in the scratch area, its frames written after it (links, then effectors, 7 numbers
+// each): one crossing, nothing allocated in JS. Returns the area's address.
+EMSCRIPTEN_KEEPALIVE unsigned ikplay_scene_forward_kinematics_into(SceneModel* s) {
   return guarded("computing forward kinematics", [&] {
+    const Model& model = s->model;
     const size_t dof = static_cast<size_t>(model.dof());
     const size_t frames = model.links.size() + model.effectors.size();
-    if (scratchArea.size() < dof + 7 * frames) scratchArea.resize(dof + 7 * frames);
-    scratchPose.assign(scratchArea.begin(), scratchArea.begin() + static_cast<std::ptrdiff_t>(dof));
-    model.checkPose(scratchPose);
-    ikplay::forwardKinematics(model, scratchPose, data);
-    double* out = scratchArea.data() + dof;
-    for (const std::vector<Transform>* list : {&data.links, &data.effectors}) {
-      for (const Transform& t : *list) {
-        const glm::dquat q = quaternionFromRotation(t.rotation);
-        for (double v : {t.translation.x, t.translation.y, t.translation.z, q.x, q.y, q.z, q.w}) *out++ = v;
-      }
+    if (s->scratchArea.size() < dof + 7 * frames) s->scratchArea.resize(dof + 7 * frames);
+    s->scratchPose.assign(s->scratchArea.begin(), s->scratchArea.begin() + static_cast<std::ptrdiff_t>(dof));
+    model.checkPose(s->scratchPose);
+    ikplay::forwardKinematics(model, s->scratchPose, s->data);
+    double* out = s->scratchArea.data() + dof;
+    for (const std::vector<Transform>* list : {&s->data.links, &s->data.effectors}) {
+      for (const Transform& t : *list) transformNumbers(t, [&](double v) { *out++ = v; });
     }
-    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(scratchArea.data()));
+    return static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(s->scratchArea.data()));
   });
 }
 
-val SceneModel::arcs(const val& pose) {
-  return guarded([&] {
-    arcTransforms(model, poseArgument(model, pose, "pose"), arcData);
-    std::vector<Transform> attachments, articulations, arcs;
-    for (const ArcTransform& arc : arcData.arcs) {
-      attachments.push_back(arc.attachment);
-      articulations.push_back(arc.articulation);
-      arcs.push_back(arc.arc);
+// Joint-space interpolation: the numbers of the pose between `from` and `to` (interpolatePose checks both and names
+// them, so they cross unchecked).
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_interpolate(const SceneModel* s, const double* from, int fromCount,
+                                                   const double* to, int toCount, double t) {
+  output("answering the call", [&] {
+    Output::numbers = interpolatePose(s->model, numbersArgument(from, fromCount), numbersArgument(to, toCount), t);
+  });
+}
+
+// The numbers [arcs, links] then 16 per matrix (column-major): the model's root, then per arc its attachment,
+// articulation and arc (each list in full before the next), then the world frame of every link.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_arcs(SceneModel* s, const double* pose, int count) {
+  output("answering the call", [&] {
+    arcTransforms(s->model, poseArgument(s->model, pose, count, "pose"), s->arcData);
+    const std::vector<ArcTransform>& arcs = s->arcData.arcs;
+    std::vector<double>& out = Output::numbers;
+    out.reserve(2 + 16 * (1 + 3 * arcs.size() + s->arcData.frames.links.size()));
+    out.push_back(static_cast<double>(arcs.size()));
+    out.push_back(static_cast<double>(s->arcData.frames.links.size()));
+    appendMatrix(s->model.root, out);
+    for (const ArcTransform& arc : arcs) appendMatrix(arc.attachment, out);
+    for (const ArcTransform& arc : arcs) appendMatrix(arc.articulation, out);
+    for (const ArcTransform& arc : arcs) appendMatrix(arc.arc, out);
+    for (const Transform& frame : s->arcData.frames.links) appendMatrix(frame, out);
+  });
+}
+
+// [{ kind: "push" | "pop", link }], the depth-first walk.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_traversal_events(const SceneModel* s) {
+  output("listing the traversal", [&] {
+    JsonText json(Output::text);
+    json.open('[');
+    for (const TraversalEvent& e : ikplay::traversalEvents(s->model)) {
+      json.open('{');
+      json.key("kind").string(enumName(kTraversalStepNames, e.step));
+      json.key("link").integer(e.link);
+      json.close('}');
     }
-    val out = val::object();
-    out.set("root", packMatrices({model.root}));
-    out.set("attachments", packMatrices(attachments));
-    out.set("articulations", packMatrices(articulations));
-    out.set("arcs", packMatrices(arcs));
-    out.set("frames", packMatrices(arcData.frames.links));
-    return out;
+    json.close(']');
   });
 }
 
-val SceneModel::traversalEvents() const {
-  return guarded("listing the traversal", [&] {
-    val out = val::array();
-    for (const TraversalEvent& e : ikplay::traversalEvents(model)) {
-      val event = val::object();
-      event.set("kind", std::string(enumName(kTraversalStepNames, e.step)));
-      event.set("link", e.link);
-      out.call<void>("push", event);
+// null unless detectTwoLinkArm finds the arm for `effector`.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_two_link_arm(const SceneModel* s, int effector) {
+  output("answering the call", [&] {
+    checkEffector(s->model, effector);
+    const std::optional<TwoLinkArm> arm = detectTwoLinkArm(s->model, effector);
+    JsonText json(Output::text);
+    if (!arm) {
+      json.null();
+      return;
     }
-    return out;
+    json.open('{');
+    json.key("effector").integer(effector);
+    vec3(json.key("origin"), arm->origin);
+    vec3(json.key("axis"), arm->axis);
+    vec3(json.key("xAxis"), arm->xAxis);
+    json.key("l1").number(arm->l1);
+    json.key("l2").number(arm->l2);
+    json.key("inner").number(std::abs(arm->l1 - arm->l2));
+    json.key("outer").number(arm->l1 + arm->l2);
+    json.close('}');
   });
 }
 
-val SceneModel::twoLinkArm(int effector) const {
-  return guarded([&] {
-    checkEffector(model, effector);
-    const std::optional<TwoLinkArm> arm = detectTwoLinkArm(model, effector);
-    if (!arm) return val::null();
-    val out = val::object();
-    out.set("effector", effector);
-    out.set("origin", vec3(arm->origin));
-    out.set("axis", vec3(arm->axis));
-    out.set("xAxis", vec3(arm->xAxis));
-    out.set("l1", arm->l1);
-    out.set("l2", arm->l2);
-    out.set("inner", std::abs(arm->l1 - arm->l2));
-    out.set("outer", arm->l1 + arm->l2);
-    return out;
-  });
-}
-
-val SceneModel::twoLinkSolutions(const val& target, int effector) const {
-  return guarded([&] {
-    checkEffector(model, effector);
-    const glm::dvec3 point = pointArgument(target, "target");
-    const std::optional<TwoLinkArm> arm = detectTwoLinkArm(model, effector);
-    if (!arm) return val::null();
+// null when the scene is not a two-link arm; `count` is Infinity (1e999) for a target on the axis.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_two_link_solutions(const SceneModel* s, const double* target, int count,
+                                                          int effector) {
+  output("answering the call", [&] {
+    checkEffector(s->model, effector);
+    const glm::dvec3 point = pointArgument(target, count, "target");
+    const std::optional<TwoLinkArm> arm = detectTwoLinkArm(s->model, effector);
+    JsonText json(Output::text);
+    if (!arm) {
+      json.null();
+      return;
+    }
     const TwoLinkSolutionCount n = countTwoLinkSolutions(*arm, point);
-    val out = val::object();
-    out.set("count", n.count < 0 ? val::global("Infinity") : val(n.count));
-    out.set("case", std::string(twoLinkCaseName(n.where)));
-    out.set("radius", n.radius);
-    out.set("height", n.height);
-    out.set("inner", n.inner);
-    out.set("outer", n.outer);
-    val poses = val::array();
-    for (const std::vector<double>& p : n.solution.poses) poses.call<void>("push", toFloat64Array(p));
-    out.set("poses", poses);
-    out.set("reached", vec3(n.solution.reached));
-    return out;
+    json.open('{');
+    if (n.count < 0) {
+      json.key("count").number(std::numeric_limits<double>::infinity());
+    } else {
+      json.key("count").integer(n.count);
+    }
+    json.key("case").string(twoLinkCaseName(n.where));
+    json.key("radius").number(n.radius);
+    json.key("height").number(n.height);
+    json.key("inner").number(n.inner);
+    json.key("outer").number(n.outer);
+    json.key("poses").open('[');
+    for (const std::vector<double>& p : n.solution.poses) json.numbers(p);
+    json.close(']');
+    vec3(json.key("reached"), n.solution.reached);
+    json.close('}');
   });
 }
 
-val SceneModel::sampleWorkspace(int count, double seed) const {
-  return guarded("sampling the workspace", [&] {
+// The numbers [points, mask] then the points (xyz each), their tool directions (xyz each) and the dextrous mask (0 or
+// 1 each). `seed` arrives as a JS number and is checked to be a 32-bit unsigned integer.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_sample_workspace(const SceneModel* s, int count, double seed) {
+  output("sampling the workspace", [&] {
     if (!(seed >= 0.0 && seed <= 4294967295.0 && seed == std::floor(seed))) {
       throw InvalidInput("seed: must be an integer from 0 to 2^32 - 1");
     }
-    const WorkspaceSamples samples = ikplay::sampleWorkspace(model, count, static_cast<std::uint32_t>(seed));
-    std::vector<double> points, directions;
-    points.reserve(samples.points.size() * 3);
-    directions.reserve(samples.points.size() * 3);
-    for (size_t i = 0; i < samples.points.size(); ++i) {
-      const glm::dvec3& p = samples.points[i];
-      const glm::dvec3& d = samples.directions[i];
-      points.insert(points.end(), {p.x, p.y, p.z});
-      directions.insert(directions.end(), {d.x, d.y, d.z});
-    }
-    val out = val::object();
-    out.set("points", toFloat64Array(points));
-    out.set("directions", toFloat64Array(directions));
-    out.set("dextrous", toUint8Array(dextrousMask(model, samples)));
-    return out;
+    const WorkspaceSamples samples = ikplay::sampleWorkspace(s->model, count, static_cast<std::uint32_t>(seed));
+    const std::vector<std::uint8_t> mask = dextrousMask(s->model, samples);
+    std::vector<double>& out = Output::numbers;
+    out.reserve(2 + 6 * samples.points.size() + mask.size());
+    out.push_back(static_cast<double>(samples.points.size()));
+    out.push_back(static_cast<double>(mask.size()));
+    for (const glm::dvec3& p : samples.points) out.insert(out.end(), {p.x, p.y, p.z});
+    for (const glm::dvec3& d : samples.directions) out.insert(out.end(), {d.x, d.y, d.z});
+    out.insert(out.end(), mask.begin(), mask.end());
   });
 }
 
-val SceneModel::planeNormal() const {
-  return guarded("finding the plane of the chain", [&] {
-    const std::optional<glm::dvec3> normal = ikplay::planeNormal(model);  // computes the frames of every link
-    return normal ? vec3(*normal) : val::null();
-  });
-}
-
-val SceneModel::interpolate(const val& from, const val& to, double t) const {
-  return guarded([&] {
-    // interpolatePose checks both poses (and names them), so they cross unchecked here.
-    return toFloat64Array(interpolatePose(model, toVector(from), toVector(to), t));
+// The plane's unit normal (3 numbers), or none.
+EMSCRIPTEN_KEEPALIVE void ikplay_scene_plane_normal(const SceneModel* s) {
+  output("finding the plane of the chain", [&] {
+    const std::optional<glm::dvec3> normal = ikplay::planeNormal(s->model);  // computes the frames of every link
+    if (normal) Output::numbers = {normal->x, normal->y, normal->z};
   });
 }
 
 // The joint-type registry (cpp/ikplay/joints/), for interfaces: name, values, units, wrapping, default range.
-val jointTypes() {
-  val out = val::array();
-  for (auto it = jointTypesBegin(); it != jointTypesEnd(); ++it) {
-    const JointTypeInfo& info = **it;
-    val entry = val::object();
-    entry.set("name", std::string(info.name));
-    entry.set("values", info.values);
-    entry.set("angular", info.angular);
-    entry.set("periodic", info.periodic);
-    val range = val::array();
-    range.call<void>("push", -info.defaultRange);
-    range.call<void>("push", info.defaultRange);
-    entry.set("defaultRange", range);
-    val parameters = val::array();
-    if (info.parameter) parameters.call<void>("push", std::string(info.parameter));
-    entry.set("parameters", parameters);
-    out.call<void>("push", entry);
-  }
-  return out;
+EMSCRIPTEN_KEEPALIVE void ikplay_joint_types() {
+  output("answering the call", [&] {
+    JsonText json(Output::text);
+    json.open('[');
+    for (auto it = jointTypesBegin(); it != jointTypesEnd(); ++it) {
+      const JointTypeInfo& info = **it;
+      json.open('{');
+      json.key("name").string(info.name);
+      json.key("values").integer(info.values);
+      json.key("angular").boolean(info.angular);
+      json.key("periodic").boolean(info.periodic);
+      json.key("defaultRange").open('[').number(-info.defaultRange).number(info.defaultRange).close(']');
+      json.key("parameters").open('[');
+      if (info.parameter) json.string(info.parameter);
+      json.close(']');
+      json.close('}');
+    }
+    json.close(']');
+  });
 }
-
-EMSCRIPTEN_BINDINGS(ikplay_scene) {
-  emscripten::class_<SceneModel>("SceneModel")
-      .constructor(&SceneModel::create, emscripten::allow_raw_pointers())
-      .function("toJson", &SceneModel::toJson)
-      .function("sectionsJson", &SceneModel::sectionsJson)
-      .function("describe", &SceneModel::describe)
-      .function("defaultPose", &SceneModel::defaultPose)
-      .function("forwardKinematics", &SceneModel::forwardKinematics)
-      .function("scratch", &SceneModel::scratch)
-      .function("forwardKinematicsInto", &SceneModel::forwardKinematicsInto)
-      .function("interpolate", &SceneModel::interpolate)
-      .function("arcs", &SceneModel::arcs)
-      .function("traversalEvents", &SceneModel::traversalEvents)
-      .function("twoLinkArm", &SceneModel::twoLinkArm)
-      .function("twoLinkSolutions", &SceneModel::twoLinkSolutions)
-      .function("sampleWorkspace", &SceneModel::sampleWorkspace)
-      .function("planeNormal", &SceneModel::planeNormal);
-  emscripten::function(
-      "liveObjects", +[] { return LiveObject::count; });
-  emscripten::function("jointTypes", &jointTypes);
 }
-
-}  // namespace ikplay::wasm

@@ -1,7 +1,7 @@
 // The JS face's per-target calls (setTargets, reset, solve: plain exports, with the heap's views and the call-error
-// flag read through views the JS face keeps between calls) against the embind solve, which builds its result in C++
-// from the same solver state (an independent reading of the same solve), before and after the module's memory grows
-// (growing detaches the views the JS face kept). A fresh module, so its heap starts at the initial 16 MiB.
+// flag read through views the JS face keeps between calls) against the same calls in a second module whose memory
+// never grows, before and after the first module's memory grows (growing detaches the views the JS face kept). Fresh
+// modules, so their heaps start at the initial 16 MiB.
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { test } from 'node:test';
@@ -10,6 +10,7 @@ import { robotScene, seededRandom } from './fixtures.mjs';
 
 const wasmBinary = await readFile(new URL('../../wasm_bindings/dist/ikplay_core.wasm', import.meta.url));
 const ik = await loadIkplay({ wasmBinary });
+const still = await loadIkplay({ wasmBinary }); // the oracle's module: nothing here grows its memory
 
 /**
  * `count` targets for the scene's first effector: its frames at seeded poses within the joints' ranges, every third
@@ -24,7 +25,7 @@ function targetsOf(scene, count, seed) {
   });
 }
 
-/** The per-target loop on `face` and the same calls on `oracle` with the embind solve, result by result. */
+/** The per-target loop on `face` and the same calls on `oracle` (in the other module), result by result. */
 function compareLoops(face, oracle, targets) {
   for (const [i, t] of targets.entries()) {
     face.setTargets(t);
@@ -32,7 +33,7 @@ function compareLoops(face, oracle, targets) {
     const got = face.solve();
     oracle.setTargets(t);
     oracle.reset();
-    const want = oracle.handle.solve();
+    const want = oracle.solve();
     assert.deepEqual(Object.keys(got).sort(), Object.keys(want).sort(), `target ${i}: fields`);
     for (const key of Object.keys(want)) assert.deepEqual(got[key], want[key], `target ${i}: ${key}`);
     statuses.add(got.status);
@@ -42,18 +43,22 @@ function compareLoops(face, oracle, targets) {
 const statuses = new Set();
 let stoppedShort = 0;
 
-test('the per-target calls read the result the embind solve builds, before and after the memory grows', () => {
+test('the per-target calls read the same results before and after the memory grows', () => {
   const scene = ik.loadScene(robotScene('panda.json'));
+  const stillScene = still.loadScene(robotScene('panda.json'));
   // No time budget: the two solvers must take the same iterations whatever the machine's load.
   const options = { method: 'lm', timeBudgetMs: 0, maxIterations: 200 };
   const face = scene.createSolver(options);
-  const oracle = scene.createSolver(options);
+  const oracle = stillScene.createSolver(options);
   try {
     compareLoops(face, oracle, targetsOf(scene, 40, 1));
-    // 300,000 samples hold about 29 MB in the module at once (the samples, then their points and directions, 96 bytes
-    // each): past the initial 16 MiB, so the memory grows and the views kept before are detached.
+    // 300,000 samples hold about 31 MB in the module at once (the samples, 48 bytes each, then their points,
+    // directions and mask as the output's numbers, 56 bytes each): past the initial 16 MiB, so the memory grows and
+    // the views kept before are detached.
+    const before = ik.heapBytes();
     const samples = scene.sampleWorkspace(300000, 2);
     assert.equal(samples.points.length, 900000);
+    assert.equal(ik.heapBytes(), before, 'the samples were freed once read');
     compareLoops(face, oracle, targetsOf(scene, 40, 3));
     // An error raised by a plain export is still read from the current view: the core's check of the quaternion.
     assert.throws(
@@ -67,6 +72,7 @@ test('the per-target calls read the result the embind solve builds, before and a
     face.dispose();
     oracle.dispose();
     scene.dispose();
+    stillScene.dispose();
   }
 });
 

@@ -18,7 +18,8 @@ const parseJson = (text) => (text.includes('"\\ud800"') ? JSON.parse(text, reviv
 
 /**
  * The core's plain exports (wasm_bindings/*.cpp) with every call that can fail throwing its Error: `raise(result)`
- * after a call, `text`, `json` and `numbers` for a call that leaves a structured result in the module's output block
+ * after a call, `text`, `json`, `jsonNumbers` and `numbers` for a call that leaves a structured result in the module's
+ * output block
  * (copied out, then freed in the module), and `withArgs` for the texts and number arrays a call reads from the heap.
  */
 export function throwingCore(raw) {
@@ -48,6 +49,21 @@ export function throwingCore(raw) {
     const value = utf8.decode(raw.HEAPU8.subarray(at, at + (heap[output + 1] >>> 0)));
     raw._ikplay_output_release();
     return value;
+  };
+  /**
+   * The JSON value the call `run` left in the output block with the numbers beside it: [value, take], where
+   * take({ at, count }) copies the list a JsonText with a numbers sink wrote there (json_text.hpp) as a Float64Array.
+   */
+  const jsonNumbers = (run) => {
+    run();
+    raise();
+    const heap = raw.HEAP32;
+    const at = heap[output] >>> 0;
+    const text = utf8.decode(raw.HEAPU8.subarray(at, at + (heap[output + 1] >>> 0)));
+    const from = (heap[output + 2] >>> 0) >>> 3;
+    const numbers = raw.HEAPF64.slice(from, from + (heap[output + 3] >>> 0));
+    raw._ikplay_output_release();
+    return [parseJson(text), (list) => numbers.slice(list.at, list.at + list.count)];
   };
   /** The numbers the call `run` left in the output block, as a Float64Array of their own. */
   const numbers = (run) => {
@@ -93,7 +109,7 @@ export function throwingCore(raw) {
     }
     return raise(result);
   };
-  return { raw, raise, text, json: (run) => parseJson(text(run)), numbers, withArgs };
+  return { raw, raise, text, json: (run) => parseJson(text(run)), jsonNumbers, numbers, withArgs };
 }
 
 /**

@@ -130,11 +130,11 @@ export function unpackFrames(packed, names) {
 
 const f64 = (numbers) => Float64Array.from(numbers);
 
-/** A step report as the module's JSON has it, with its vectors as the Float64Arrays the API gives. */
-function reportToJs(report) {
-  report.delta = f64(report.delta);
-  report.singularValues = f64(report.singularValues);
-  report.pose = f64(report.pose);
+/** A step report as the module's JSON has it, its vectors (in the output's numbers: `take`) as Float64Arrays. */
+function reportToJs([report, take]) {
+  report.delta = take(report.delta);
+  report.singularValues = take(report.singularValues);
+  report.pose = take(report.pose);
   return report;
 }
 
@@ -372,7 +372,7 @@ export function createApi(rawCore) {
     /** Exactly one iteration: what it did (errors, step, damping, singular values, joints at limits, status). */
     step() {
       const self = this.handle;
-      return reportToJs(core.json(() => rawCore._ikplay_solver_step(self)));
+      return reportToJs(core.jsonNumbers(() => rawCore._ikplay_solver_step(self)));
     }
 
     /**
@@ -381,7 +381,7 @@ export function createApi(rawCore) {
      */
     report() {
       const self = this.handle;
-      return reportToJs(core.json(() => rawCore._ikplay_solver_report(self)));
+      return reportToJs(core.jsonNumbers(() => rawCore._ikplay_solver_report(self)));
     }
 
     /**
@@ -528,14 +528,14 @@ export function createApi(rawCore) {
      */
     jacobian() {
       const self = this.handle;
-      const j = core.json(() => rawCore._ikplay_solver_jacobian(self));
-      j.data = f64(j.data);
-      j.inverse = f64(j.inverse);
-      j.singularValues = f64(j.singularValues);
+      const [j, take] = core.jsonNumbers(() => rawCore._ikplay_solver_jacobian(self));
+      j.data = take(j.data);
+      j.inverse = take(j.inverse);
+      j.singularValues = take(j.singularValues);
       if (j.ellipsoid) {
-        j.ellipsoid.center = f64(j.ellipsoid.center);
-        j.ellipsoid.radii = f64(j.ellipsoid.radii);
-        j.ellipsoid.axes = f64(j.ellipsoid.axes);
+        j.ellipsoid.center = take(j.ellipsoid.center);
+        j.ellipsoid.radii = take(j.ellipsoid.radii);
+        j.ellipsoid.axes = take(j.ellipsoid.axes);
       }
       return j;
     }
@@ -543,8 +543,8 @@ export function createApi(rawCore) {
     /** Every iteration so far: { iteration, error, stepNorm, pose, errors }. */
     trace() {
       const self = this.handle;
-      const trace = core.json(() => rawCore._ikplay_solver_trace(self));
-      for (const entry of trace) entry.pose = f64(entry.pose);
+      const [trace, take] = core.jsonNumbers(() => rawCore._ikplay_solver_trace(self));
+      for (const entry of trace) entry.pose = take(entry.pose);
       return trace;
     }
 

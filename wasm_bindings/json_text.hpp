@@ -14,7 +14,8 @@ namespace ikplay::wasm {
 
 class JsonText {
  public:
-  explicit JsonText(std::string& out) : out_(out) {}
+  // With `numbers`, number lists go there rather than into the text (see numbers()).
+  explicit JsonText(std::string& out, std::vector<double>* numbers = nullptr) : out_(out), numbers_(numbers) {}
 
   JsonText& open(char bracket) {
     separate();
@@ -89,8 +90,18 @@ class JsonText {
     out_ += text;
     return *this;
   }
+  // A list of numbers: in the text, or with a numbers sink appended to it and written {"at": i, "count": n}, where JS
+  // copies it from as a Float64Array (boundary.mjs; %.17g text costs about 0.2 µs a number to write and read back).
   template <typename Numbers>
   JsonText& numbers(const Numbers& values) {
+    if (numbers_) {
+      const size_t at = numbers_->size();
+      for (const auto v : values) numbers_->push_back(static_cast<double>(v));
+      open('{');
+      key("at").integer(static_cast<long long>(at));
+      key("count").integer(static_cast<long long>(numbers_->size() - at));
+      return close('}');
+    }
     open('[');
     for (const auto v : values) number(static_cast<double>(v));
     return close(']');
@@ -114,6 +125,7 @@ class JsonText {
   }
 
   std::string& out_;
+  std::vector<double>* numbers_;
   bool first_ = true;
 };
 

@@ -87,14 +87,14 @@ class SolverHandle {
   // Exactly one iteration, as a step report's JSON.
   void step() {
     const StepReport r = solver_.step();
-    JsonText json(Output::text);
+    JsonText json(Output::text, &Output::numbers);
     stepReportJson(json, solver_, r);
   }
 
   // Where the solver stands without iterating: the iteration-0 point of a plot, on the same scale as the steps.
   void report() const {
     const StepReport r = solver_.report();
-    JsonText json(Output::text);
+    JsonText json(Output::text, &Output::numbers);
     stepReportJson(json, solver_, r);
   }
 
@@ -206,7 +206,7 @@ class SolverHandle {
   void jacobian() {
     const JacobianView view = jacobianView(solver_, data_, jacobian_);
     const TaskSpace& task = solver_.taskSpace();
-    JsonText json(Output::text);
+    JsonText json(Output::text, &Output::numbers);
     json.open('{');
     json.key("rows").integer(view.rows);
     json.key("cols").integer(view.cols);
@@ -241,7 +241,7 @@ class SolverHandle {
 
   // [{ iteration, error, stepNorm, pose, errors }], every iteration so far.
   void trace() const {
-    JsonText json(Output::text);
+    JsonText json(Output::text, &Output::numbers);
     json.open('[');
     for (const TraceEntry& t : solver_.trace()) {
       json.open('{');

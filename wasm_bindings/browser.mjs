@@ -3,7 +3,7 @@
 // `new URL(..., import.meta.url)` below names and rewrite the URL; a plain page needs no import map.
 import createIkplayCore from './dist/ikplay_core.mjs';
 import { createLoader, instantiateModule, wasmLoadError } from './loader.mjs';
-import { createPool } from './solve-pool.mjs';
+import { canShareMemory, createPool } from './solve-pool.mjs';
 
 export { unpackFrames, sphericalJointLinks, universalJointLinks, readVector } from './ikplay.mjs';
 export { sceneFromURDF, sceneFromURDFRobot, applyToURDFRobot, URDFScene } from './urdf-browser.mjs';
@@ -70,5 +70,6 @@ export function createSolvePool({ workers = globalThis.navigator?.hardwareConcur
     },
     workers,
     compiledDefault(),
+    { shared: canShareMemory() },
   );
 }

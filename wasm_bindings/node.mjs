@@ -5,7 +5,7 @@ import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import createIkplayCore from './dist/ikplay_core.mjs';
 import { createLoader, instantiateModule, wasmLoadError } from './loader.mjs';
-import { createPool } from './solve-pool.mjs';
+import { canShareMemory, createPool } from './solve-pool.mjs';
 
 export { unpackFrames, sphericalJointLinks, universalJointLinks, readVector } from './ikplay.mjs';
 export { sceneFromURDF, sceneFromURDFRobot, applyToURDFRobot, URDFScene } from './urdf-node.mjs';
@@ -70,5 +70,6 @@ export function createSolvePool({ workers = availableParallelism() } = {}) {
     },
     workers,
     compiledDefault(),
+    { shared: canShareMemory() },
   );
 }

@@ -1,17 +1,21 @@
 // The solve pool's protocol, with its workers run in this thread (serveWorker wired to createPool): every worker is
 // posted the compiled module first and instantiates it instead of compiling the .wasm itself, a scene's text goes to a
 // worker only when it changes, the split is even, and the joined results are scene.solveMany's; a failed load is
-// each batch's error. Then warm starts: solveMany from given starts (and the pool's fromLast) begins lm at
-// warmStartDamping, checked against a Solver started cold at the same pose with damping set to that value, and every
-// returned pose is checked by forward kinematics.
+// each batch's error. Then both transports with real worker threads (messages; shared memory with Atomics): a crowd
+// followed with fromLast, scene and option changes, growing batches, a worker's error, calls made before the last
+// one's results and terminate() mid-batch, every result value for value one-thread scene.solveMany's. Then warm
+// starts: solveMany from given starts (and the pool's fromLast) begins lm at warmStartDamping, checked against a
+// Solver started cold at the same pose with damping set to that value, and every returned pose is checked by forward
+// kinematics.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
+import { Worker } from 'node:worker_threads';
 import { test } from 'node:test';
 import { createSolvePool, loadIkplay } from 'ikplay';
 import createIkplayCore from '../../wasm_bindings/dist/ikplay_core.mjs';
 import { apiOnModule } from '../../wasm_bindings/loader.mjs';
-import { createPool, serveWorker } from '../../wasm_bindings/solve-pool.mjs';
+import { canShareMemory, createPool, serveWorker } from '../../wasm_bindings/solve-pool.mjs';
 import { movingTargets } from './fixtures.mjs';
 
 const ik = await loadIkplay();
@@ -142,6 +146,194 @@ test('a worker whose module fails to load rejects each batch with the failure; n
     scene.dispose();
   }
 });
+
+/**
+ * A pool of `workers` worker threads running the package's worker (as createSolvePool starts them) over `transport`
+ * ('message' or 'shared'); `posts[w]` counts the messages posted to worker w.
+ */
+async function threadPool(workers, transport) {
+  const module = await WebAssembly.compile(await readFile(wasm));
+  const posts = [];
+  const pool = createPool(
+    () => {
+      const worker = new Worker(new URL('../../wasm_bindings/solve-worker-node.mjs', import.meta.url));
+      const w = posts.push(0) - 1;
+      return {
+        post: (message, transfer) => (posts[w]++, worker.postMessage(message, transfer)),
+        listen(onMessage, onError) {
+          worker.on('message', onMessage);
+          worker.on('error', onError);
+        },
+        terminate: () => worker.terminate(),
+        idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
+      };
+    },
+    workers,
+    module,
+    { shared: transport === 'shared' },
+  );
+  return { pool, posts };
+}
+
+/** Asserts that `split` is `one` value for value (every array of solveMany's result, and its other members). */
+function assertSame(split, one, what) {
+  assert.deepEqual(Object.keys(split).sort(), Object.keys(one).sort(), `${what}: members`);
+  for (const [key, value] of Object.entries(one)) {
+    if (ArrayBuffer.isView(value)) {
+      assert.equal(split[key].constructor, value.constructor, `${what}: ${key}'s type`);
+      assert.ok(!(split[key].buffer instanceof SharedArrayBuffer), `${what}: ${key} is the caller's own`);
+      assert.deepEqual(Array.from(split[key]), Array.from(value), `${what}: ${key}`);
+    } else assert.deepEqual(split[key], value, `${what}: ${key}`);
+  }
+}
+
+test('Node can share memory with its workers: createSolvePool takes the shared transport', () => {
+  assert.equal(canShareMemory(), true);
+});
+
+for (const transport of ['message', 'shared']) {
+  const over = transport === 'shared' ? 'shared memory' : 'messages';
+  test(`real worker threads over ${over}: a followed crowd, scene and option changes, growing batches`, async () => {
+    const { pool, posts } = await threadPool(2, transport);
+    const scene = ik.loadScene(ur5);
+    const other = { ...JSON.parse(ur5), name: 'another UR5' };
+    const otherScene = ik.loadScene(JSON.stringify(other));
+    // Messages posted since the last look, per worker.
+    let seen = [0, 0];
+    const posted = () => {
+      const now = posts.map((n, w) => n - seen[w]);
+      seen = [...posts];
+      return now;
+    };
+    try {
+      const arms = 9;
+      let last = new Float64Array(arms * scene.dof).fill(0.3);
+      // Frame 0 goes by message (the scene, and the region when shared); when shared, later frames go through the
+      // regions, no message at all.
+      for (let f = 0; f < 5; f++) {
+        const targets = movingTargets(scene, arms, f);
+        const one = scene.solveMany({ ...targets, starts: last }, OPTIONS);
+        const split = await pool.solveMany(ur5, f === 0 ? { ...targets, starts: last } : targets, {
+          ...OPTIONS,
+          fromLast: true,
+        });
+        assertSame(split, one, `frame ${f}`);
+        assertReached(scene, split, targets, `frame ${f}`);
+        last = one.poses;
+        const sent = posted();
+        if (f === 0) assert.deepEqual(sent, [2, 2], 'frame 0: the module and the batch');
+        else if (transport === 'message') assert.deepEqual(sent, [1, 1], `frame ${f}: one message each`);
+        else assert.deepEqual(sent, [0, 0], `frame ${f}: no message`);
+      }
+      // Another scene goes by message; back to the first, its kept poses go on (they are kept per scene).
+      const targets = movingTargets(scene, arms, 5);
+      assertSame(await pool.solveMany(other, targets, OPTIONS), otherScene.solveMany(targets, OPTIONS), 'other');
+      assert.deepEqual(posted(), [1, 1]);
+      const one = scene.solveMany({ ...targets, starts: last }, OPTIONS);
+      assertSame(await pool.solveMany(ur5, targets, { ...OPTIONS, fromLast: true }), one, 'back, fromLast');
+      assert.deepEqual(posted(), [1, 1]);
+      // Other options (here the method) go by message, then through the regions.
+      const dls = { ...OPTIONS, method: 'dls', maxIterations: 60 };
+      for (let i = 0; i < 2; i++) {
+        assertSame(await pool.solveMany(ur5, targets, dls), scene.solveMany(targets, dls), `dls ${i}`);
+        assert.deepEqual(posted(), transport === 'shared' && i === 1 ? [0, 0] : [1, 1], `dls ${i}`);
+      }
+      // Batches of the same options: 10 targets, then 1,200 (more than a region holds: regrown and posted), with
+      // and without starts, then 10 again; each pose checked against one thread's.
+      const sizes = [10, 10, 1200, 1200, 10];
+      for (const [i, n] of sizes.entries()) {
+        const batch = movingTargets(scene, n, 20 + i);
+        const starts = i % 2 ? new Float64Array(n * scene.dof).fill(0.2) : undefined;
+        const input = starts ? { ...batch, starts } : batch;
+        assertSame(await pool.solveMany(ur5, input, OPTIONS), scene.solveMany(input, OPTIONS), `${n} targets (${i})`);
+        const sent = posted();
+        // The first batch of these options is a message; the first of 1,200 when shared, the region regrown.
+        const byMessage = transport === 'message' || i === 0 || i === 2;
+        assert.deepEqual(sent, byMessage ? [1, 1] : [0, 0], `${n} targets (${i})`);
+      }
+      // warmStart: each slice follows the path from options.pose, as two one-thread calls on the halves do.
+      const path = movingTargets(scene, 8, 30);
+      const warm = { ...OPTIONS, warmStart: true, pose: new Float64Array(scene.dof).fill(0.3) };
+      const halves = [0, 4].map((at) =>
+        scene.solveMany(
+          {
+            positions: path.positions.slice(3 * at, 3 * at + 12),
+            quaternions: path.quaternions.slice(4 * at, 4 * at + 16),
+          },
+          warm,
+        ),
+      );
+      const joined = await pool.solveMany(ur5, path, warm);
+      assert.deepEqual(Array.from(joined.poses), [...halves[0].poses, ...halves[1].poses]);
+    } finally {
+      pool.terminate();
+      scene.dispose();
+      otherScene.dispose();
+    }
+  });
+
+  test(`real worker threads over ${over}: a worker's error rejects the call, calls made before the last one's results, terminate()`, async () => {
+    const { pool, posts } = await threadPool(2, transport);
+    const scene = ik.loadScene(ur5);
+    try {
+      const arms = 6;
+      let last = new Float64Array(arms * scene.dof).fill(0.3);
+      const follow = async (f) => {
+        const targets = movingTargets(scene, arms, f);
+        const one = scene.solveMany({ ...targets, starts: last }, OPTIONS);
+        const split = await pool.solveMany(ur5, f === 0 ? { ...targets, starts: last } : targets, {
+          ...OPTIONS,
+          fromLast: true,
+        });
+        assertSame(split, one, `frame ${f}`);
+        last = one.poses;
+      };
+      for (let f = 0; f < 3; f++) await follow(f);
+      // A bad number in the first worker's slice: its solveMany's error, the same text one thread gives.
+      const bad = movingTargets(scene, arms, 3);
+      bad.positions[4] = NaN;
+      const expected = (() => {
+        try {
+          scene.solveMany(bad, OPTIONS);
+        } catch (error) {
+          return error.message;
+        }
+      })();
+      assert.match(expected, /^positions\[4\]: must be a finite number/);
+      const sent = [...posts];
+      await assert.rejects(pool.solveMany(ur5, bad, { ...OPTIONS, fromLast: true }), { message: expected });
+      // Over shared memory the worker's error is its only message.
+      if (transport === 'shared') assert.deepEqual(posts, sent, 'no message to the workers');
+      // The pool goes on. The refused slice kept its poses; the other worker solved its slice and kept those.
+      const dof = scene.dof;
+      const good = scene.solveMany(
+        { positions: bad.positions.slice(9), quaternions: bad.quaternions.slice(12), starts: last.slice(3 * dof) },
+        OPTIONS,
+      );
+      last = Float64Array.of(...last.subarray(0, 3 * dof), ...good.poses);
+      for (let f = 4; f < 6; f++) await follow(f);
+      // Two calls at once, the caller's arrays changed right after: each result is of the arrays as they were.
+      const a = movingTargets(scene, arms, 6);
+      const b = movingTargets(scene, arms, 7);
+      const oneA = scene.solveMany({ ...a, starts: last }, OPTIONS);
+      const oneB = scene.solveMany({ ...b, starts: oneA.poses }, OPTIONS);
+      const calls = [a, b].map((t) => pool.solveMany(ur5, t, { ...OPTIONS, fromLast: true }));
+      a.positions.fill(0);
+      b.quaternions.fill(0.5);
+      const [splitA, splitB] = await Promise.all(calls);
+      assertSame(splitA, oneA, 'the first of two calls');
+      assertSame(splitB, oneB, 'the second');
+      // terminate() with a batch out rejects it, and the workers stop (the test process ends).
+      const out = pool.solveMany(ur5, movingTargets(scene, arms, 8), { ...OPTIONS, fromLast: true });
+      pool.terminate();
+      await assert.rejects(out, /^Error: pool: terminated/);
+      await assert.rejects(pool.solveMany(ur5, a, OPTIONS), /^Error: pool: used after terminate/);
+    } finally {
+      pool.terminate();
+      scene.dispose();
+    }
+  });
+}
 
 test('warm starts begin lm at warmStartDamping: as a cold Solver at that pose with damping set to it', () => {
   const scene = ik.loadScene(ur5);

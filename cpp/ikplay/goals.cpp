@@ -21,34 +21,69 @@ int stackedRows(const std::vector<Goal>& goals) {
   return rows;
 }
 
-void checkGoal(const Model& model, Goal& goal, const std::string& path) {
-  if (goal.effector < 0 || goal.effector >= static_cast<int>(model.effectors.size())) {
-    throw InvalidInput(path + ".effector: no effector with index " + std::to_string(goal.effector));
-  }
-  if (!goal.position && !goal.orientation) throw InvalidInput(path + ": needs a position or a quaternion");
+namespace {
+
+// What is wrong with a goal, found without making any text: the message and its field are made only for a goal that
+// is refused (goalMessage), so checking the goals of every target of a loop builds no strings.
+enum class GoalProblem { None, Effector, Parts, Position, Quaternion, QuaternionLength, Weight };
+
+// Checks `goal` and normalises its quaternion (before the weight is looked at, as the messages' order has it).
+GoalProblem goalProblem(const Model& model, Goal& goal) {
+  if (goal.effector < 0 || goal.effector >= static_cast<int>(model.effectors.size())) return GoalProblem::Effector;
+  if (!goal.position && !goal.orientation) return GoalProblem::Parts;
   if (goal.position) {
     for (int k = 0; k < 3; ++k) {
-      if (!finiteAndBounded((*goal.position)[k])) {
-        throw InvalidInput(path + ".position: must hold finite numbers of magnitude at most 1e9");
-      }
+      if (!finiteAndBounded((*goal.position)[k])) return GoalProblem::Position;
     }
   }
   if (goal.orientation) {
     glm::dquat& q = *goal.orientation;
     for (int k = 0; k < 4; ++k) {
-      if (!finiteAndBounded(q[k])) throw InvalidInput(path + ".quaternion: must hold finite numbers");
+      if (!finiteAndBounded(q[k])) return GoalProblem::Quaternion;
     }
     const double length = glm::length(q);
-    if (!(length > 1e-12)) throw InvalidInput(path + ".quaternion: must have non-zero length");
+    if (!(length > 1e-12)) return GoalProblem::QuaternionLength;
     q = q / length;
   }
-  if (!std::isfinite(goal.weight) || goal.weight < 0.0 || goal.weight > kMaxMagnitude) {
-    throw InvalidInput(path + ".weight: must be a finite number >= 0");
-  }
+  if (!std::isfinite(goal.weight) || goal.weight < 0.0 || goal.weight > kMaxMagnitude) return GoalProblem::Weight;
+  return GoalProblem::None;
 }
 
-void checkGoals(const Model& model, std::vector<Goal>& goals, const std::string& field) {
-  for (size_t i = 0; i < goals.size(); ++i) checkGoal(model, goals[i], field + "[" + std::to_string(i) + "]");
+// The message after the goal's path ("targets[3]"): ".effector: no effector with index 7".
+std::string goalMessage(GoalProblem problem, const Goal& goal) {
+  switch (problem) {
+    case GoalProblem::Effector:
+      return ".effector: no effector with index " + std::to_string(goal.effector);
+    case GoalProblem::Parts:
+      return ": needs a position or a quaternion";
+    case GoalProblem::Position:
+      return ".position: must hold finite numbers of magnitude at most 1e9";
+    case GoalProblem::Quaternion:
+      return ".quaternion: must hold finite numbers";
+    case GoalProblem::QuaternionLength:
+      return ".quaternion: must have non-zero length";
+    case GoalProblem::Weight:
+      return ".weight: must be a finite number >= 0";
+    case GoalProblem::None:
+      break;
+  }
+  return {};
+}
+
+}  // namespace
+
+void checkGoal(const Model& model, Goal& goal, std::string_view path) {
+  const GoalProblem problem = goalProblem(model, goal);
+  if (problem != GoalProblem::None) throw InvalidInput(std::string(path) + goalMessage(problem, goal));
+}
+
+void checkGoals(const Model& model, std::vector<Goal>& goals, std::string_view field) {
+  for (size_t i = 0; i < goals.size(); ++i) {
+    const GoalProblem problem = goalProblem(model, goals[i]);
+    if (problem != GoalProblem::None) {
+      throw InvalidInput(std::string(field) + "[" + std::to_string(i) + "]" + goalMessage(problem, goals[i]));
+    }
+  }
 }
 
 glm::dvec3 orientationError(const glm::dmat3& current, const glm::dquat& target) {

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ikplay/forward_kinematics.hpp"
@@ -29,10 +30,11 @@ int goalRows(const Goal& goal);
 int stackedRows(const std::vector<Goal>& goals);
 
 // Throws InvalidInput naming `field` ("targets[1].effector: ...") for an unknown effector, a non-finite or huge
-// number, a zero-length quaternion, a negative or non-finite weight. Normalises the quaternions.
-void checkGoals(const Model& model, std::vector<Goal>& goals, const std::string& field = "targets");
+// number, a zero-length quaternion, a negative or non-finite weight. Normalises the quaternions. Builds no text unless
+// it throws (it runs for every target of a solve loop).
+void checkGoals(const Model& model, std::vector<Goal>& goals, std::string_view field = "targets");
 // The same for one goal, named `path` ("targets[3]").
-void checkGoal(const Model& model, Goal& goal, const std::string& path);
+void checkGoal(const Model& model, Goal& goal, std::string_view path);
 
 // Rotation vector (axis times angle, world frame) that turns `current` into `target`: log(R_target R_current^T).
 glm::dvec3 orientationError(const glm::dmat3& current, const glm::dquat& target);

@@ -180,15 +180,15 @@ void Model::orderPose(const std::vector<int>& order) {
   for (int i = dof() - 1; i >= 0; --i) links[poseLinks_[i]].poseIndex = i;
 }
 
-void Model::checkPose(const std::vector<double>& pose, const std::string& field) const {
+void Model::checkPose(const std::vector<double>& pose, std::string_view field) const {
   if (static_cast<int>(pose.size()) != dof()) {
-    fail(field,
+    fail(std::string(field),
          "must have " + std::to_string(dof()) + " values (one per moving joint), got " + std::to_string(pose.size()));
   }
   for (size_t i = 0; i < pose.size(); ++i) {
     // The same bound as every other length and angle: beyond it FK overflows or loses all precision.
     if (!std::isfinite(pose[i]) || std::abs(pose[i]) > kMaxMagnitude) {
-      fail(field + "[" + std::to_string(i) + "]", "must be finite and at most 1e9 in magnitude");
+      fail(std::string(field) + "[" + std::to_string(i) + "]", "must be finite and at most 1e9 in magnitude");
     }
   }
 }

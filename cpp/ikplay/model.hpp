@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -122,8 +123,8 @@ class Model {
   // children before parents); links not named keep their relative order after those named.
   void orderPose(const std::vector<int>& links);
   // Throws InvalidInput ("pose: ...") unless `pose` has dof() finite values. Algorithms do not check (they run per
-  // iteration): callers check once, where a pose enters the library.
-  void checkPose(const std::vector<double>& pose, const std::string& field = "pose") const;
+  // iteration): callers check once, where a pose enters the library. The field's text is made only for an error.
+  void checkPose(const std::vector<double>& pose, std::string_view field = "pose") const;
 
  private:
   std::vector<int> poseLinks_;

@@ -157,6 +157,65 @@ TEST(Solvers, SetGoalsReadsAsAnImmediateRestart) {
   EXPECT_EQ(solver.pose(), elsewhere);
 }
 
+// The evidence behind `unreachable` (the reach and plane rules) is worked out when a search first ends short, for the
+// goals then in force: after setGoals of every shape in turn (a reachable goal, one beyond the reach, two goals of
+// which the second lies off the plane, a weight changed, a disabled goal) each solve must say what a solver built
+// afresh with those goals says (the oracle), also after a refused set and through setGoals(goals, pose) + reset.
+TEST(Solvers, SetGoalsGivesTheEvidenceOfAFreshSolver) {
+  const Model model = fixtures::planarArm({1.0, 0.8, 0.6}, true);
+  SolverOptions options;
+  options.method = "lm";
+  const std::vector<double> start = {0.1, 0.2, 0.3};
+  const auto at = [](double x, double y, double z, double weight = 1.0, bool enabled = true) {
+    Goal goal;
+    goal.position = glm::dvec3(x, y, z);
+    goal.weight = weight;
+    goal.enabled = enabled;
+    return goal;
+  };
+  const std::vector<std::vector<Goal>> sets = {
+      {at(1.2, 1.0, 0.0)},                                 // reachable
+      {at(4.0, 3.0, 0.0)},                                 // 5 from the base, beyond the reach 2.4
+      {at(4.0, 3.0, 0.0), at(1.0, 1.0, 0.0)},              // the same first goal, a second of its own
+      {at(1.2, 1.0, 0.0), at(1.0, 1.0, 0.5)},              // the second goal 0.5 off the plane
+      {at(1.2, 1.0, 0.0), at(1.0, 1.0, 0.5, 2.0)},         // a weight changed: another shape
+      {at(1.2, 1.0, 0.0), at(1.0, 1.0, 0.5, 2.0, false)},  // the goal off the plane disabled
+      {at(4.0, 3.0, 0.0)},                                 // beyond the reach again
+      {at(1.2, 1.0, 0.0)},                                 // and reachable again
+  };
+  IkSolver solver(model, sets[0], options, start);
+  for (int order = 0; order < 2; ++order) {
+    for (size_t k = 0; k < sets.size(); ++k) {
+      const std::vector<Goal>& goals = sets[order == 0 ? k : sets.size() - 1 - k];
+      if (k % 2 == 0) {
+        solver.setGoals(goals);
+      } else {
+        solver.setGoals(goals, solver.pose());
+        solver.reset();
+      }
+      const SolveResult got = solver.solve();
+      const SolveResult want = IkSolver(model, goals, options, start).solve();
+      EXPECT_EQ(statusName(got.status), std::string(statusName(want.status))) << "order " << order << ", set " << k;
+      EXPECT_EQ(got.reason, want.reason) << "order " << order << ", set " << k;
+      EXPECT_EQ(got.pose, want.pose) << "order " << order << ", set " << k;
+    }
+  }
+  // The oracle says what each set is, so the sequence above did cross the rules: reachable, beyond, off the plane.
+  EXPECT_EQ(IkSolver(model, sets[0], options, start).solve().status, SolveStatus::Converged);
+  EXPECT_NE(IkSolver(model, sets[1], options, start).solve().reason.find("target 0 is 5 from the chain's first joint"),
+            std::string::npos);
+  EXPECT_NE(IkSolver(model, sets[3], options, start).solve().reason.find("target 1 is 0.5 off the plane"),
+            std::string::npos);
+  EXPECT_EQ(IkSolver(model, sets[5], options, start).solve().status, SolveStatus::Converged);
+
+  // A refused set (another shape) keeps the goals in force and their evidence.
+  solver.setGoals(sets[1]);
+  std::vector<Goal> bad = sets[3];
+  bad[1].weight = -1.0;
+  EXPECT_THROW(solver.setGoals(bad), InvalidInput);
+  EXPECT_EQ(solver.solve().reason, IkSolver(model, sets[1], options, start).solve().reason);
+}
+
 TEST(Solvers, ConvergeOnRandomTreesWithSeveralPositionGoals) {
   std::mt19937 rng(23);
   for (const char* method : {"dls", "sdls", "lm", "ccd", "pinv-svd"}) {

@@ -45,7 +45,13 @@ struct IkSolver::State {
   const SolverMethodInfo* method = nullptr;
   std::unique_ptr<MethodStep> step;
   std::optional<ReachEvidence> evidence;
-  std::string beyondReach;  // rules 1 and 2 of the evidence for the current goals (empty: none)
+  // Rules 1 and 2 of the evidence for the current goals (empty: none), worked out when a search first ends short of
+  // them: a loop of targets that converge never needs them.
+  std::string beyondReach;
+  bool beyondReachKnown = false;
+  // The goals setGoals checks, before takeGoals swaps them in: the buffer of the goals before, so a loop of targets of
+  // one shape copies into the same memory every call rather than allocating.
+  std::vector<Goal> incoming;
   std::vector<double> start;
   std::string startMoved;  // the words every stop adds when the start pose had to be moved into the limits
 
@@ -90,12 +96,12 @@ struct IkSolver::State {
     if (c.options.maxTargetDistance < 0.0) c.options.maxTargetDistance = 0.25 * evidence->largestReach();
   }
 
-  // Takes `goals`, which checkGoalsForMethod passed, and makes the method's step for them. Goals of the same shape as
-  // the current ones (a dragged target, the next target of a batch) keep the step and the workspace's sizes: a step
+  // Takes `incoming`, which checkGoalsForMethod passed, and makes the method's step for them. Goals of the same shape
+  // as the current ones (a dragged target, the next target of a batch) keep the step and the workspace's sizes: a step
   // depends on which effectors have which parts, not on where the targets are.
-  void takeGoals(std::vector<Goal> goals) {
-    const bool sameShape = step && sameGoalShape(c.goals, goals);
-    c.goals = std::move(goals);
+  void takeGoals() {
+    const bool sameShape = step && sameGoalShape(c.goals, incoming);
+    c.goals.swap(incoming);
     if (!sameShape) {
       c.point.pose.assign(c.model.dof(), 0.0);
       c.refresh();  // sizes the Jacobian and error for the method's workspace
@@ -103,14 +109,24 @@ struct IkSolver::State {
       // The task directions depend on which effectors have which parts, not on where the targets are.
       c.task = ikplay::taskSpace(c.model, c.goals, evidence->planeNormal());
     }
-    beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
+    beyondReachKnown = false;
+  }
+
+  // Rules 1 and 2 depend on the goals alone (the evidence and the tolerance are fixed when the solver is made).
+  const std::string& goalsBeyondReach() {
+    if (!beyondReachKnown) {
+      beyondReach = evidence->beyondReach(c.goals, c.options.positionTolerance);
+      beyondReachKnown = true;
+    }
+    return beyondReach;
   }
 
   // setGoals defers its restart to the first call that reads the state: setTargets followed by reset (what a user
   // writes per target) then restarts once, from reset's pose, rather than twice. Every reader calls settle() first,
   // so what any call returns is what an immediate restart would have given.
-  void defer(const std::vector<double>& pose, bool warm) {
-    pendingPose = pose;
+  // The pose is in pendingPose already (setGoals copies it there before takeGoals, which may overwrite the solver's
+  // own pose: the one a caller continuing from where it stands passes).
+  void defer(bool warm) {
     pendingWarm = warm;
     pending = true;
   }
@@ -175,7 +191,7 @@ struct IkSolver::State {
 
   // A search that ended without reaching the goals: unreachable when the evidence says so, else `otherwise`.
   void endSearch(SolveStatus otherwise, std::string words) {
-    if (!beyondReach.empty()) return stop(SolveStatus::Unreachable, "unreachable: " + beyondReach);
+    if (!goalsBeyondReach().empty()) return stop(SolveStatus::Unreachable, "unreachable: " + beyondReach);
     SolverPoint closest;
     closest.pose = closestPose;
     forwardKinematics(c.model, closest.pose, closest.data);
@@ -352,7 +368,8 @@ IkSolver::IkSolver(Model model, std::vector<Goal> goals, SolverOptions options, 
   s.c.options = std::move(options);
   s.start = std::move(start);
   s.prepare();
-  s.takeGoals(std::move(goals));
+  s.incoming = std::move(goals);
+  s.takeGoals();
   s.restart(s.start);
 }
 
@@ -429,18 +446,25 @@ void IkSolver::reset(const std::vector<double>& start) {
   state_->restart(start);
 }
 
-void IkSolver::setGoals(std::vector<Goal> goals) {
-  checkGoalsForMethod(*state_->method, state_->c.model, goals);
-  state_->takeGoals(std::move(goals));
-  state_->defer(state_->start, false);
+// The goals are checked in the solver's own buffer (a copy, whose quaternions checking normalises), so a refused set
+// leaves the goals in force as they were.
+void IkSolver::setGoals(const std::vector<Goal>& goals) {
+  State& s = *state_;
+  s.incoming = goals;
+  checkGoalsForMethod(*s.method, s.c.model, s.incoming);
+  s.pendingPose = s.start;
+  s.takeGoals();
+  s.defer(false);
 }
 
-void IkSolver::setGoals(std::vector<Goal> goals, const std::vector<double>& pose) {
-  state_->c.model.checkPose(pose);
-  checkGoalsForMethod(*state_->method, state_->c.model, goals);
-  const std::vector<double> current = pose;  // `pose` may be this solver's own pose(), which settle() would move
-  state_->takeGoals(std::move(goals));
-  state_->defer(current, true);
+void IkSolver::setGoals(const std::vector<Goal>& goals, const std::vector<double>& pose) {
+  State& s = *state_;
+  s.c.model.checkPose(pose);
+  s.incoming = goals;
+  checkGoalsForMethod(*s.method, s.c.model, s.incoming);
+  s.pendingPose = pose;  // `pose` may be this solver's own pose(), which takeGoals and settle() would move
+  s.takeGoals();
+  s.defer(true);
 }
 
 // The readers of the state settle a deferred restart first (State is not const through the pointer).

@@ -48,10 +48,11 @@ class IkSolver {
   void reset();
   void reset(const std::vector<double>& start);
   // New goals for the same model (e.g. the next benchmark target); resets to the start pose. Checked first: a
-  // refused set leaves the solver as it was.
-  void setGoals(std::vector<Goal> goals);
+  // refused set leaves the solver as it was. Goals of the shape in force (the same effectors, parts, weights and
+  // switches) are copied into the solver's buffers without allocating.
+  void setGoals(const std::vector<Goal>& goals);
   // New goals, continuing from `pose` (e.g. a target dragged while playing); checked first.
-  void setGoals(std::vector<Goal> goals, const std::vector<double>& pose);
+  void setGoals(const std::vector<Goal>& goals, const std::vector<double>& pose);
 
   const std::vector<double>& pose() const;
   SolveStatus status() const;

@@ -28,6 +28,8 @@ set_target_properties(ikplay_wasm PROPERTIES
 target_link_options(ikplay_wasm PRIVATE
   # WebAssembly exceptions (CMakeLists.txt says why): the bindings catch every C++ exception at the boundary.
   -fwasm-exceptions
+  # JSON numbers are read by the JavaScript engine, not musl's float128 strtod (number_reading.cpp says why).
+  -Wl,--wrap=strtod
   # No embind (--bind): its runtime (about 6.5 kB gzip of wasm) and its JS in the glue (about 7 kB gzip) cost more
   # than the exports it made, which boundary.mjs now calls directly with numbers and heap addresses. JS writes texts
   # into memory it mallocs and frees.

@@ -530,6 +530,7 @@ export function serveWorker(load, listen, post) {
   const fromMemory = () => {
     const id = control[ID];
     let state = POSTED;
+    let send = null; // the reply by message, posted once the state is written
     try {
       const targets = { ...last.rest };
       let at = 0; // bytes
@@ -543,7 +544,7 @@ export function serveWorker(load, listen, post) {
       const arrays = Object.values(result).filter((v) => ArrayBuffer.isView(v));
       let end = at;
       for (const a of arrays) end = align8(end) + a.byteLength;
-      if (arrays.length > MAX_ARRAYS || end > data.byteLength) reply(id, result);
+      if (arrays.length > MAX_ARRAYS || end > data.byteLength) send = () => reply(id, result);
       else {
         for (const [i, a] of arrays.entries()) {
           at = align8(at);
@@ -556,11 +557,14 @@ export function serveWorker(load, listen, post) {
         state = DONE;
       }
     } catch (error) {
-      post({ id, error: String(error?.message ?? error) }, []);
+      send = () => post({ id, error: String(error?.message ?? error) }, []);
     }
-    // Not over STOP, which terminate() may have written meanwhile.
+    // Not over STOP, which terminate() may have written meanwhile. Written before a reply is posted: once the pool
+    // has the reply it may write the next batch and RUN, which a POSTED written after would overwrite, that batch
+    // never solved.
     Atomics.compareExchange(control, STATE, RUN, state);
     Atomics.notify(control, STATE);
+    send?.();
   };
 
   // Blocks this thread between batches (a worker's own thread: nothing else runs in it) until LEAVE or STOP.

@@ -151,12 +151,12 @@ test('a worker whose module fails to load rejects each batch with the failure; n
  * A pool of `workers` worker threads running the package's worker (as createSolvePool starts them) over `transport`
  * ('message' or 'shared'); `posts[w]` counts the messages posted to worker w.
  */
-async function threadPool(workers, transport) {
+async function threadPool(workers, transport, script = '../../wasm_bindings/solve-worker-node.mjs') {
   const module = await WebAssembly.compile(await readFile(wasm));
   const posts = [];
   const pool = createPool(
     () => {
-      const worker = new Worker(new URL('../../wasm_bindings/solve-worker-node.mjs', import.meta.url));
+      const worker = new Worker(new URL(script, import.meta.url));
       const w = posts.push(0) - 1;
       return {
         post: (message, transfer) => (posts[w]++, worker.postMessage(message, transfer)),
@@ -334,6 +334,34 @@ for (const transport of ['message', 'shared']) {
     }
   });
 }
+
+test('over shared memory, a batch written while a worker that posted an error has not yet marked it is solved', async () => {
+  // The worker posts a region batch's error, then stalls before it writes POSTED (slow-reply-worker.mjs): the pool,
+  // told of the error by the message, has already written the next batch and RUN. Marked after its post, that worker
+  // overwrote RUN with POSTED, the next batch was never solved and its call never settled.
+  const { pool } = await threadPool(2, 'shared', './slow-reply-worker.mjs');
+  const scene = ik.loadScene(ur5);
+  try {
+    const arms = 6;
+    const targets = movingTargets(scene, arms, 0);
+    for (let i = 0; i < 2; i++) {
+      assertSame(await pool.solveMany(ur5, targets, OPTIONS), scene.solveMany(targets, OPTIONS), `batch ${i}`);
+    }
+    const bad = movingTargets(scene, arms, 1);
+    bad.positions[4] = NaN;
+    await assert.rejects(pool.solveMany(ur5, bad, OPTIONS), /^Error: positions\[4\]: must be a finite number/);
+    const next = movingTargets(scene, arms, 2);
+    let timer;
+    const late = new Promise((resolve) => (timer = setTimeout(() => resolve('no result after 5 s'), 5000)));
+    const result = await Promise.race([pool.solveMany(ur5, next, OPTIONS), late]);
+    clearTimeout(timer);
+    assert.notEqual(result, 'no result after 5 s');
+    assertSame(result, scene.solveMany(next, OPTIONS), 'the batch after the error');
+  } finally {
+    pool.terminate();
+    scene.dispose();
+  }
+});
 
 test('warm starts begin lm at warmStartDamping: as a cold Solver at that pose with damping set to it', () => {
   const scene = ik.loadScene(ur5);

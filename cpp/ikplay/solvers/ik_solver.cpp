@@ -357,8 +357,7 @@ struct IkSolver::State {
 };
 
 IkSolver::IkSolver(Model model, std::vector<Goal> goals, SolverOptions options, std::vector<double> start) {
-  // Checked before anything is allocated: in WebAssembly this file is compiled without exception support, so a throw
-  // passing through here must find nothing to free.
+  // Checked before anything is allocated, so a refused problem costs nothing but its message.
   const SolverMethodInfo& method = checkSolverProblem(model, goals, options, start);
   state_ = std::make_unique<State>();
   State& s = *state_;

@@ -62,6 +62,17 @@ function sceneTextOf(scene) {
   throw new Error('scene: must be a Scene, a scene JSON object or its text');
 }
 
+/**
+ * A worker's error about a number of its slice (`positions[30]: …`) with that number's index in the caller's arrays,
+ * as one thread's solveMany names it; any other error as it is.
+ */
+function inWholeBatch(error, part) {
+  const match = /^(\w+)\[(\d+)\]/.exec(error?.message ?? '');
+  if (!match || !(match[1] in part.offsets)) return error;
+  const index = Number(match[2]) + part.offsets[match[1]];
+  return new Error(`${match[1]}[${index}]${error.message.slice(match[0].length)}`);
+}
+
 /** Numbers [from, to) of `values` as a Float64Array of their own (one copy, so its buffer can be transferred). */
 function sliceOf(values, from, to) {
   if (values instanceof Float64Array) return values.slice(from, to);
@@ -314,9 +325,11 @@ export function createPool(spawn, workers, module = null, { shared = false } = {
         // A worker another call still uses is given copies, made now (the caller may change its arrays after).
         const copied = worker.busy !== null;
         const inputs = {};
+        const offsets = {}; // where the slice's numbers start in the caller's arrays, for its errors
         for (const name of INPUTS) {
           if (targets[name] === undefined) continue;
           const width = name === 'starts' ? dof : SLICED[name] * effectors;
+          offsets[name] = from * width;
           const values = targets[name];
           const copy = copied ? sliceOf(values, from * width, to * width) : null;
           const view = copy ?? viewOf(values, from * width, to * width);
@@ -326,19 +339,23 @@ export function createPool(spawn, workers, module = null, { shared = false } = {
             writeTo: (numbers, at) => numbers.set(view, at),
           };
         }
+        // A positions length that is not whole targets goes whole, for the worker to name it.
+        const whole =
+          p === parts - 1 && count * 3 * effectors !== positions.length ? Float64Array.from(positions) : null;
+        if (whole) offsets.positions = 0;
         // The slice's place keys the poses the worker keeps: a different split starts afresh.
         const keep = fromLast ? `${parts}:${p}:${from}:${to}` : undefined;
         return {
           worker,
           copied,
           count: to - from,
+          offsets,
           inputs,
           rest,
           options: solveOptions,
           keep,
           header: { text: sceneText, key: `${key}\u0000${keep}` },
-          // A positions length that is not whole targets goes whole, for the worker to name it.
-          whole: p === parts - 1 && count * 3 * effectors !== positions.length ? Float64Array.from(positions) : null,
+          whole,
         };
       });
       const wakes = []; // of the slices written into regions: marked ready once all are written, then the bell
@@ -384,8 +401,8 @@ export function createPool(spawn, workers, module = null, { shared = false } = {
       const settled = await Promise.allSettled(slices);
       for (const w of used) if (w.busy === hold) w.busy = null;
       release();
-      const failed = settled.find((s) => s.status === 'rejected');
-      if (failed) throw failed.reason;
+      const failed = settled.findIndex((s) => s.status === 'rejected');
+      if (failed >= 0) throw inWholeBatch(settled[failed].reason, split[failed]);
       return joinResults(settled.map((s) => s.value));
     },
     /** Stops the workers; pending batches reject. */

@@ -333,6 +333,32 @@ for (const transport of ['message', 'shared']) {
       scene.dispose();
     }
   });
+
+  test(`real worker threads over ${over}: an error about a number in a later slice names its index in the batch`, async () => {
+    const { pool } = await threadPool(2, transport);
+    const scene = ik.loadScene(ur5);
+    try {
+      const arms = 6; // 3 per worker: the second worker's numbers start at target 3
+      for (const [name, index] of [
+        ['positions', 3 * 4 + 1],
+        ['quaternions', 4 * 5 + 2],
+        ['starts', 4 * scene.dof + 2],
+      ]) {
+        const bad = { ...movingTargets(scene, arms, 0), starts: new Float64Array(arms * scene.dof).fill(0.3) };
+        bad[name][index] = NaN;
+        let expected;
+        assert.throws(
+          () => scene.solveMany(bad, OPTIONS),
+          (error) => ((expected = error.message), true),
+        );
+        assert.match(expected, new RegExp(`^${name}\\[${index}\\]: `));
+        await assert.rejects(pool.solveMany(ur5, bad, OPTIONS), { message: expected });
+      }
+    } finally {
+      pool.terminate();
+      scene.dispose();
+    }
+  });
 }
 
 test('over shared memory, a batch written while a worker that posted an error has not yet marked it is solved', async () => {

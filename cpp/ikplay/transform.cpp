@@ -49,7 +49,11 @@ glm::dquat quaternionFromRotation(const glm::dmat3& rotation) {
 }
 
 glm::dmat3 axisAngleRotation(const glm::dvec3& axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
+  return axisAngleRotation(axis, std::cos(angle), std::sin(angle));
+}
+
+glm::dmat3 axisAngleRotation(const glm::dvec3& axis, double c, double s) {
+  const double t = 1.0 - c;
   const double x = axis.x, y = axis.y, z = axis.z;
   return glm::dmat3(glm::dvec3(c + t * x * x, t * x * y + s * z, t * x * z - s * y),
                     glm::dvec3(t * x * y - s * z, c + t * y * y, t * y * z + s * x),

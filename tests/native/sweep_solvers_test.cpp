@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "ikplay/benchmark_set.hpp"
@@ -225,6 +226,58 @@ std::vector<std::pair<Model, std::vector<Goal>>> sweepCases(bool orientation) {
   const Model chain = fixtures::loadRobot("chain40.json");
   cases.emplace_back(chain, goalsAt(chain, fixtures::randomPose(chain, rng), orientation));
   return cases;
+}
+
+// AxisAlignment::bestWithin for a hinge against a search of the interval (an oracle that knows nothing of the
+// objective's shape): the value is within the limits and no sampled value aligns better; when it reports the
+// unconstrained optimum, optimumTurn's cosine and sine are those of the change. Limits less than a turn apart with q
+// inside take the fast path (no trigonometry); a start outside, wider limits and none take the general one.
+TEST(SweepSolvers, AHingesBestValueWithinItsLimitsIsTheBestOfTheInterval) {
+  std::mt19937 rng(53);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr double kTurn = 6.283185307179586;
+  const double inf = std::numeric_limits<double>::infinity();
+  int optima = 0, ends = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    AxisAlignment alignment;
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
+    for (int pair = 0; pair < 1 + trial % 3; ++pair) {
+      alignment.add(axis, {normal(rng), normal(rng), normal(rng)}, {normal(rng), normal(rng), normal(rng)},
+                    0.5 + unit(rng));
+    }
+    const int kind = trial % 10;  // 0-6 less than a turn with q inside, 7 q outside, 8 wider than a turn, 9 no limits
+    const double span = kind == 8 ? kTurn * (1.0 + 2.0 * unit(rng)) : kTurn * unit(rng) * (trial % 2 ? 1.0 : 0.2);
+    const double lower = kind == 9 ? -inf : 4.0 * normal(rng);
+    const double upper = kind == 9 ? inf : lower + span;
+    const double q = kind == 9   ? 4.0 * normal(rng)
+                     : kind == 7 ? (unit(rng) < 0.5 ? lower - 3.0 * unit(rng) : upper + 3.0 * unit(rng))
+                                 : lower + span * unit(rng);
+    bool optimum = false;
+    const double value = alignment.bestWithin(q, lower, upper, 0.0, &optimum);
+    ASSERT_TRUE(value >= lower && value <= upper) << "trial " << trial;
+    const auto objective = [&](double v) {
+      return alignment.cosine * std::cos(v - q) + alignment.sine * std::sin(v - q);
+    };
+    const double scale = std::hypot(alignment.cosine, alignment.sine);
+    // The interval, or for no limits the turn around q, in 20,000 steps and its ends.
+    const double from = kind == 9 ? q - kTurn : lower;
+    const double to = kind == 9 ? q + kTurn : upper;
+    double sampled = std::max(objective(from), objective(to));
+    for (int k = 1; k < 20000; ++k) sampled = std::max(sampled, objective(from + (to - from) * k / 20000.0));
+    EXPECT_GE(objective(value), sampled - 1e-12 * scale)
+        << "trial " << trial << " q " << q << " in [" << lower << ", " << upper << "]";
+    if (optimum) {
+      double cosine, sine;
+      alignment.optimumTurn(cosine, sine);
+      EXPECT_NEAR(cosine, std::cos(value - q), 1e-12) << "trial " << trial;
+      EXPECT_NEAR(sine, std::sin(value - q), 1e-12) << "trial " << trial;
+    }
+    (value > lower && value < upper ? optima : ends) += 1;
+  }
+  // Both outcomes were exercised often.
+  EXPECT_GT(optima, 500);
+  EXPECT_GT(ends, 500);
 }
 
 TEST(SweepSolvers, EachCcdStepIsTheSweepThatRedoesForwardKinematicsPerJoint) {

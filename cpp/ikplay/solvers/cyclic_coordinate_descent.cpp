@@ -39,27 +39,64 @@ double AxisAlignment::angle(double pitch) const {
   return phi;
 }
 
-double AxisAlignment::bestWithin(double q, double lower, double upper, double pitch) const {
+double AxisAlignment::bestWithin(double q, double lower, double upper, double pitch, bool* optimum) const {
+  if (optimum) *optimum = false;
   if (pitch != 0.0) return std::min(std::max(q + angle(pitch), lower), upper);
   const double best = std::atan2(sine, cosine);
   constexpr double kTurn = 6.283185307179586;
-  // The optimum or a whole turn from it, when inside; else the better end. Staying counts only from inside (a start
-  // outside the limits must move in).
+  constexpr double kHalfTurn = 3.141592653589793;
+  // The optimum, or a whole turn from it, when inside: the objective A cos(phi - best) is largest there (staying or
+  // an end cannot beat it). The turns align alike, so the nearest to q (the order below) is taken without weighing
+  // them: evaluated, rounding picked among them, and a whole turn more moves a joint coupled to this one (a mimic
+  // follows the value) to another configuration.
+  for (double turns : {0.0, -kTurn, kTurn}) {
+    const double candidate = q + best + turns;
+    if (candidate >= lower && candidate <= upper) {
+      if (optimum) *optimum = true;
+      return candidate;
+    }
+  }
+  // Else the better end. From inside limits less than a turn apart (each sweep's case), that is the end nearer the
+  // optimum around the circle, without trigonometry; ties go to the end nearer q.
+  if (q >= lower && q <= upper && upper - lower < kTurn && std::isfinite(cosine + sine)) {
+    // (end - q) - best lies within (-3 pi, 3 pi): one whole turn brings it within a half turn.
+    const auto around = [&](double end) {
+      double gap = (end - q) - best;
+      if (gap > kHalfTurn) {
+        gap -= kTurn;
+      } else if (gap < -kHalfTurn) {
+        gap += kTurn;
+      }
+      return std::abs(gap);
+    };
+    const double toLower = around(lower);
+    const double toUpper = around(upper);
+    return toUpper < toLower || (toUpper == toLower && std::abs(upper - q) < std::abs(lower - q)) ? upper : lower;
+  }
+  // From outside the limits (staying does not count: a start outside must move in), or without finite sums: the end
+  // whose objective is larger.
   double chosen = std::min(std::max(q, lower), upper);
   double value = chosen == q ? cosine : -std::numeric_limits<double>::infinity();
-  auto consider = [&](double candidate) {
-    if (!(candidate >= lower && candidate <= upper)) return;
+  for (double candidate : {lower, upper}) {
     const double objective = cosine * std::cos(candidate - q) + sine * std::sin(candidate - q);
     if (objective > value || (objective == value && std::abs(candidate - q) < std::abs(chosen - q))) {
       chosen = candidate;
       value = objective;
     }
-  };
-  for (double turns : {0.0, -kTurn, kTurn}) consider(q + best + turns);
-  if (chosen == q + best) return chosen;  // the unconstrained optimum
-  consider(lower);
-  consider(upper);
+  }
   return chosen;
+}
+
+void AxisAlignment::optimumTurn(double& cosineOut, double& sineOut) const {
+  const double length = std::sqrt(cosine * cosine + sine * sine);
+  if (length > 0.0 && length <= std::numeric_limits<double>::max()) {
+    cosineOut = cosine / length;
+    sineOut = sine / length;
+  } else {  // nothing to align (the optimum is no turn), or the sums' squares overflow
+    const double best = std::atan2(sine, cosine);
+    cosineOut = std::cos(best);
+    sineOut = std::sin(best);
+  }
 }
 
 double overRelaxed(double before, double best, double lower, double upper) {
@@ -113,6 +150,8 @@ void sweepJoints(SolverContext& c, const std::vector<std::vector<int>>& goalsBel
     }
     double& q = c.point.pose[arc.poseIndex];
     const double before = q;
+    const bool hinge = jointTypeInfo(arc.joint.type).angular && arc.joint.pitch == 0.0;
+    bool optimum = false;  // the hinge turned by the alignment's optimum
     if (jointTypeInfo(arc.joint.type).angular) {
       // The best angle within the limits and the max joint step (an interval around q).
       double lower = c.bounds.lower[arc.poseIndex];
@@ -121,8 +160,12 @@ void sweepJoints(SolverContext& c, const std::vector<std::vector<int>>& goalsBel
         lower = std::max(lower, q - maxStep);
         upper = std::min(upper, q + maxStep);
       }
-      q = alignment.bestWithin(q, lower, upper, arc.joint.pitch);
-      if (goalsBelow[link].size() > 1 && arc.joint.pitch == 0.0) q = overRelaxed(before, q, lower, upper);
+      q = alignment.bestWithin(q, lower, upper, arc.joint.pitch, &optimum);
+      if (goalsBelow[link].size() > 1 && arc.joint.pitch == 0.0) {
+        const double best = q;
+        q = overRelaxed(before, q, lower, upper);
+        optimum = optimum && q == best;
+      }
     } else if (slideWeight > 0.0) {
       double change = slide / slideWeight;
       if (maxStep > 0.0) change = std::min(std::max(change, -maxStep), maxStep);
@@ -135,7 +178,22 @@ void sweepJoints(SolverContext& c, const std::vector<std::vector<int>>& goalsBel
       for (size_t g = 0; g < c.goals.size(); ++g) effectors[g] = data.effectors[c.goals[g].effector];
       continue;
     }
-    const Transform moved = jointDisplacement(arc, frame, before, q);
+    Transform moved;
+    if (hinge) {
+      // A hinge's displacement is the turn by q - before about its world axis through the frame's origin: one
+      // rotation, whose cosine and sine are the alignment's own when the joint took its optimum.
+      double cosine, sine;
+      if (optimum) {
+        alignment.optimumTurn(cosine, sine);
+      } else {
+        cosine = std::cos(q - before);
+        sine = std::sin(q - before);
+      }
+      moved.rotation = axisAngleRotation(axis, cosine, sine);
+      moved.translation = frame.translation - moved.rotation * frame.translation;
+    } else {
+      moved = jointDisplacement(arc, frame, before, q);
+    }
     for (int g : goalsBelow[link]) effectors[g] = moved * effectors[g];
   }
 }

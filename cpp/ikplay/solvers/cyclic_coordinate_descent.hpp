@@ -23,7 +23,11 @@ struct AxisAlignment {
   // not be the end a clamp picks (limits of +-2 rad leave a 2.3 rad gap: an optimum 2 rad past +2 is 0.3 from -2), and
   // the clamp's end can raise the error. (On the 4-effector tree it changed no figure: its stalls are not made of
   // this.) A screw's objective is not periodic: its optimum, clamped.
-  double bestWithin(double q, double lower, double upper, double pitch = 0.0) const;
+  // With `optimum`, whether the value is q turned by the unconstrained optimum (or a whole turn from it): the cosine
+  // and sine of that turn are then optimumTurn's, without trigonometry.
+  double bestWithin(double q, double lower, double upper, double pitch = 0.0, bool* optimum = nullptr) const;
+  // The cosine and sine of the unconstrained optimum atan2(s, c): c / A and s / A.
+  void optimumTurn(double& cosineOut, double& sineOut) const;
 };
 
 // In ccd, a joint that several goals' effectors hang from (a spine below a tree's branches) turns past its best angle

@@ -27,6 +27,9 @@ struct Node {
   // From the parent node's world frame after its motion (the model's root frame for parent -1) to this joint's frame
   // before its motion; for an effector, to its point.
   Transform offset;
+  // The distance from the parent node's point when the parent's joint only turns about an axis through its point (a
+  // hinge): the offset's length, the same every sweep; else -1, measured each sweep.
+  double bone = -1.0;
   double weight = 0.0;  // the goals' weights below
   int firstChild = -1;
   int nextSibling = -1;
@@ -36,6 +39,16 @@ struct Node {
 // decide the joint's angle: turning it barely moves them.
 constexpr double kOnAxisFraction = 1e-9;
 constexpr double kOnAxis = 1e-12;
+
+// Whether a point whose offset from the joint is `from`, `across` of it perpendicular to the axis, lies off the axis.
+// The squares decide first, without the two square roots (nearly every point of a chain is far off): since
+// (f |from| + k)^2 <= 2 (f^2 |from|^2 + k^2), above twice that bound the lengths' comparison is true by a margin no
+// rounding reaches; below it they are compared.
+bool offAxis(const glm::dvec3& across, const glm::dvec3& from) {
+  const double bound = kOnAxisFraction * kOnAxisFraction * glm::dot(from, from) + kOnAxis * kOnAxis;
+  if (glm::dot(across, across) > 4.0 * bound) return true;
+  return glm::length(across) > kOnAxisFraction * glm::length(from) + kOnAxis;
+}
 // How many levels of such points a joint looks through (a spherical joint is three zero-length links).
 constexpr int kLookThrough = 3;
 // A joint turns its next two bones toward the forward pass's points: its child alone would leave the rest of the chain
@@ -121,6 +134,11 @@ class FabrikStep final : public SweepStep {
         here = data.links[effector.link] * translation(effector.offset);
       }
       node.offset = node.parent < 0 ? here : ikplay::inverse(data.links[nodes_[node.parent].link]) * here;
+      if (node.parent >= 0) {
+        const Joint& joint = model.links[nodes_[node.parent].link].joint;
+        const bool hinge = jointTypeInfo(joint.type).angular && joint.pitch == 0.0;
+        node.bone = hinge ? glm::length(node.offset.translation) : -1.0;
+      }
     }
   }
 
@@ -155,7 +173,8 @@ class FabrikStep final : public SweepStep {
     for (int i = joints_ - 1; i >= 0; --i) {
       glm::dvec3 sum(0.0);
       for (int child = nodes_[i].firstChild; child >= 0; child = nodes_[child].nextSibling) {
-        const double length = glm::length(points_[child] - points_[i]);
+        const double bone = nodes_[child].bone;
+        const double length = bone >= 0.0 ? bone : glm::length(points_[child] - points_[i]);
         sum += nodes_[child].weight * placeAt(reached_[child], points_[i], length);
       }
       reached_[i] = nodes_[i].weight > 0.0 ? sum / nodes_[i].weight : points_[i];
@@ -187,18 +206,26 @@ class FabrikStep final : public SweepStep {
         alignment.addAxial(glm::dot(to - from, axis), kEffectorWeight * nodes_[k].weight);
       }
       const double before = q;
+      bool optimum = false;  // a hinge turned by the alignment's optimum
       if (turns) {
         const double lower = c.bounds.lower[arc.poseIndex];
         const double upper = c.bounds.upper[arc.poseIndex];
-        q = alignment.bestWithin(q, lower, upper, arc.joint.pitch);
+        q = alignment.bestWithin(q, lower, upper, arc.joint.pitch, &optimum);
       } else if (alignment.axialWeight > 0.0) {
         // A slide moves every point alike: by their weighted mean gap along the axis.
         q = clampToBounds(c.bounds, arc.poseIndex, q + alignment.axialGap / alignment.axialWeight);
       }
       frames_[i] = frame;
       if (q == before) continue;
-      const double change = q - before;
-      type.moveFrame(frames_[i], arc.joint, &change);
+      if (optimum) {
+        // Its cosine and sine are the alignment's own (most joints of a sweep within their limits).
+        double cosine, sine;
+        alignment.optimumTurn(cosine, sine);
+        turnAboutAxis(frames_[i].rotation, arc.joint.axis, cosine, sine);
+      } else {
+        const double change = q - before;
+        type.moveFrame(frames_[i], arc.joint, &change);
+      }
       // Each effector keeps its place in the joint's frame: from the old frame into the new one.
       const glm::dmat3 back = glm::transpose(frame.rotation);
       for (int k : effectorsBelow_[i]) {
@@ -222,7 +249,7 @@ class FabrikStep final : public SweepStep {
     const glm::dvec3 to = reached_[child] - joint.translation;
     const glm::dvec3 across = from - glm::dot(from, axis) * axis;
     alignment.addAxial(glm::dot(to - from, axis), node.weight);
-    if (!turns || glm::length(across) > kOnAxisFraction * glm::length(from) + kOnAxis) {
+    if (!turns || offAxis(across, from)) {
       alignment.add(axis, from, to, node.weight);
       --bones;
     } else if (passes-- == 0) {

@@ -345,7 +345,9 @@ Scene readScene(const Json& value, const std::string& path) {
   const JsonObject top(value, path,
                        {"format", "version", "name", "root", "links", "dh", "effectors", "targets", "solver"}, "scene");
   const Json& format = top.require("format", "\"ikplay-scene\"");
-  if (format != "ikplay-scene") fail(top.path("format"), "must be \"ikplay-scene\", got " + describe(format));
+  // Compared as a string: json's own == (a document against a document) is 1.2 kB of the module for this one test.
+  if (!format.is_string() || format.get_ref<const std::string&>() != "ikplay-scene")
+    fail(top.path("format"), "must be \"ikplay-scene\", got " + describe(format));
   const Json& version = top.require("version", "1");
   if (!version.is_number() || version.get<double>() != 1.0)
     fail(top.path("version"), "must be 1, got " + describe(version));

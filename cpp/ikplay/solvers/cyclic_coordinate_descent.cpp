@@ -56,35 +56,27 @@ double AxisAlignment::bestWithin(double q, double lower, double upper, double pi
       return candidate;
     }
   }
-  // Else the better end. From inside limits less than a turn apart (each sweep's case), that is the end nearer the
-  // optimum around the circle, without trigonometry; ties go to the end nearer q.
-  if (q >= lower && q <= upper && upper - lower < kTurn && std::isfinite(cosine + sine)) {
-    // (end - q) - best lies within (-3 pi, 3 pi): one whole turn brings it within a half turn.
-    const auto around = [&](double end) {
-      double gap = (end - q) - best;
-      if (gap > kHalfTurn) {
-        gap -= kTurn;
-      } else if (gap < -kHalfTurn) {
-        gap += kTurn;
-      }
-      return std::abs(gap);
-    };
-    const double toLower = around(lower);
-    const double toUpper = around(upper);
-    return toUpper < toLower || (toUpper == toLower && std::abs(upper - q) < std::abs(lower - q)) ? upper : lower;
-  }
-  // From outside the limits (staying does not count: a start outside must move in), or without finite sums: the end
-  // whose objective is larger.
-  double chosen = std::min(std::max(q, lower), upper);
-  double value = chosen == q ? cosine : -std::numeric_limits<double>::infinity();
-  for (double candidate : {lower, upper}) {
-    const double objective = cosine * std::cos(candidate - q) + sine * std::sin(candidate - q);
-    if (objective > value || (objective == value && std::abs(candidate - q) < std::abs(chosen - q))) {
-      chosen = candidate;
-      value = objective;
+  // Else the better end: the one nearer the optimum around the circle (the objective falls off with that distance),
+  // without trigonometry; ties go to the end nearer q. Staying does not count: from inside the limits it cannot beat
+  // both ends, and a start outside must move in. (An infinite end is no distance: the other is taken.)
+  if (std::isnan(best)) return std::min(std::max(q, lower), upper);
+  const auto around = [&](double end) {
+    double gap = (end - q) - best;
+    // From inside limits less than a turn apart (each sweep's case) the gap lies within 3 half turns.
+    if (std::abs(gap) > 3.0 * kHalfTurn) {
+      gap = std::remainder(gap, kTurn);
+    } else if (gap > kHalfTurn) {
+      gap -= kTurn;
+    } else if (gap < -kHalfTurn) {
+      gap += kTurn;
     }
-  }
-  return chosen;
+    return std::abs(gap);
+  };
+  const double toLower = around(lower);
+  const double toUpper = around(upper);
+  const bool upperNearer =
+      toUpper < toLower || !(toLower == toLower) || (toUpper == toLower && std::abs(upper - q) < std::abs(lower - q));
+  return upperNearer ? upper : lower;
 }
 
 void AxisAlignment::optimumTurn(double& cosineOut, double& sineOut) const {

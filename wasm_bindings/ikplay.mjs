@@ -570,8 +570,14 @@ export function createApi(rawCore) {
         rawCore._ikplay_scene_create(text, length),
       );
       this.#handle = held(self, rawCore._ikplay_scene_delete);
+      let d;
+      try {
+        d = core.json(() => rawCore._ikplay_scene_describe(self));
+      } catch (error) {
+        release(this.#handle); // a full heap: the new scene goes at once, not when it is collected
+        throw error;
+      }
       dropped.register(this, this.#handle, this);
-      const d = core.json(() => rawCore._ikplay_scene_describe(self));
       this.name = d.name;
       this.dof = d.dof;
       this.isDh = d.isDh;

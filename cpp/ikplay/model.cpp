@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ikplay/flags.hpp"
 #include "ikplay/joints/joint_type.hpp"
 
 namespace ikplay {
@@ -160,7 +161,7 @@ std::vector<double> Model::defaultPose() const {
 }
 
 void Model::orderPose(const std::vector<int>& order) {
-  std::vector<bool> taken(links.size(), false);
+  Flags taken(links.size(), false);
   std::vector<int> poseLinks;
   poseLinks.reserve(poseLinks_.size());
   for (int link : order) {

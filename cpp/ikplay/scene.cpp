@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ikplay/enum_names.hpp"
+#include "ikplay/flags.hpp"
 #include "ikplay/goals_json.hpp"
 #include "ikplay/joints/joint_type.hpp"
 #include "ikplay/json_reader.hpp"
@@ -334,7 +335,7 @@ class SceneWriter {
 
   std::string& out_;
   nlohmann::detail::serializer<Json> leaf_;
-  std::vector<bool> first_;  // per open container: no member written yet
+  Flags first_;  // per open container: no member written yet
 };
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace ikplay {
 JointBounds jointBounds(const Model& model, bool enforced) {
   const double inf = std::numeric_limits<double>::infinity();
   JointBounds bounds{std::vector<double>(model.dof(), -inf), std::vector<double>(model.dof(), inf),
-                     std::vector<bool>(model.dof(), false)};
+                     Flags(model.dof(), false)};
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.links[model.poseLinks()[i]].joint;
     bounds.periodic[i] = jointTypeInfo(joint.type).periodic;

@@ -3,14 +3,15 @@
 
 #include <vector>
 
+#include "ikplay/flags.hpp"
 #include "ikplay/model.hpp"
 
 namespace ikplay {
 
 struct JointBounds {
-  std::vector<double> lower;   // -infinity for a joint without limits
-  std::vector<double> upper;   // +infinity for a joint without limits
-  std::vector<bool> periodic;  // an angle and the same angle plus a whole number of turns are one configuration
+  std::vector<double> lower;  // -infinity for a joint without limits
+  std::vector<double> upper;  // +infinity for a joint without limits
+  Flags periodic;             // an angle and the same angle plus a whole number of turns are one configuration
 };
 
 // The model's limits; all infinite when `enforced` is false.

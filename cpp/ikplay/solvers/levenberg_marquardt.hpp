@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "ikplay/flags.hpp"
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/goals.hpp"
 #include "ikplay/model.hpp"
@@ -49,7 +50,7 @@ class LevenbergMarquardt {
   Eigen::VectorXd scratch_;  // the factorization's column
   Eigen::VectorXd step_;
   Eigen::VectorXd image_;
-  std::vector<bool> held_;  // joints held at a limit in this trial
+  Flags held_;  // joints held at a limit in this trial
   // Task space: per column of J at the point, the rows [first_, end_) outside which it is zero.
   std::vector<int> first_;
   std::vector<int> end_;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ikplay/flags.hpp"
 #include "ikplay/forward_kinematics.hpp"
 #include "ikplay/goals.hpp"
 #include "ikplay/model.hpp"
@@ -53,13 +54,13 @@ struct SolverContext {
   Model model;
   std::vector<Goal> goals;
   SolverOptions options;
-  bool usesJacobian = false;     // the method's supports.jacobian: refresh() builds J
-  JointBounds bounds;            // enforced limits (infinite when limits are off)
-  JointBounds sampling;          // where random poses are drawn: the limits, or each joint type's default range
-  std::vector<bool> continuous;  // periodic joints without limits: kept in (-pi, pi]
-  Eigen::VectorXd rest;          // the null-space bias' rest pose
-  Eigen::VectorXd gains;         // and its gains (all 0: no bias)
-  TaskSpace task;                // the directions the goals can move in (a planar chain's plane)
+  bool usesJacobian = false;  // the method's supports.jacobian: refresh() builds J
+  JointBounds bounds;         // enforced limits (infinite when limits are off)
+  JointBounds sampling;       // where random poses are drawn: the limits, or each joint type's default range
+  Flags continuous;           // periodic joints without limits: kept in (-pi, pi]
+  Eigen::VectorXd rest;       // the null-space bias' rest pose
+  Eigen::VectorXd gains;      // and its gains (all 0: no bias)
+  TaskSpace task;             // the directions the goals can move in (a planar chain's plane)
   SolverPoint point;
   std::vector<GoalError> errors;  // per goal at point.pose
   std::vector<double> previous;   // the pose before this iteration

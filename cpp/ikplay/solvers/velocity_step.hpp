@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "ikplay/flags.hpp"
 #include "ikplay/solvers/solver_method.hpp"
 
 namespace ikplay {
@@ -30,7 +31,7 @@ class VelocityStep : public MethodStep {
 
   Eigen::VectorXd step_;
   Eigen::MatrixXd jacobian_;   // a planar chain's J over its plane
-  std::vector<bool> held_;     // joints held at a limit in this step
+  Flags held_;                 // joints held at a limit in this step
   Eigen::MatrixXd masked_;     // J without the held joints' columns
   Eigen::VectorXd remaining_;  // the error less the held joints' motion
   Eigen::VectorXd heldStep_;

@@ -2,7 +2,7 @@
 // tests launch it), served from the repository's root: what bench/run.mjs measures in the browser.
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { startBrowser } from '../tests/browser/harness.mjs';
+import { isolate, startBrowser } from '../tests/browser/harness.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 
@@ -18,15 +18,7 @@ export const chromiumVersion = () =>
 export async function openBenchPage() {
   const browser = await startBrowser({ root });
   try {
-    await browser.context.route('**/*', async (route) => {
-      const response = await route.fetch();
-      const headers = {
-        ...response.headers(),
-        'cross-origin-opener-policy': 'same-origin',
-        'cross-origin-embedder-policy': 'require-corp',
-      };
-      await route.fulfill({ response, headers });
-    });
+    await isolate(browser.context);
     const page = await browser.open('bench/browser/index.html');
     await page.evaluate(() => window.benchPage.ready());
     if (!(await page.evaluate(() => window.crossOriginIsolated)))

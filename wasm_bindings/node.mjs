@@ -5,7 +5,7 @@ import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import createIkplayCore from './dist/ikplay_core.mjs';
 import { createLoader, instantiateModule, wasmLoadError } from './loader.mjs';
-import { canShareMemory, createPool } from './solve-pool.mjs';
+import { canShareMemory, createPool, threadPort } from './solve-pool.mjs';
 
 export { unpackFrames, sphericalJointLinks, universalJointLinks, readVector } from './ikplay.mjs';
 export { sceneFromURDF, sceneFromURDFRobot, applyToURDFRobot, URDFScene } from './urdf-node.mjs';
@@ -56,18 +56,7 @@ export default loadIkplay;
  */
 export function createSolvePool({ workers = availableParallelism() } = {}) {
   return createPool(
-    () => {
-      const worker = new Worker(new URL('./solve-worker-node.mjs', import.meta.url));
-      return {
-        post: (message, transfer) => worker.postMessage(message, transfer),
-        listen(onMessage, onError) {
-          worker.on('message', onMessage);
-          worker.on('error', onError);
-        },
-        terminate: () => worker.terminate(),
-        idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
-      };
-    },
+    () => threadPort(new Worker(new URL('./solve-worker-node.mjs', import.meta.url))),
     workers,
     compiledDefault(),
     { shared: canShareMemory() },

@@ -98,6 +98,19 @@ const keyText = (value) =>
 
 const align8 = (bytes) => Math.ceil(bytes / 8) * 8;
 
+/** A Node worker_threads Worker as the pool's port (its process may exit while the worker is idle). */
+export function threadPort(worker) {
+  return {
+    post: (message, transfer) => worker.postMessage(message, transfer),
+    listen(onMessage, onError) {
+      worker.on('message', onMessage);
+      worker.on('error', onError);
+    },
+    terminate: () => worker.terminate(),
+    idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
+  };
+}
+
 /**
  * A pool of `workers` started by `spawn()`, each `{ post(message, transfer), listen(onMessage, onError), terminate(),
  * idle(isIdle) }`; `module` resolves to the WebAssembly.Module each worker instantiates (rejected or null: each worker

@@ -43,6 +43,22 @@ function serve(dir) {
 }
 
 /**
+ * Serves every response of the browser's `context` cross-origin isolated (COOP and COEP headers), as a page that
+ * wants SharedArrayBuffer and 5 µs timers must be (the bench page; the solve pool's shared-memory transport).
+ */
+export async function isolate(context) {
+  await context.route('**/*', async (route) => {
+    const response = await route.fetch();
+    const headers = {
+      ...response.headers(),
+      'cross-origin-opener-policy': 'same-origin',
+      'cross-origin-embedder-policy': 'require-corp',
+    };
+    await route.fulfill({ response, headers });
+  });
+}
+
+/**
  * Starts the server (over `root`, by default the built playground) and the browser; returns { url, open(path,
  * viewport), close() }.
  */

@@ -9,7 +9,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { startBrowser } from './harness.mjs';
+import { isolate, startBrowser } from './harness.mjs';
 import { loadIkplay } from '../../wasm_bindings/node.mjs';
 import { movingTargets } from '../package/fixtures.mjs';
 
@@ -112,18 +112,7 @@ for (const isolated of [false, true]) {
     const scene = ik.loadScene(ur5);
     const browser = await startBrowser({ root });
     try {
-      if (isolated) {
-        // COOP and COEP on every response, as the bench page is served (bench/chromium.mjs).
-        await browser.context.route('**/*', async (route) => {
-          const response = await route.fetch();
-          const headers = {
-            ...response.headers(),
-            'cross-origin-opener-policy': 'same-origin',
-            'cross-origin-embedder-policy': 'require-corp',
-          };
-          await route.fulfill({ response, headers });
-        });
-      }
+      if (isolated) await isolate(browser.context); // as the bench page is served (bench/chromium.mjs)
       const arms = 9; // odd: slices of 5 and 4 arms
       const frames = [0, 1, 2, 3, 4].map((f) => movingTargets(scene, arms, f));
       const page = await browser.open('bench/browser/index.html');

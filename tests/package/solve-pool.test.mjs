@@ -15,7 +15,7 @@ import { test } from 'node:test';
 import { createSolvePool, loadIkplay } from 'ikplay';
 import createIkplayCore from '../../wasm_bindings/dist/ikplay_core.mjs';
 import { apiOnModule } from '../../wasm_bindings/loader.mjs';
-import { canShareMemory, createPool, serveWorker } from '../../wasm_bindings/solve-pool.mjs';
+import { canShareMemory, createPool, serveWorker, threadPort } from '../../wasm_bindings/solve-pool.mjs';
 import { movingTargets } from './fixtures.mjs';
 
 const ik = await loadIkplay();
@@ -156,17 +156,9 @@ async function threadPool(workers, transport, script = '../../wasm_bindings/solv
   const posts = [];
   const pool = createPool(
     () => {
-      const worker = new Worker(new URL(script, import.meta.url));
-      const w = posts.push(0) - 1;
-      return {
-        post: (message, transfer) => (posts[w]++, worker.postMessage(message, transfer)),
-        listen(onMessage, onError) {
-          worker.on('message', onMessage);
-          worker.on('error', onError);
-        },
-        terminate: () => worker.terminate(),
-        idle: (isIdle) => (isIdle ? worker.unref() : worker.ref()),
-      };
+      const port = threadPort(new Worker(new URL(script, import.meta.url)));
+      const w = posts.push(0) - 1; // messages posted to each worker
+      return { ...port, post: (message, transfer) => (posts[w]++, port.post(message, transfer)) };
     },
     workers,
     module,

@@ -152,6 +152,14 @@ int Model::findEffector(const std::string& name) const {
   return found == effectorNames_.end() ? -1 : found->second;
 }
 
+Flags Model::mimicSources() const {
+  Flags sources(dof(), false);
+  for (const Link& link : links) {
+    if (link.mimic) sources[links[link.mimic->source].poseIndex] = true;
+  }
+  return sources;
+}
+
 std::vector<double> Model::defaultPose() const {
   std::vector<double> pose(poseLinks_.size(), 0.0);
   for (const Link& link : links) {

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ikplay/flags.hpp"
 #include "ikplay/transform.hpp"
 
 namespace ikplay {
@@ -117,6 +118,9 @@ class Model {
     return &coupled;
   }
   bool hasMimics() const { return mimics_ > 0; }
+  // Per pose value: whether a coupled joint follows the joint that owns it. Such a joint at q and at q plus a whole
+  // turn are not one configuration (its follower moves by the multiplier times that turn), so it is not wrapped.
+  Flags mimicSources() const;
   // The joints' `value`s as a pose.
   std::vector<double> defaultPose() const;
   // Renumbers the pose so joints come in the order of `links` (link indices, e.g. the scene's order when it listed

@@ -431,5 +431,33 @@ TEST(SweepSolvers, AChainWithACoupledJointConvergesWithTrueErrors) {
   }
 }
 
+// A continuous joint that a coupled joint follows (multiplier 0.5) is not wrapped by a whole turn: that would move its
+// follower by half a turn, so the pose a method returns would no longer be the one whose errors it reports. From a
+// start near pi every method's steps cross it; the reported error must be the error at the returned pose (FK), and
+// a converged status a pose that reaches the goal.
+TEST(SweepSolvers, AJointACoupledJointFollowsIsNotWrappedByAWholeTurn) {
+  Model model = fixtures::planarArm({0.5, 0.4, 0.3, 0.2});
+  model.coupleJoint(2, 1, 0.5, 0.1);
+  std::mt19937 rng(41);
+  int converged = 0;
+  for (const char* method : {"lm", "dls", "pinv", "ccd", "fabrik"}) {
+    for (int k = 0; k < 20; ++k) {
+      std::vector<double> target = fixtures::randomPose(model, rng, 3.0);
+      const std::vector<Goal> goals = goalsAt(model, target, false);
+      std::vector<double> start(model.dof(), 0.1);
+      start[1] = 3.1;  // the followed joint, just under pi
+      const SolveResult result = IkSolver(model, goals, defaultSolverOptions(method), start).solve();
+      KinematicsData data;
+      forwardKinematics(model, result.pose, data);
+      EXPECT_NEAR(result.errors[0].position, goalError(data, goals[0]).position, 1e-9) << method << " target " << k;
+      if (result.status == SolveStatus::Converged) {
+        ++converged;
+        EXPECT_TRUE(poseReachesGoals(model, result.pose, goals, 1e-5, 1e-5)) << method << " target " << k;
+      }
+    }
+  }
+  EXPECT_GT(converged, 50);  // the test sees converged solves, not only failures
+}
+
 }  // namespace
 }  // namespace ikplay

@@ -79,7 +79,7 @@ struct IkSolver::State {
     c.continuous.assign(dof, false);
     for (int i = 0; i < dof; ++i) {
       const Joint& joint = c.model.links[c.model.poseLinks()[i]].joint;
-      c.continuous[i] = jointTypeInfo(joint.type).periodic && !joint.limits;
+      c.continuous[i] = c.bounds.periodic[i] && !joint.limits;  // periodic: not followed by a coupled joint
     }
     const std::vector<double> rest = c.options.restPose.empty() ? midLimitPose(c.model) : c.options.restPose;
     c.rest = Eigen::Map<const Eigen::VectorXd>(rest.data(), dof);

@@ -13,9 +13,10 @@ JointBounds jointBounds(const Model& model, bool enforced) {
   const double inf = std::numeric_limits<double>::infinity();
   JointBounds bounds{std::vector<double>(model.dof(), -inf), std::vector<double>(model.dof(), inf),
                      Flags(model.dof(), false)};
+  const Flags followed = model.mimicSources();
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.links[model.poseLinks()[i]].joint;
-    bounds.periodic[i] = jointTypeInfo(joint.type).periodic;
+    bounds.periodic[i] = jointTypeInfo(joint.type).periodic && !followed[i];
     if (!enforced || !joint.limits) continue;
     bounds.lower[i] = joint.limits->min;
     bounds.upper[i] = joint.limits->max;
